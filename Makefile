@@ -1,0 +1,71 @@
+# AFTC co-simulation: set-up, FMU build, tests.
+# `make run` and `make test` do all set-up themselves on a fresh machine.
+
+PYTHON  ?= python3.11
+VENV    := .venv
+PY      := $(VENV)/bin/python
+STAMP   := $(VENV)/.installed
+MODELS  := TwoLinkArm HarmonicDrive ActuatorFault
+
+CC      ?= gcc
+CFLAGS  := -std=c99 -O2 -fPIC -Wall -Wextra -Werror -pedantic
+ASFLAGS := -std=c99 -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined -Wall -Wextra -Werror
+
+BUILD   := fmus/build
+DIST    := fmus/dist
+FMUS    := $(MODELS:%=$(DIST)/%.fmu)
+FUZZERS := $(MODELS:%=$(BUILD)/asan/fuzz_%)
+COMMON  := fmus/common/fmi2_glue.c fmus/common/model.h
+
+.PHONY: all venv fmus asan run test paper benchmarks clean
+
+all: fmus
+
+venv: $(STAMP)
+
+$(STAMP): requirements.lock pyproject.toml
+	@command -v $(PYTHON) >/dev/null || { echo "error: $(PYTHON) not found (the project needs Python 3.11)"; exit 2; }
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -r requirements.lock
+	$(PY) -m pip install --quiet --no-deps -e .
+	touch $@
+
+# The FMI 2.0 headers come from fmpy's c-code folder (see fmus/README.md).
+FMI_INC = $(shell $(PY) -c "import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), 'c-code'))")
+
+fmus: $(FMUS)
+
+$(BUILD)/%/binaries/linux64/%.so: fmus/%/model.c fmus/%/config.h $(COMMON) $(STAMP)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) -shared -DFMI2_FUNCTION_PREFIX= -I$(FMI_INC) -Ifmus/common -Ifmus/$* \
+	    -o $@ fmus/common/fmi2_glue.c fmus/$*/model.c -lm
+
+$(DIST)/%.fmu: $(BUILD)/%/binaries/linux64/%.so fmus/%/modelDescription.xml
+	@mkdir -p $(DIST) $(BUILD)/$*/sources
+	cp fmus/$*/modelDescription.xml $(BUILD)/$*/modelDescription.xml
+	cp fmus/common/fmi2_glue.c fmus/common/model.h fmus/$*/model.c fmus/$*/config.h \
+	   $(FMI_INC)/fmi2Functions.h $(FMI_INC)/fmi2FunctionTypes.h $(FMI_INC)/fmi2TypesPlatform.h \
+	   $(BUILD)/$*/sources/
+	rm -f $@
+	cd $(BUILD)/$* && ../../../$(PY) -m zipfile -c ../../../$@ modelDescription.xml binaries sources
+
+# Sanitizer builds: a randomized FMI call-sequence driver linked with each model.
+asan: $(FUZZERS)
+
+$(BUILD)/asan/fuzz_%: tests/fuzz/fmi_fuzz.c fmus/%/model.c fmus/%/config.h $(COMMON) $(STAMP)
+	@mkdir -p $(dir $@)
+	$(CC) $(ASFLAGS) -I$(FMI_INC) -Ifmus/common -Ifmus/$* -o $@ \
+	    tests/fuzz/fmi_fuzz.c fmus/common/fmi2_glue.c fmus/$*/model.c -lm
+
+run: $(STAMP) fmus
+	$(VENV)/bin/cosim run scenarios/section5.yaml --out results/section5
+
+test: $(STAMP) fmus asan
+	$(VENV)/bin/pytest -q
+
+benchmarks: $(STAMP) fmus
+	$(PY) benchmarks/master_overhead.py
+
+clean:
+	rm -rf $(BUILD) $(DIST) results

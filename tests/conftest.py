@@ -1,0 +1,33 @@
+"""Shared test fixtures: paths to the built FMUs and the project's folders."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+DIST = ROOT / "fmus" / "dist"
+MODELS = ("TwoLinkArm", "HarmonicDrive", "ActuatorFault")
+
+
+def fmu_file(name: str) -> Path:
+    """Path of a built FMU; the tests need `make fmus` first (make test does it)."""
+    path = DIST / f"{name}.fmu"
+    if not path.exists():
+        pytest.fail(f"{path} is missing: run `make fmus`")
+    return path
+
+
+@pytest.fixture
+def root() -> Path:
+    return ROOT
+
+
+@pytest.fixture(autouse=True)
+def _numpy_errors_raise():
+    """Guard numpy's global error state: a test must not leave it changed for the next one."""
+    saved = np.geterr()
+    yield
+    np.seterr(**saved)
