@@ -36,13 +36,14 @@ FMI_INC = $(shell $(PY) -c "import fmpy, os; print(os.path.join(os.path.dirname(
 
 fmus: $(FMUS)
 
-$(BUILD)/%/binaries/linux64/%.so: fmus/%/model.c fmus/%/config.h $(COMMON) $(STAMP)
+$(BUILD)/lib/%.so: fmus/%/model.c fmus/%/config.h $(COMMON) $(STAMP)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) -shared -DFMI2_FUNCTION_PREFIX= -I$(FMI_INC) -Ifmus/common -Ifmus/$* \
 	    -o $@ fmus/common/fmi2_glue.c fmus/$*/model.c -lm
 
-$(DIST)/%.fmu: $(BUILD)/%/binaries/linux64/%.so fmus/%/modelDescription.xml
-	@mkdir -p $(DIST) $(BUILD)/$*/sources
+$(DIST)/%.fmu: $(BUILD)/lib/%.so fmus/%/modelDescription.xml
+	@mkdir -p $(DIST) $(BUILD)/$*/sources $(BUILD)/$*/binaries/linux64
+	cp $< $(BUILD)/$*/binaries/linux64/$*.so
 	cp fmus/$*/modelDescription.xml $(BUILD)/$*/modelDescription.xml
 	cp fmus/common/fmi2_glue.c fmus/common/model.h fmus/$*/model.c fmus/$*/config.h \
 	   $(FMI_INC)/fmi2Functions.h $(FMI_INC)/fmi2FunctionTypes.h $(FMI_INC)/fmi2TypesPlatform.h \

@@ -1,0 +1,112 @@
+/* ActuatorFault: tauOut = Gamma(t) tauIn per joint, (58) with the default parameters.
+ * Before tOnset[i] joint i is healthy (gamma = 1). From tOnset[i] on,
+ * gamma = effectiveness + rippleAmplitude sin(rippleOmega t) and tauOut = gamma tauIn + bias;
+ * a stuck joint holds the torque it had at onset (gamma = 0). Total failure: effectiveness 0.
+ * The onset is a time event. Pure physics; the FMI side is in fmus/common/fmi2_glue.c. */
+#include <math.h>
+#include <stdio.h>
+
+#include "model.h"
+
+#define PAR(name, start) {name, VAR_PARAMETER, start, -INFINITY, INFINITY, false, false}
+#define VAR(name, kind) {name, kind, 0.0, -INFINITY, INFINITY, false, false}
+
+const RealVar REAL_VARS[N_REALS] = {
+    [VR_effectiveness1] = {"effectiveness[1]", VAR_PARAMETER, 0.7, 0.0, 1.0, false, false},
+    [VR_effectiveness2] = {"effectiveness[2]", VAR_PARAMETER, 0.65, 0.0, 1.0, false, false},
+    [VR_rippleAmplitude1] = PAR("rippleAmplitude[1]", 0.01),
+    [VR_rippleAmplitude2] = PAR("rippleAmplitude[2]", 0.0),
+    [VR_rippleOmega1] = PAR("rippleOmega[1]", 10.0),
+    [VR_rippleOmega2] = PAR("rippleOmega[2]", 0.0),
+    [VR_bias1] = PAR("bias[1]", 0.0),
+    [VR_bias2] = PAR("bias[2]", 0.0),
+    [VR_tOnset1] = PAR("tOnset[1]", 8.0),
+    [VR_tOnset2] = PAR("tOnset[2]", 8.0),
+    [VR_tauIn1] = VAR("tauIn[1]", VAR_INPUT),
+    [VR_tauIn2] = VAR("tauIn[2]", VAR_INPUT),
+    [VR_tauOut1] = VAR("tauOut[1]", VAR_OUTPUT),
+    [VR_tauOut2] = VAR("tauOut[2]", VAR_OUTPUT),
+    [VR_gamma1] = VAR("gamma[1]", VAR_OUTPUT),
+    [VR_gamma2] = VAR("gamma[2]", VAR_OUTPUT),
+    [VR_tauStuck1] = VAR("tauStuck[1]", VAR_LOCAL),
+    [VR_tauStuck2] = VAR("tauStuck[2]", VAR_LOCAL),
+};
+
+const BoolVar BOOL_VARS[N_BOOLEANS] = {
+    [VB_stuck1] = {"stuck[1]", VAR_PARAMETER, false},
+    [VB_stuck2] = {"stuck[2]", VAR_PARAMETER, false},
+};
+
+const fmi2ValueReference STATE_VRS[1] = {0};
+const fmi2ValueReference DERIVATIVE_VRS[1] = {0};
+
+#define J(vr, i) ((vr) + (i))
+
+/* gamma_i must stay within [0, 1] for every t: effectiveness +- |rippleAmplitude|. */
+bool model_check(const ModelData *d, char *msg, size_t n)
+{
+    for (int i = 0; i < 2; i++) {
+        const double e = d->r[J(VR_effectiveness1, i)], a = fabs(d->r[J(VR_rippleAmplitude1, i)]);
+        if (e - a < 0.0 || e + a > 1.0) {
+            snprintf(msg, n, "effectiveness[%d] = %g with rippleAmplitude[%d] = %g: the effectiveness "
+                     "must stay in [0, 1] (effectiveness - |rippleAmplitude| >= 0 and effectiveness + |rippleAmplitude| <= 1)",
+                     i + 1, e, i + 1, d->r[J(VR_rippleAmplitude1, i)]);
+            return false;
+        }
+    }
+    return true;
+}
+
+void model_initialize(ModelData *d)
+{
+    d->aux[0] = d->aux[1] = 0.0;
+}
+
+void model_derivatives(const ModelData *d, double t, const double *x, double *dx)
+{
+    (void)d; (void)t; (void)x; (void)dx;
+}
+
+/* (58): Gamma(t) tau, or the generalized fault of this model. */
+void model_outputs(ModelData *d)
+{
+    double *r = d->r;
+    for (int i = 0; i < 2; i++) {
+        double gamma = 1.0, out = r[J(VR_tauIn1, i)];
+        if (d->aux[i] != 0.0) {
+            if (d->b[VB_stuck1 + i]) {
+                gamma = 0.0;
+                out = r[J(VR_tauStuck1, i)];
+            } else {
+                gamma = r[J(VR_effectiveness1, i)] + r[J(VR_rippleAmplitude1, i)] * sin(r[J(VR_rippleOmega1, i)] * d->time);
+                out = gamma * out + r[J(VR_bias1, i)];
+            }
+        }
+        r[J(VR_gamma1, i)] = gamma;
+        r[J(VR_tauOut1, i)] = out;
+    }
+}
+
+/* A joint's fault begins at its onset: the stuck value is the input at that instant. */
+void model_event(ModelData *d)
+{
+    d->nextEventTime = INFINITY;
+    for (int i = 0; i < 2; i++) {
+        const double onset = d->r[J(VR_tOnset1, i)];
+        if (d->aux[i] == 0.0 && time_reached(d->time, onset)) {
+            d->aux[i] = 1.0;
+            d->r[J(VR_tauStuck1, i)] = d->r[J(VR_tauIn1, i)];
+        }
+        if (d->aux[i] == 0.0) d->nextEventTime = fmin(d->nextEventTime, onset);
+    }
+}
+
+/* Without states a step only moves the clock; an onset within the step is handled at its end,
+ * where the input held over the step is the input at the onset. */
+bool model_do_step(ModelData *d, double h, char *msg, size_t n)
+{
+    (void)msg; (void)n;
+    d->time += h;
+    model_event(d);
+    return true;
+}

@@ -1,0 +1,138 @@
+/* TwoLinkArm: the two-link arm of equation (1), M(q) ddq + C(q, dq) dq + G(q) = tau + d + dGen,
+ * with M, C, G of (52)-(55) and the built-in disturbance (56). Pure physics; the FMI side is in
+ * fmus/common/fmi2_glue.c. */
+#include <math.h>
+
+#include "model.h"
+
+#define POS(name, start) {name, VAR_PARAMETER, start, 0.0, INFINITY, true, false}
+#define ANY(name, kind, start) {name, kind, start, -INFINITY, INFINITY, false, false}
+#define OUT(name) ANY(name, VAR_OUTPUT, 0.0)
+
+const RealVar REAL_VARS[N_REALS] = {
+    [VR_m1] = POS("m1", 0.5),
+    [VR_m2] = POS("m2", 1.5),
+    [VR_l1] = POS("l1", 1.0),
+    [VR_l2] = POS("l2", 0.8),
+    [VR_J1] = POS("J1", 5.0),
+    [VR_J2] = POS("J2", 5.0),
+    [VR_g] = ANY("g", VAR_PARAMETER, 9.8),
+    [VR_dAmp1] = ANY("dAmp[1]", VAR_PARAMETER, 2.0),
+    [VR_dAmp2] = ANY("dAmp[2]", VAR_PARAMETER, 1.0),
+    [VR_dOmega1] = ANY("dOmega[1]", VAR_PARAMETER, 1.0),
+    [VR_dOmega2] = ANY("dOmega[2]", VAR_PARAMETER, 2.0),
+    [VR_dAmpHF] = ANY("dAmpHF", VAR_PARAMETER, 0.5),
+    [VR_dOmegaHF] = ANY("dOmegaHF", VAR_PARAMETER, 628.3185307179586),
+    [VR_rtol] = {"rtol", VAR_PARAMETER, 1e-10, 0.0, 1.0, true, true},
+    [VR_atol] = POS("atol", 1e-12),
+    [VR_tau1] = ANY("tau[1]", VAR_INPUT, 0.0),
+    [VR_tau2] = ANY("tau[2]", VAR_INPUT, 0.0),
+    [VR_d1] = ANY("d[1]", VAR_INPUT, 0.0),
+    [VR_d2] = ANY("d[2]", VAR_INPUT, 0.0),
+    [VR_q1] = ANY("q[1]", VAR_STATE, 0.0),
+    [VR_q2] = ANY("q[2]", VAR_STATE, 0.0),
+    [VR_dq1] = ANY("dq[1]", VAR_STATE, 0.0),
+    [VR_dq2] = ANY("dq[2]", VAR_STATE, 0.0),
+    [VR_ddq1] = OUT("ddq[1]"),
+    [VR_ddq2] = OUT("ddq[2]"),
+    [VR_Ekin] = OUT("Ekin"),
+    [VR_dGen1] = OUT("dGen[1]"),
+    [VR_dGen2] = OUT("dGen[2]"),
+};
+
+const BoolVar BOOL_VARS[N_BOOLEANS] = {
+    [VB_coriolisAsPrinted] = {"coriolisAsPrinted", VAR_PARAMETER, false},
+    [VB_disturbance] = {"disturbance", VAR_PARAMETER, false},
+};
+
+const fmi2ValueReference STATE_VRS[N_STATES] = {VR_q1, VR_q2, VR_dq1, VR_dq2};
+const fmi2ValueReference DERIVATIVE_VRS[N_STATES] = {VR_dq1, VR_dq2, VR_ddq1, VR_ddq2};
+
+typedef struct { double W1, W2, W3, W4, W5, W6; } Coefficients;
+
+/* (55) */
+static Coefficients coefficients(const double *r)
+{
+    Coefficients w;
+    w.W1 = (r[VR_m1] + r[VR_m2]) * r[VR_l1] * r[VR_l1] + r[VR_m2] * r[VR_l2] * r[VR_l2] + r[VR_J1];
+    w.W2 = r[VR_m2] * r[VR_l1] * r[VR_l2];
+    w.W3 = r[VR_m2] * r[VR_l2] * r[VR_l2];
+    w.W4 = w.W3 + r[VR_J2];
+    w.W5 = (r[VR_m1] + r[VR_m2]) * r[VR_l1] * r[VR_g];
+    w.W6 = r[VR_m2] * r[VR_l2] * r[VR_g];
+    return w;
+}
+
+/* (56), zero when the disturbance is switched off. */
+static void disturbance(const ModelData *d, double t, double dGen[2])
+{
+    const double *r = d->r;
+    double hf;
+    if (!d->b[VB_disturbance]) {
+        dGen[0] = dGen[1] = 0.0;
+        return;
+    }
+    hf = r[VR_dAmpHF] * sin(r[VR_dOmegaHF] * t);
+    dGen[0] = r[VR_dAmp1] * sin(r[VR_dOmega1] * t) + hf;
+    dGen[1] = r[VR_dAmp2] * cos(r[VR_dOmega2] * t) + hf;
+}
+
+/* ddq = M(q)^-1 (tau + d + dGen - C(q, dq) dq - G(q)), from (1) with (52)-(54). */
+static void accelerations(const ModelData *d, double t, const double *x, double ddq[2])
+{
+    const double *r = d->r;
+    const Coefficients w = coefficients(r);
+    const double q1 = x[0], q2 = x[1], dq1 = x[2], dq2 = x[3];
+    const double c2 = cos(q2), s = w.W2 * sin(q2), c12 = cos(q1 + q2);
+    const double M11 = w.W1 + 2.0 * w.W2 * c2, M12 = w.W3 + w.W2 * c2, M22 = w.W4;  /* (52) */
+    double C11, C12, C21, C22, dGen[2], b1, b2, det;
+    if (d->b[VB_coriolisAsPrinted]) {  /* (53) as printed */
+        C11 = -s * dq1; C12 = -2.0 * s * dq1; C21 = 0.0; C22 = s * dq2;
+    } else {                           /* the passivity-consistent form (equations.md) */
+        C11 = -s * dq2; C12 = -s * (dq1 + dq2); C21 = s * dq1; C22 = 0.0;
+    }
+    disturbance(d, t, dGen);
+    b1 = r[VR_tau1] + r[VR_d1] + dGen[0] - (C11 * dq1 + C12 * dq2) - (w.W5 * cos(q1) + w.W6 * c12);  /* (54) */
+    b2 = r[VR_tau2] + r[VR_d2] + dGen[1] - (C21 * dq1 + C22 * dq2) - w.W6 * c12;
+    det = M11 * M22 - M12 * M12;
+    ddq[0] = (M22 * b1 - M12 * b2) / det;
+    ddq[1] = (M11 * b2 - M12 * b1) / det;
+}
+
+bool model_check(const ModelData *d, char *msg, size_t n)
+{
+    (void)d; (void)msg; (void)n;
+    return true;  /* every parameter is checked on its own when it is set */
+}
+
+void model_initialize(ModelData *d) { (void)d; }
+
+void model_derivatives(const ModelData *d, double t, const double *x, double *dx)
+{
+    dx[0] = x[2];
+    dx[1] = x[3];
+    accelerations(d, t, x, dx + 2);
+}
+
+void model_outputs(ModelData *d)
+{
+    double *r = d->r;
+    const double x[4] = {r[VR_q1], r[VR_q2], r[VR_dq1], r[VR_dq2]};
+    const Coefficients w = coefficients(r);
+    const double c2 = cos(x[1]);
+    double ddq[2], dGen[2];
+    accelerations(d, d->time, x, ddq);
+    disturbance(d, d->time, dGen);
+    r[VR_ddq1] = ddq[0];
+    r[VR_ddq2] = ddq[1];
+    r[VR_Ekin] = 0.5 * ((w.W1 + 2.0 * w.W2 * c2) * x[2] * x[2] + 2.0 * (w.W3 + w.W2 * c2) * x[2] * x[3] + w.W4 * x[3] * x[3]);
+    r[VR_dGen1] = dGen[0];
+    r[VR_dGen2] = dGen[1];
+}
+
+void model_event(ModelData *d) { d->nextEventTime = INFINITY; }
+
+bool model_do_step(ModelData *d, double h, char *msg, size_t n)
+{
+    return integrate_dp54(d, h, d->r[VR_rtol], d->r[VR_atol], msg, n);
+}

@@ -1,0 +1,106 @@
+/* The interface between the shared FMI 2.0 glue (fmi2_glue.c) and one model (model.c).
+ *
+ * Each model folder holds config.h (identifier, GUID, sizes), model.c (the variable table and
+ * the physics) and modelDescription.xml. The glue owns the FMI state machine, argument checks,
+ * logging, FMU state save/restore and the embedded Runge-Kutta integrator; model.c owns only
+ * equations. Variables live in one array per type, indexed by value reference. */
+#ifndef AFTC_MODEL_H
+#define AFTC_MODEL_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "fmi2Functions.h"
+#include "config.h"
+
+#define DIM(n) ((n) > 0 ? (n) : 1)
+
+typedef enum {
+    VAR_UNUSED = 0,  /* no variable has this value reference */
+    VAR_PARAMETER,   /* causality parameter, variability fixed: settable before initialization ends */
+    VAR_INPUT,       /* settable at any time after instantiation */
+    VAR_STATE,       /* continuous state with initial="exact": start value settable before initialization ends */
+    VAR_OUTPUT,      /* calculated: read only */
+    VAR_LOCAL        /* calculated local (derivatives, internal signals): read only */
+} VarKind;
+
+/* One Real variable: its name as in modelDescription.xml, its kind, its start value and the
+ * interval of valid values. Every value must also be finite. */
+typedef struct {
+    const char *name;
+    VarKind kind;
+    double start;
+    double min;
+    double max;
+    bool minOpen;  /* true: value must be > min (else >= min) */
+    bool maxOpen;
+} RealVar;
+
+typedef struct {
+    const char *name;
+    VarKind kind;
+    bool start;
+} BoolVar;
+
+typedef enum {
+    MODE_INSTANTIATED = 1 << 0,
+    MODE_INITIALIZATION = 1 << 1,
+    MODE_STEP_COMPLETE = 1 << 2,  /* Co-Simulation after initialization */
+    MODE_EVENT = 1 << 3,          /* Model Exchange */
+    MODE_CONTINUOUS = 1 << 4,     /* Model Exchange */
+    MODE_TERMINATED = 1 << 5
+} Mode;
+
+/* Everything that fmi2GetFMUstate saves: one flat struct, copied as a whole. */
+typedef struct {
+    unsigned long magic;          /* STATE_MAGIC: rejects foreign bytes in fmi2DeSerializeFMUstate */
+    double r[N_REALS];
+    fmi2Boolean b[DIM(N_BOOLEANS)];
+    double aux[DIM(N_AUX)];       /* model-private discrete state */
+    double time;
+    double startTime;
+    double stopTime;
+    bool stopTimeDefined;
+    double hNext;                 /* the integrator's next step-size proposal */
+    double nextEventTime;         /* +INFINITY: none */
+    bool outputsValid;
+    Mode mode;
+} ModelData;
+
+/* Provided by model.c ------------------------------------------------------------------- */
+
+extern const RealVar REAL_VARS[N_REALS];
+extern const BoolVar BOOL_VARS[DIM(N_BOOLEANS)];
+extern const fmi2ValueReference STATE_VRS[DIM(N_STATES)];      /* continuous states */
+extern const fmi2ValueReference DERIVATIVE_VRS[DIM(N_STATES)]; /* their derivatives */
+
+/* Checks that involve several variables, at the end of initialization; on failure writes a
+ * message naming the variables and returns false. */
+bool model_check(const ModelData *d, char *msg, size_t n);
+
+/* Completes initialization: initial values of states that are computed, first time event. */
+void model_initialize(ModelData *d);
+
+/* Computes every calculated variable at d->time from parameters, inputs and states. */
+void model_outputs(ModelData *d);
+
+/* dx = f(t, x) with the inputs held at their current values. */
+void model_derivatives(const ModelData *d, double t, const double *x, double *dx);
+
+/* Handles the time events due at d->time and sets d->nextEventTime. */
+void model_event(ModelData *d);
+
+/* Co-Simulation: advances the model from d->time by h with inputs held (the glue then sets
+ * d->time); returns false with a message in msg on failure. */
+bool model_do_step(ModelData *d, double h, char *msg, size_t n);
+
+/* Provided by the glue ------------------------------------------------------------------ */
+
+/* Integrates the continuous states in d->r from d->time to d->time + h with the embedded
+ * Dormand-Prince 5(4) pair under error control; returns false with a message on failure. */
+bool integrate_dp54(ModelData *d, double h, double rtol, double atol, char *msg, size_t n);
+
+/* True once t has reached the event time te (to within the rounding of a communication grid). */
+bool time_reached(double t, double te);
+
+#endif
