@@ -16,18 +16,18 @@ Examples
 
 from __future__ import annotations
 
+import atexit
 import ctypes
-import math
 import shutil
 import tempfile
 from pathlib import Path
-from typing import Callable, Iterable, Mapping, Sequence
+from typing import Callable, Mapping, Sequence
 
 import numpy as np
 from fmpy import extract, read_model_description
-from fmpy.fmi1 import calloc, free
+from fmpy import calloc, free
+from fmpy.fmi1 import FMICallException  # fmpy.fmi2 raises the class defined in fmi1
 from fmpy.fmi2 import (
-    FMICallException,
     FMU2Model,
     FMU2Slave,
     fmi2CallbackAllocateMemoryTYPE,
@@ -44,6 +44,7 @@ __all__ = ["FMICallException", "FmuDriver", "model_description", "run_cs", "unzi
 
 _UNZIPPED: dict[str, Path] = {}
 _WORK = Path(tempfile.mkdtemp(prefix="aftc-fmu-tests-"))
+atexit.register(shutil.rmtree, _WORK, ignore_errors=True)
 
 
 def unzipped(name: str) -> Path:
@@ -230,8 +231,3 @@ def run_cs(fmu: FmuDriver, t_end: float, h: float, outputs: Sequence[str],
         fmu.time = t0 + (k + 1) * h
         y = fmu.fmu.getReal(vrs)
     return rows
-
-
-def finite(values: Iterable[float]) -> bool:
-    """True when every value is a finite float."""
-    return all(math.isfinite(v) for v in values)

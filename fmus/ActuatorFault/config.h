@@ -9,7 +9,7 @@
 #define N_BOOLEANS 2
 #define N_STATES 0
 #define N_EVENT_INDICATORS 0
-#define N_AUX 2  /* aux[i]: 1 once joint i's fault has begun */
+#define N_AUX 2  /* aux[i]: joint i's fault state (model.c) */
 
 enum {
     VR_effectiveness1 = 0, VR_effectiveness2, VR_rippleAmplitude1, VR_rippleAmplitude2,

@@ -42,6 +42,9 @@ const fmi2ValueReference DERIVATIVE_VRS[1] = {0};
 
 #define J(vr, i) ((vr) + (i))
 
+/* aux[i]: the fault state of joint i */
+enum { HEALTHY = 0, FAULTY = 1, ONSET_PENDING = 2 };
+
 /* gamma_i must stay within [0, 1] for every t: effectiveness +- |rippleAmplitude|. */
 bool model_check(const ModelData *d, char *msg, size_t n)
 {
@@ -59,7 +62,7 @@ bool model_check(const ModelData *d, char *msg, size_t n)
 
 void model_initialize(ModelData *d)
 {
-    d->aux[0] = d->aux[1] = 0.0;
+    d->aux[0] = d->aux[1] = HEALTHY;
 }
 
 void model_derivatives(const ModelData *d, double t, const double *x, double *dx)
@@ -73,7 +76,8 @@ void model_outputs(ModelData *d)
     double *r = d->r;
     for (int i = 0; i < 2; i++) {
         double gamma = 1.0, out = r[J(VR_tauIn1, i)];
-        if (d->aux[i] != 0.0) {
+        if (d->aux[i] == ONSET_PENDING) r[J(VR_tauStuck1, i)] = r[J(VR_tauIn1, i)];
+        if (d->aux[i] != HEALTHY) {
             if (d->b[VB_stuck1 + i]) {
                 gamma = 0.0;
                 out = r[J(VR_tauStuck1, i)];
@@ -87,25 +91,33 @@ void model_outputs(ModelData *d)
     }
 }
 
-/* A joint's fault begins at its onset: the stuck value is the input at that instant. */
+/* A joint's fault begins at its onset; the stuck value is the input at that instant. In
+ * Co-Simulation an onset on a communication point waits for the input set at that point: the
+ * held value follows the input until the next step begins (ONSET_PENDING). */
 void model_event(ModelData *d)
 {
     d->nextEventTime = INFINITY;
     for (int i = 0; i < 2; i++) {
         const double onset = d->r[J(VR_tOnset1, i)];
-        if (d->aux[i] == 0.0 && time_reached(d->time, onset)) {
-            d->aux[i] = 1.0;
+        if (d->aux[i] == HEALTHY && time_reached(d->time, onset)) {
+            d->aux[i] = d->coSimulation && same_instant(d->time, onset)
+                      ? ONSET_PENDING : FAULTY;
             d->r[J(VR_tauStuck1, i)] = d->r[J(VR_tauIn1, i)];
         }
-        if (d->aux[i] == 0.0) d->nextEventTime = fmin(d->nextEventTime, onset);
+        if (d->aux[i] == HEALTHY) d->nextEventTime = fmin(d->nextEventTime, onset);
     }
 }
 
-/* Without states a step only moves the clock; an onset within the step is handled at its end,
+/* Without states a step only moves the clock; an onset inside the step is handled at its end,
  * where the input held over the step is the input at the onset. */
 bool model_do_step(ModelData *d, double h, char *msg, size_t n)
 {
     (void)msg; (void)n;
+    for (int i = 0; i < 2; i++) {
+        if (d->aux[i] != ONSET_PENDING) continue;
+        d->aux[i] = FAULTY;
+        d->r[J(VR_tauStuck1, i)] = d->r[J(VR_tauIn1, i)];
+    }
     d->time += h;
     model_event(d);
     return true;

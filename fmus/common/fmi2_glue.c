@@ -103,9 +103,10 @@ static bool settable(const ModelInstance *m, VarKind kind)
 
 /* ---- start values, creation -------------------------------------------------------- */
 
-static void set_start_values(ModelData *d)
+static void set_start_values(ModelData *d, fmi2Type type)
 {
     memset(d, 0, sizeof *d);
+    d->coSimulation = type == fmi2CoSimulation;
     d->magic = STATE_MAGIC;
     for (size_t i = 0; i < N_REALS; i++) d->r[i] = REAL_VARS[i].start;
     for (int i = 0; i < N_BOOLEANS; i++) d->b[i] = BOOL_VARS[i].start;
@@ -148,7 +149,7 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     m->cb = *functions;
     m->loggingOn = loggingOn;
     snprintf(m->name, sizeof m->name, "%s", instanceName);
-    set_start_values(&m->d);
+    set_start_values(&m->d, fmuType);
     return m;
 }
 
@@ -225,7 +226,7 @@ fmi2Status fmi2Reset(fmi2Component c)
 {
     ModelInstance *m = c;
     if (!m) return fmi2Error;
-    set_start_values(&m->d);
+    set_start_values(&m->d, m->type);
     return fmi2OK;
 }
 
@@ -438,8 +439,6 @@ fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReferenc
     return FAIL((ModelInstance *)c, "fmi2GetRealOutputDerivatives: not provided (maxOutputDerivativeOrder = 0)");
 }
 
-/* Communication points may differ from the FMU's own clock by rounding. */
-static bool same_time(double a, double b) { return fabs(a - b) <= 1e-9 * fmax(1.0, fabs(b)); }
 
 fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2Real communicationStepSize,
                       fmi2Boolean noSetFMUStatePriorToCurrentPoint)
@@ -453,7 +452,7 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2R
     if (!allowed(m, "fmi2DoStep", MODE_STEP_COMPLETE)) return fmi2Error;
     if (!(isfinite(communicationStepSize) && communicationStepSize > 0))
         return FAIL(m, "fmi2DoStep: communicationStepSize = %g: must be > 0", communicationStepSize);
-    if (!isfinite(currentCommunicationPoint) || !same_time(currentCommunicationPoint, m->d.time))
+    if (!isfinite(currentCommunicationPoint) || !same_instant(currentCommunicationPoint, m->d.time))
         return FAIL(m, "fmi2DoStep: currentCommunicationPoint = %.17g: the FMU is at time %.17g",
                     currentCommunicationPoint, m->d.time);
     if (m->d.stopTimeDefined && currentCommunicationPoint + communicationStepSize > m->d.stopTime * (1 + 1e-12) + 1e-12)
@@ -633,7 +632,10 @@ fmi2Status fmi2GetNominalsOfContinuousStates(fmi2Component c, fmi2Real x_nominal
 
 /* ---- shared numerics ---------------------------------------------------------------- */
 
-bool time_reached(double t, double te) { return t >= te - 1e-9 * fmax(1.0, fabs(te)); }
+/* Communication points may differ from the FMU's own clock by rounding. */
+bool same_instant(double a, double b) { return fabs(a - b) <= 1e-9 * fmax(1.0, fabs(b)); }
+
+bool time_reached(double t, double te) { return t >= te || same_instant(t, te); }
 
 /* Dormand-Prince 5(4) coefficients (Hairer, Norsett, Wanner, Solving ODEs I, table 5.2). */
 static const double A[7][6] = {

@@ -64,6 +64,7 @@ typedef struct {
     double hNext;                 /* the integrator's next step-size proposal */
     double nextEventTime;         /* +INFINITY: none */
     bool outputsValid;
+    bool coSimulation;            /* the interface this instance was created for */
     Mode mode;
 } ModelData;
 
@@ -102,5 +103,8 @@ bool integrate_dp54(ModelData *d, double h, double rtol, double atol, char *msg,
 
 /* True once t has reached the event time te (to within the rounding of a communication grid). */
 bool time_reached(double t, double te);
+
+/* True when a and b are the same instant to within the rounding of a communication grid. */
+bool same_instant(double a, double b);
 
 #endif

@@ -209,22 +209,38 @@ class FmuComponent:
         if not self.comp:
             raise RunError(self.name, "fmi2Instantiate", t0, self.last_log() or "returned NULL")
         self.slave.component = self.comp
-        self.get_real = dll.fmi2GetReal
-        self.set_real = dll.fmi2SetReal
-        self.do_step = dll.fmi2DoStep
+        self._bind_raw_functions()
         self.check(dll.fmi2SetupExperiment(self.comp, 0, 0.0, t0, 0, 0.0), "fmi2SetupExperiment", t0)
         for name, value in self.settings:
             self._apply(name, value)
-        self.check(dll.fmi2EnterInitializationMode(self.comp), "fmi2EnterInitializationMode", t0)
-        self.check(dll.fmi2ExitInitializationMode(self.comp), "fmi2ExitInitializationMode", t0)
+        for call in ("fmi2EnterInitializationMode", "fmi2ExitInitializationMode"):
+            if getattr(dll, call)(self.comp) > FMI_WARNING:
+                raise ScenarioError(f"components.{self.name}",
+                                    f"{call} refused the parameters or start values: "
+                                    f"{self.last_log() or 'no message'}")
+
+    def _bind_raw_functions(self) -> None:
+        """The per-step functions without ctypes argument conversion (half the call cost).
+
+        A second handle on the already loaded library gives function objects of its own, so
+        fmpy's (with argtypes) stay untouched. Every argument must then be passed as a ctypes
+        object: ``comp_arg`` (c_void_p), counts as c_size_t, times as c_double.
+        """
+        dll = self.slave.dll
+        raw = ctypes.CDLL(dll._name, handle=dll._handle)
+        self.get_real = raw.fmi2GetReal
+        self.set_real = raw.fmi2SetReal
+        self.do_step = raw.fmi2DoStep
+        for function in (self.get_real, self.set_real, self.do_step):
+            function.restype = ctypes.c_int
+        self.comp_arg = ctypes.c_void_p(self.comp)
 
     def _make_callbacks(self) -> fmi2CallbackFunctions:
         """Callbacks whose logger keeps the FMU's messages in ``self.log``."""
         log = self.log
 
         def logger(env, instance, status, category, message):
-            label = STATUS[status] if 0 <= status < len(STATUS) else str(status)
-            log.append(f"[{label}] {message.decode('utf-8', 'replace')}")
+            log.append(message.decode("utf-8", "replace"))
 
         callbacks = fmi2CallbackFunctions()
         callbacks.logger = fmi2CallbackLoggerTYPE(logger)
@@ -267,8 +283,7 @@ class FmuComponent:
     def fail(self, status: int, call: str, t: float):
         """The :class:`RunError` of a failed per-step call (for the master's closures)."""
         label = STATUS[status] if 0 <= status < len(STATUS) else str(status)
-        message = self.last_log()
-        return RunError(self.name, call, t, f"{label}: {message}" if message else f"returned {label}")
+        return RunError(self.name, call, t, self.last_log() or f"returned {label}")
 
     def close(self) -> None:
         """Terminate, free the instance and remove the extracted files (safe to call twice)."""
@@ -303,6 +318,9 @@ def _check_value(where: str, variable, value):
         if not isinstance(value, bool):
             raise ScenarioError(where, f"'{variable.name}' is Boolean: use true or false")
         return value
+    if isinstance(value, str) and _is_number(value):
+        raise ScenarioError(where, f"'{variable.name}' is {kind}: got the string {value!r} "
+                                   "(YAML reads 1.0e6 as text: write 1.0e+6)")
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise ScenarioError(where, f"'{variable.name}' is {kind}: got {value!r}")
     if kind in ("Integer", "Enumeration"):
@@ -312,3 +330,12 @@ def _check_value(where: str, variable, value):
     if not math.isfinite(value):
         raise ScenarioError(where, f"'{variable.name}' must be finite, got {value!r}")
     return float(value)
+
+
+def _is_number(text: str) -> bool:
+    """True when ``text`` reads as a float (a number YAML 1.1 left as a string)."""
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True

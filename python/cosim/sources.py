@@ -11,7 +11,7 @@ Examples
 >>> ref = Reference57()
 >>> ref.start(0.0, 1e-3)
 >>> [round(v, 12) for v in ref.step(0.0, ())]
-[0.2, 2.0, 0.0, 0.0, 1.4, -3.0]
+[0.2, 2.0, 0.0, 0.0, 4.2, -3.0]
 """
 
 from __future__ import annotations

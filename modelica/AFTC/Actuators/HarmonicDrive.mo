@@ -26,12 +26,18 @@ initial equation
   xLag = tauSat;
 
 equation
+  assert(min(tauMax) > 0, "HarmonicDrive: tauMax must be > 0");
+  assert(min(ratio) > 0, "HarmonicDrive: ratio must be > 0");
+  assert(min(Tlag) >= 0, "HarmonicDrive: Tlag must be >= 0 (0: no lag)");
+  assert(min(fv) >= 0 and min(fc) >= 0, "HarmonicDrive: fv and fc must be >= 0");
+  assert(dqSmooth > 0, "HarmonicDrive: dqSmooth must be > 0");
   for i in 1:2 loop
     tauSat[i] = min(max(tauRef[i], -tauMax[i]), tauMax[i]);
     der(xLag[i]) = if Tlag[i] > 0 then (tauSat[i] - xLag[i])/Tlag[i] else 0;
     tauLag[i] = if Tlag[i] > 0 then xLag[i] else tauSat[i];
     tauMotor[i] = tauLag[i]/ratio[i];
-    tau[i] = tauLag[i] - fv[i]*dq[i] - fc[i]*tanh(dq[i]/dqSmooth);
+    // the guard lets the assert on dqSmooth report a bad value before a division by zero does
+    tau[i] = tauLag[i] - fv[i]*dq[i] - fc[i]*(if dqSmooth > 0 then tanh(dq[i]/dqSmooth) else 0);
     saturated[i] = if abs(tauRef[i]) > tauMax[i] then 1 else 0;
   end for;
 

@@ -14,6 +14,10 @@ model FaultKindsBench "Stuck actuator, bias, rippled loss of effectiveness and t
     rippleAmplitude = {0, 0},
     rippleOmega = {0, 0},
     tOnset = {0, 6}) "Total failure of joint 1 from the start, of joint 2 from 6 s";
+  AFTC.Faults.ActuatorFault stuckFromStart(
+    tauIn = {4*cos(time), -2 + sin(5*time)},
+    stuck = {true, true},
+    tOnset = {0, 7.25}) "Joint 1 stuck from the start, joint 2 stuck from 7.25 s";
 
   annotation (
     experiment(StartTime = 0, StopTime = 10, Interval = 0.01, Tolerance = 1e-10),
@@ -24,6 +28,8 @@ model FaultKindsBench "Stuck actuator, bias, rippled loss of effectiveness and t
 at effectiveness 0.5 + 0.1 sin(3t) with an additive bias of 1.5 N.m.</li>
 <li><code>totalFailure</code>: effectiveness 0 on joint 1 from the start time and on joint 2
 from 6 s.</li>
+<li><code>stuckFromStart</code>: joint 1 stuck from the start time (tauOut holds tauIn(0)), joint 2
+stuck from 7.25 s.</li>
 </ul>
 </html>"));
 end FaultKindsBench;

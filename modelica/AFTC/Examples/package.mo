@@ -13,6 +13,7 @@ external disturbance input and an initial speed.</li>
 <li><code>FaultBench58</code>: the actuator fault (58).</li>
 <li><code>FaultKindsBench</code>: stuck actuator, bias, rippled loss of effectiveness, total failure,
 different onsets.</li>
+<li><code>ScaraChainBench</code>: drives, fault (58) and SCARA in series, open loop.</li>
 </ul>
 </html>"));
 end Examples;

@@ -41,6 +41,9 @@ protected
   parameter Units.Torque W6 = m2*l2*g "W6 of (55)";
 
 equation
+  assert(m1 > 0 and m2 > 0, "TwoLinkArm: m1, m2 must be > 0");
+  assert(l1 > 0 and l2 > 0, "TwoLinkArm: l1, l2 must be > 0");
+  assert(J1 >= 0 and J2 >= 0, "TwoLinkArm: J1, J2 must be >= 0");
   // (52)
   M = [W1 + 2*W2*cos(q[2]), W3 + W2*cos(q[2]);
        W3 + W2*cos(q[2]), W4];

@@ -1,0 +1,148 @@
+"""The ``cosim`` command: run, validate, inspect FMUs, print the scenario schema.
+
+Exit codes: 0 success, 1 the run failed, 2 the scenario or the command line is wrong.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from .errors import RunError, ScenarioError
+
+EXIT_OK, EXIT_RUN_FAILED, EXIT_BAD_INPUT = 0, 1, 2
+PROGRESS_AFTER_STEPS = 20_000
+"""A run of more base steps than this (about a second of master time) shows a progress bar."""
+
+
+def parser() -> argparse.ArgumentParser:
+    """The argument parser of ``cosim``."""
+    top = argparse.ArgumentParser(prog="cosim", description="Co-simulation of FMUs and Python "
+                                  "step functions described by a YAML scenario.")
+    commands = top.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    run = commands.add_parser("run", help="run a scenario and write its results")
+    run.add_argument("scenario", type=Path, help="scenario YAML file")
+    run.add_argument("--out", type=Path, default=None,
+                     help="output folder (default: results/<scenario name>)")
+    run.add_argument("--set", dest="overrides", action="append", default=[], metavar="PATH=VALUE",
+                     help="override a scenario field, e.g. --set time.stop=5 or "
+                          "--set components.arm.parameters.m1=0.6 (VALUE is YAML)")
+    run.add_argument("--no-progress", action="store_true", help="never show a progress bar")
+    validate = commands.add_parser("validate", help="check a scenario without running it")
+    validate.add_argument("scenario", type=Path)
+    validate.add_argument("--set", dest="overrides", action="append", default=[],
+                          metavar="PATH=VALUE")
+    info = commands.add_parser("info", help="describe an FMU's variables and dependencies")
+    info.add_argument("fmu", type=Path)
+    commands.add_parser("schema", help="print the scenario JSON Schema")
+    return top
+
+
+def main(argv=None) -> int:
+    """Entry point of the ``cosim`` console script; returns the exit code."""
+    args = parser().parse_args(argv)
+    handlers = {"run": _run, "validate": _validate, "info": _info, "schema": _schema}
+    try:
+        code = handlers[args.command](args)
+    except ScenarioError as err:
+        print(f"error: {err}", file=sys.stderr)
+        code = EXIT_BAD_INPUT
+    return code
+
+
+def _prepare(args):
+    """Load, validate and build a scenario (all checks before anything runs)."""
+    from .build import build
+    from .scenario import load
+    scenario = load(args.scenario, args.overrides)
+    return build(scenario, args.scenario)
+
+
+def _validate(args) -> int:
+    built = _prepare(args)
+    check_settings(built)
+    master = built.master
+    print(f"{args.scenario}: ok ({len(master.components)} components, {len(master.links)} "
+          f"scalar connections, {master.n_steps} steps, order: {' -> '.join(master.order) or '-'})")
+    return EXIT_OK
+
+
+def check_settings(built) -> None:
+    """Instantiate each FMU with its parameters and start values, then release it: the FMU
+    itself checks their domains."""
+    for component in built.fmus.values():
+        try:
+            component.instantiate(built.scenario.time.start)
+        except RunError as err:
+            raise ScenarioError(f"components.{component.name}", err.message, str(built.file)) from None
+        except ScenarioError as err:
+            err.file = str(built.file)
+            raise
+        finally:
+            component.close()
+
+
+def show_progress(stream, n_steps: int, disabled: bool = False) -> bool:
+    """A progress bar only on a terminal, and only for a run expected to take over a second."""
+    isatty = getattr(stream, "isatty", None)
+    return not disabled and bool(isatty and isatty()) and n_steps > PROGRESS_AFTER_STEPS
+
+
+def _run(args) -> int:
+    from . import metrics as metrics_module
+    from . import results
+    built = _prepare(args)
+    out = args.out or Path("results") / built.scenario.name
+    progress = show_progress(sys.stderr, built.master.n_steps, args.no_progress)
+    try:
+        result = built.master.run(progress=progress)
+    except ScenarioError as err:
+        err.file = str(built.file)
+        raise
+    indexes = metrics_module.compute(result, built.metrics, built.window) if built.metrics else {}
+    if built.metrics and built.window[0] >= built.scenario.time.stop:
+        print(f"warning: {built.file}: metrics.window starts at {built.window[0]:g} s, not before "
+              f"the stop time {built.scenario.time.stop:g} s: no sample, metrics are null",
+              file=sys.stderr)
+    results.write(out, built, result, indexes)
+    if result.error is not None:
+        print(f"error: run failed: {result.error}", file=sys.stderr)
+        print(f"results up to t = {result.time[-1] if len(result.time) else built.scenario.time.start:.6g} s "
+              f"written to {out}", file=sys.stderr)
+        return EXIT_RUN_FAILED
+    print(f"{built.scenario.name}: {result.steps} steps in {result.wall_time:.2f} s, results in {out}")
+    for name, value in indexes.items():
+        print(f"  {name:5s} = {value:.6g}")
+    return EXIT_OK
+
+
+def _info(args) -> int:
+    from .fmu import FmuComponent
+    if not args.fmu.is_file():
+        raise ScenarioError("", "no such file", str(args.fmu))
+    try:
+        fmu = FmuComponent(args.fmu.stem, args.fmu)
+    except Exception as err:  # fmpy raises plain exceptions on a malformed FMU
+        raise ScenarioError("", f"not a usable FMU: {err}", str(args.fmu)) from None
+    md = fmu.md
+    print(f"{md.modelName} (FMI {md.fmiVersion}, GUID {md.guid})")
+    print(f"  kinds: " + ", ".join(k for k, v in (("co-simulation", md.coSimulation),
+                                                 ("model exchange", md.modelExchange)) if v))
+    print(f"  sha256: {fmu.sha256}")
+    print(f"  {'vr':>4}  {'name':22s} {'type':8s} {'causality':11s} {'unit':10s} start")
+    for v in md.modelVariables:
+        print(f"  {v.valueReference:>4}  {v.name:22s} {v.type:8s} {v.causality or '':11s} "
+              f"{fmu.units.get(v.name, ''):10s} {v.start if v.start is not None else ''}")
+    print("  outputs and the inputs they depend on (direct feedthrough):")
+    for output in fmu.outputs:
+        deps = sorted(fmu.depends[output])
+        print(f"    {output:20s} <- {', '.join(deps) if deps else '(none: not feedthrough)'}")
+    return EXIT_OK
+
+
+def _schema(args) -> int:
+    from .scenario import json_schema
+    print(json.dumps(json_schema(), indent=2))
+    return EXIT_OK

@@ -1,0 +1,369 @@
+"""The compiled schedule of one run and the stepping loop (see :mod:`cosim.master`).
+
+Everything is resolved before the first step: one slot per signal in a single ctypes array,
+FMU value references and buffers, and one closure per component and phase. The per-step path
+then only calls closures: no dicts, no numpy on small vectors, no attribute lookups.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import math
+import time as wallclock
+from dataclasses import dataclass
+from operator import itemgetter
+
+import numpy as np
+
+from .errors import RunError
+
+
+@dataclass
+class Result:
+    """What a run produced, complete or up to a failure.
+
+    Attributes
+    ----------
+    time : ndarray
+        Sample times, s.
+    names : list of str
+        Recorded variables, ``component.variable``.
+    data : ndarray
+        One row per sample, one column per name.
+    error : RunError or None
+        The failure that stopped the run, if any.
+    wall_time : float
+        Wall-clock seconds of the stepping loop.
+    steps : int
+        Base steps completed.
+    """
+
+    time: np.ndarray
+    names: list[str]
+    data: np.ndarray
+    error: RunError | None = None
+    wall_time: float = 0.0
+    steps: int = 0
+
+    @property
+    def status(self) -> str:
+        """``"ok"`` or ``"failed"``."""
+        return "ok" if self.error is None else "failed"
+
+    def column(self, name: str) -> np.ndarray:
+        """The samples of one recorded variable."""
+        try:
+            return self.data[:, self.names.index(name)]
+        except ValueError:
+            raise KeyError(f"'{name}' is not recorded") from None
+
+
+def _gather(indices):
+    """A function returning the values at ``indices`` of a sequence, always as a tuple."""
+    if not indices:
+        return lambda values: ()
+    if len(indices) == 1:
+        i = indices[0]
+        return lambda values: (values[i],)
+    return itemgetter(*indices)
+
+
+class Schedule:
+    """The compiled schedule of one run: slots, buffers and closures.
+
+    Parameters
+    ----------
+    master : cosim.master.Master
+        A master whose components are instantiated.
+    """
+
+    def __init__(self, master):
+        self.master = master
+        self.jacobi = master.algorithm == "jacobi"
+        self._assign_slots()
+        self.values = (ctypes.c_double * max(1, self.n_slots))()
+        self.snapshot = (ctypes.c_double * max(1, self.n_slots))() if self.jacobi else None
+        self._compile()
+
+    def _needed(self) -> set[tuple[str, str]]:
+        """Outputs that are connected or recorded: the only ones read from the FMUs."""
+        return set(self.master.links.values()) | set(self.master.record)
+
+    def _assign_slots(self) -> None:
+        """One slot per output read; an FMU's early and late outputs are each contiguous."""
+        master = self.master
+        needed = self._needed()
+        position = {name: i for i, name in enumerate(master.order)}
+        self.slot, self.early, self.late = {}, {}, {}
+        for component in master.components.values():
+            name = component.name
+            outputs = [o for o in component.outputs
+                       if component.kind == "python" or (name, o) in needed]
+            late = set(master.late_outputs(component))
+            if component.kind == "python" or self.jacobi:
+                early, rest = outputs, []
+            elif name not in position:
+                early, rest = outputs, []
+            elif self._read_before(name, [o for o in outputs if o not in late], position):
+                early = [o for o in outputs if o not in late]
+                rest = [o for o in outputs if o in late]
+            else:
+                early, rest = [], outputs
+            self.early[name], self.late[name] = early, rest
+            for output in early + rest:
+                self.slot[(name, output)] = len(self.slot)
+        self.n_slots = len(self.slot)
+
+    def _read_before(self, name: str, outputs, position) -> bool:
+        """True when an output of ``name`` is consumed before ``name``'s phase-2 evaluation."""
+        for (dst, _), (src, output) in self.master.links.items():
+            if src == name and output in outputs and position.get(dst, -1) <= position[name]:
+                return True
+        return False
+
+    # -- closures ---------------------------------------------------------------------------
+
+    def _view(self, component, outputs):
+        """(value references, n, writable view into the slot array) for an FMU read."""
+        n = len(outputs)
+        vrs = (ctypes.c_uint * n)(*[component.vr(o) for o in outputs])
+        offset = self.slot[(component.name, outputs[0])]
+        view = (ctypes.c_double * n).from_buffer(self.values, offset * 8)
+        return vrs, ctypes.c_size_t(n), view
+
+    def _fmu_read(self, component, outputs):
+        """Closure: fmi2GetReal of ``outputs`` straight into their slots."""
+        vrs, n, view = self._view(component, outputs)
+        get, comp = component.get_real, component.comp_arg
+        checked = self._finite_check(component, outputs)
+        values = self.values
+        if checked is None:
+            def read(t):
+                status = get(comp, vrs, n, view)
+                if status > 1:
+                    raise component.fail(status, "fmi2GetReal", t)
+            return read
+
+        def read(t):
+            status = get(comp, vrs, n, view)
+            if status > 1:
+                raise component.fail(status, "fmi2GetReal", t)
+            total = sum(checked(values))
+            if total - total != 0.0:
+                raise self._non_finite(component, "fmi2GetReal", t)
+        return read
+
+    def _finite_check(self, component, outputs):
+        """Gather of the connected ones among ``outputs`` (None when none is connected)."""
+        connected = set(self.master.links.values())
+        indices = [self.slot[(component.name, o)] for o in outputs if (component.name, o) in connected]
+        return _gather(indices) if indices else None
+
+    def _non_finite(self, component, call: str, t: float) -> RunError:
+        """The :class:`RunError` naming the first connected output that is not finite."""
+        connected = set(self.master.links.values())
+        for output in component.outputs:
+            key = (component.name, output)
+            if key in connected and not math.isfinite(self.values[self.slot[key]]):
+                value = self.values[self.slot[key]]
+                return RunError(component.name, call, t, f"output {output} is {value}")
+        return RunError(component.name, call, t, "an output is not finite")
+
+    def _sources(self, component):
+        """Slot indices of the connected inputs of a component, and the input names."""
+        names = [i for i in component.inputs if (component.name, i) in self.master.links]
+        return [self.slot[self.master.links[(component.name, i)]] for i in names], names
+
+    def _fmu_evaluate(self, component):
+        """Closure: set the connected inputs, then read the late outputs (phase 2)."""
+        indices, names = self._sources(component)
+        source = self.snapshot if self.jacobi else self.values
+        in_vrs = (ctypes.c_uint * len(names))(*[component.vr(i) for i in names])
+        n_in = ctypes.c_size_t(len(names))
+        if indices == list(range(indices[0], indices[0] + len(indices))):
+            # the sources are consecutive slots: fmi2SetReal reads them in place
+            in_buf = (ctypes.c_double * len(names)).from_buffer(source, indices[0] * 8)
+            gather = None
+        else:
+            in_buf = (ctypes.c_double * len(names))()
+            gather = _gather(indices)
+        put, comp = component.set_real, component.comp_arg
+        late = self.late[component.name]
+        if not late:
+            def evaluate(t):
+                if gather is not None:
+                    in_buf[:] = gather(source)
+                status = put(comp, in_vrs, n_in, in_buf)
+                if status > 1:
+                    raise component.fail(status, "fmi2SetReal", t)
+            return evaluate
+        vrs, n, view = self._view(component, late)
+        get = component.get_real
+        checked = self._finite_check(component, late) or (lambda values: ())
+        values = self.values
+
+        def evaluate(t):
+            if gather is not None:
+                in_buf[:] = gather(source)
+            status = put(comp, in_vrs, n_in, in_buf)
+            if status > 1:
+                raise component.fail(status, "fmi2SetReal", t)
+            status = get(comp, vrs, n, view)
+            if status > 1:
+                raise component.fail(status, "fmi2GetReal", t)
+            total = sum(checked(values))
+            if total - total != 0.0:
+                raise self._non_finite(component, "fmi2GetReal", t)
+        return evaluate
+
+    def _python_step(self, component):
+        """Closure: ``outputs = step(t, inputs)`` written into the component's slots."""
+        indices, _ = self._sources(component)
+        jacobi_reader = self.jacobi and component.direct_feedthrough
+        source = self.snapshot if jacobi_reader else self.values
+        gather = _gather(indices)
+        values = self.values
+        n_out = len(component.outputs)
+        first = self.slot[(component.name, component.outputs[0])] if n_out else 0
+        last = first + n_out
+        step = component.function.step
+        name = component.name
+        checked = self._finite_check(component, component.outputs) or (lambda values: ())
+
+        def evaluate(t):
+            try:
+                values[first:last] = step(t, gather(source))
+            except Exception as err:  # a user's component may raise anything
+                raise _python_failure(name, t, err, n_out) from err
+            total = sum(checked(values))
+            if total - total != 0.0:
+                raise self._non_finite(component, "step", t)
+        return evaluate
+
+    def _fmu_advance(self, component):
+        """Closure: fmi2DoStep(t, period)."""
+        do_step, comp = component.do_step, component.comp_arg
+        h = ctypes.c_double(component.period * self.master.step)
+        now = ctypes.c_double(0.0)
+
+        def advance(t):
+            now.value = t
+            status = do_step(comp, now, h, 1)
+            if status > 1:
+                raise component.fail(status, "fmi2DoStep", t)
+        return advance
+
+    def _compile(self) -> None:
+        """Per residue of k modulo the periods' least common multiple: the list of closures
+        for steps 1-2, and the list of fmi2DoStep closures for step 4."""
+        master = self.master
+        components = list(master.components.values())
+        phase1, phase2, advance = [], [], []
+        for c in components:
+            if c.kind == "fmu" and self.early[c.name]:
+                phase1.append((c, self._fmu_read(c, self.early[c.name])))
+        for c in components:
+            if c.kind == "python" and not c.direct_feedthrough:
+                phase1.append((c, self._python_step(c)))
+        if self.jacobi:
+            phase1.append((None, self._take_snapshot()))
+        for name in master.order:
+            c = master.components[name]
+            phase2.append((c, self._python_step(c) if c.kind == "python" else self._fmu_evaluate(c)))
+        for c in components:
+            if c.kind == "fmu":
+                advance.append((c, self._fmu_advance(c)))
+        self.cycle = math.lcm(*[c.period for c in components]) if components else 1
+        self.evaluate = [self._due(phase1 + phase2, r) for r in range(self.cycle)]
+        self.advance = [self._due(advance, r) for r in range(self.cycle)]
+        self._compile_checks()
+
+    def _due(self, ops, r):
+        """The closures of components due at residue ``r`` (None marks the snapshot)."""
+        return [op for c, op in ops if c is None or r % c.period == 0]
+
+    def _take_snapshot(self):
+        """Closure: copy the slot array (Jacobi: inputs read the start-of-step values)."""
+        dst, src = self.snapshot, self.values
+        size = ctypes.sizeof(self.values)
+        memmove = ctypes.memmove
+
+        def snapshot(t):
+            memmove(dst, src, size)
+        return snapshot
+
+    def _compile_checks(self) -> None:
+        """The slot of each recorded variable."""
+        self.record_columns = [self.slot[key] for key in self.master.record]
+
+    # -- the loop ---------------------------------------------------------------------------
+
+    def execute(self, progress: bool) -> Result:
+        """Run the loop; a :class:`RunError` ends it with the samples recorded so far."""
+        master = self.master
+        n, every = master.n_steps, master.record_every
+        rows = n // every + 1 + (1 if n % every else 0)
+        self.data = np.empty((rows, self.n_slots))
+        self.row = 0
+        self.k = 0
+        bar = _progress_bar(n, progress)
+        began = wallclock.perf_counter()
+        error = None
+        try:
+            chunk = max(1, n // 200) if bar is not None else n + 1
+            for first in range(0, n + 1, chunk):
+                self._steps(first, min(first + chunk, n + 1))
+                if bar is not None:
+                    bar.update(min(first + chunk, n + 1) - first)
+        except RunError as err:
+            error = err
+        finally:
+            if bar is not None:
+                bar.close()
+        wall = wallclock.perf_counter() - began
+        rec = self.data[: self.row][:, self.record_columns]
+        sample_k = np.append(np.arange(0, n + 1, every), [n] if n % every else [])
+        times = master.start + sample_k[: self.row] * master.step
+        return Result(times, master.record_names, rec, error, wall, min(self.k, n))
+
+    def _steps(self, first: int, end: int) -> None:
+        """Base steps ``first`` .. ``end - 1`` (the last one, k = n, without fmi2DoStep)."""
+        master = self.master
+        t0, h, n, every = master.start, master.step, master.n_steps, master.record_every
+        evaluate, advance, cycle = self.evaluate, self.advance, self.cycle
+        flat = np.frombuffer(self.values, dtype=np.float64, count=self.n_slots)
+        data = self.data
+        row = self.row
+        k = first
+        try:
+            for k in range(first, end):
+                t = t0 + k * h
+                for op in evaluate[k % cycle]:
+                    op(t)
+                if k % every == 0 or k == n:
+                    data[row] = flat
+                    row += 1
+                if k == n:
+                    break
+                for op in advance[k % cycle]:
+                    op(t)
+            else:
+                k = end
+        finally:
+            self.row = row
+            self.k = k
+
+
+def _python_failure(name, t, err, n_out) -> RunError:
+    """The :class:`RunError` of a Python component's failed step."""
+    if isinstance(err, (TypeError, ValueError)) and "same size" in str(err):
+        return RunError(name, "step", t, f"returned the wrong number of outputs (expected {n_out})")
+    return RunError(name, "step", t, f"{type(err).__name__}: {err}")
+
+
+def _progress_bar(n: int, enabled: bool):
+    """A tqdm bar on stderr, or None."""
+    if not enabled:
+        return None
+    from tqdm import tqdm
+    return tqdm(total=n + 1, unit="step", unit_scale=True, leave=False)

@@ -1,0 +1,420 @@
+"""Verification reports: ``cosim verify`` for scenarios, ``cosim report`` for campaigns.
+
+``cosim verify SCENARIO...`` runs each scenario, evaluates its ``requirements:``, prints a
+pass/fail table (measured value, limit, margin), and writes ``junit.xml`` and ``report.md``
+into ``--out``; it exits 1 when a check does not pass or a run fails, 2 on bad input.
+
+``cosim report DIR`` reads a campaign's table (``DIR/campaign.sqlite``) and writes into DIR:
+``report.md`` (pass rate per requirement and controller variant against the campaign's
+``pass_rate_goal``, run failures, the worst runs with the sampled values that produced them),
+``metric_<name>.png`` and ``requirement_<name>.png`` (box plots per variant), ``runs.csv``
+(one line per run), ``summary.json`` and ``junit.xml`` (one test case per variant and
+requirement: it fails when the pass rate is below the goal).
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import math
+import sys
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass
+from pathlib import Path
+
+from .errors import ScenarioError
+from .requirements import Evaluation, evaluate_all, parse_requirements
+
+WORST_PER_REQUIREMENT = 3
+"""How many worst runs the campaign report lists per variant and requirement."""
+
+
+# -- formatting ---------------------------------------------------------------------------------
+
+def figure(value) -> str:
+    """A number as tables show it (4 significant digits; blank for None)."""
+    if value is None:
+        return ""
+    if isinstance(value, float) and math.isnan(value):
+        return "nan"
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        return f"{value:.4g}"
+    return str(value)
+
+
+def text_table(header: list[str], rows: list[list[str]]) -> str:
+    """A fixed-width text table."""
+    widths = [max(len(str(c)) for c in column) for column in zip(header, *rows)]
+    lines = ["  ".join(str(c).ljust(w) for c, w in zip(header, widths))]
+    lines.append("  ".join("-" * w for w in widths))
+    lines += ["  ".join(str(c).ljust(w) for c, w in zip(row, widths)) for row in rows]
+    return "\n".join(lines)
+
+
+def markdown_table(header: list[str], rows: list[list[str]]) -> str:
+    """A Markdown table."""
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(str(c).replace("|", "\\|") for c in row) + " |" for row in rows]
+    return "\n".join(lines)
+
+
+def junit_xml(suites: list[tuple[str, list[tuple[str, str, str]]]]) -> bytes:
+    """JUnit XML for CI servers.
+
+    Parameters
+    ----------
+    suites : list of (suite name, cases)
+        Each case is (name, verdict, message) with verdict ``pass``, ``fail`` or ``error``.
+    """
+    root = ET.Element("testsuites")
+    for suite_name, cases in suites:
+        failures = sum(v == "fail" for _, v, _ in cases)
+        errors = sum(v == "error" for _, v, _ in cases)
+        suite = ET.SubElement(root, "testsuite", name=suite_name, tests=str(len(cases)),
+                              failures=str(failures), errors=str(errors))
+        for name, verdict, message in cases:
+            case = ET.SubElement(suite, "testcase", classname=suite_name, name=name)
+            if verdict == "fail":
+                ET.SubElement(case, "failure", message=message).text = message
+            elif verdict == "error":
+                ET.SubElement(case, "error", message=message).text = message
+    ET.indent(root)
+    return ET.tostring(root, encoding="utf-8", xml_declaration=True)
+
+
+# -- cosim verify -------------------------------------------------------------------------------
+
+@dataclass
+class Verified:
+    """One verified scenario: its file, run status and the evaluations."""
+
+    file: Path
+    name: str
+    status: str
+    reason: str
+    evaluations: list[Evaluation]
+    requirements: list
+
+
+def verify_scenario(path: Path, overrides=(), run=None) -> Verified:
+    """Run one scenario and evaluate its requirements.
+
+    Raises
+    ------
+    ScenarioError
+        The scenario or an override is wrong, or it has no requirements.
+    """
+    from .campaign import run_scenario_document
+    from .scenario import apply_override, read_yaml
+
+    document = read_yaml(path)
+    if not isinstance(document, dict):
+        raise ScenarioError("", "the file must be a YAML mapping", str(path))
+    for assignment in overrides:
+        apply_override(document, assignment)
+    requirements = parse_requirements(document.get("requirements"), file=str(path))
+    if not requirements:
+        raise ScenarioError("requirements", "none given: nothing to verify", str(path))
+    outcome = (run or run_scenario_document)(document, path)
+    evaluations = evaluate_all(requirements, outcome.signals, outcome.time, outcome.metrics, document)
+    return Verified(path, str(document.get("name", path.stem)), outcome.status, outcome.reason,
+                    evaluations, requirements)
+
+
+def verify_rows(results: list[Verified]) -> list[list[str]]:
+    """The rows of the verify table."""
+    rows = []
+    for result in results:
+        by_name = {r.name: r for r in result.requirements}
+        for e in result.evaluations:
+            rows.append([result.name, e.name, e.kind, by_name[e.name].window_text(), figure(e.value),
+                         figure(e.limit), figure(e.margin), e.verdict.upper(), e.note])
+        if result.status != "ok":
+            rows.append([result.name, "(run)", "", "", "", "", "", "FAIL", result.reason])
+    return rows
+
+
+VERIFY_HEADER = ["scenario", "requirement", "kind", "window", "value", "limit", "margin", "verdict", "note"]
+
+
+def write_verify_outputs(out: Path, results: list[Verified]) -> None:
+    """``junit.xml`` and ``report.md`` of a verify invocation."""
+    out.mkdir(parents=True, exist_ok=True)
+    suites = []
+    for r in results:
+        cases = [(e.name, e.verdict, f"value {figure(e.value)}, limit {figure(e.limit)}, "
+                                     f"margin {figure(e.margin)}" + (f": {e.note}" if e.note else ""))
+                 for e in r.evaluations]
+        cases.append(("run completed", "pass" if r.status == "ok" else "fail", r.reason))
+        suites.append((r.name, cases))
+    (out / "junit.xml").write_bytes(junit_xml(suites))
+    passed = sum(e.passed for r in results for e in r.evaluations)
+    total = sum(len(r.evaluations) for r in results)
+    lines = ["# Verification report", "",
+             f"{passed} of {total} checks pass over {len(results)} scenario(s).", "",
+             markdown_table(VERIFY_HEADER, verify_rows(results)), ""]
+    (out / "report.md").write_text("\n".join(lines))
+
+
+def verify_parser() -> argparse.ArgumentParser:
+    """Arguments of ``cosim verify``."""
+    p = argparse.ArgumentParser(prog="cosim verify", description="Run scenarios and check "
+                                "their requirements.")
+    p.add_argument("scenarios", type=Path, nargs="+", metavar="SCENARIO")
+    p.add_argument("--out", type=Path, default=Path("results") / "verify",
+                   help="folder for junit.xml and report.md (default: results/verify)")
+    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="PATH=VALUE",
+                   help="override a field of every scenario (VALUE is YAML)")
+    return p
+
+
+def main_verify(argv=None, run=None) -> int:
+    """``cosim verify``: 0 all checks pass, 1 a check or a run fails, 2 bad input."""
+    args = verify_parser().parse_args(argv)
+    results = []
+    try:
+        for path in args.scenarios:
+            results.append(verify_scenario(path, args.overrides, run))
+    except ScenarioError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    print(text_table(VERIFY_HEADER, verify_rows(results)))
+    write_verify_outputs(args.out, results)
+    ok = all(r.status == "ok" and all(e.passed for e in r.evaluations) for r in results)
+    failing = sum(not e.passed for r in results for e in r.evaluations)
+    print(f"{'PASS' if ok else 'FAIL'}: {failing} check(s) not passing; junit.xml and report.md in {args.out}")
+    return 0 if ok else 1
+
+
+# -- cosim report -------------------------------------------------------------------------------
+
+def load_table(folder: Path) -> tuple[list[dict], dict]:
+    """The campaign rows and the campaign definition stored in ``folder``."""
+    from .campaign import CampaignError, ResultStore
+
+    path = folder / "campaign.sqlite"
+    if not path.is_file():
+        raise CampaignError("", f"no campaign table here (expected {path}; run cosim sweep first)", str(folder))
+    store = ResultStore(path)
+    try:
+        campaign = json.loads(store.meta("campaign") or "{}")
+        return store.rows(), campaign
+    finally:
+        store.close()
+
+
+def by_variant(rows: list[dict]) -> dict[str, list[dict]]:
+    """Rows grouped by variant, in first-seen order."""
+    groups: dict[str, list[dict]] = {}
+    for row in rows:
+        groups.setdefault(row["variant"], []).append(row)
+    return groups
+
+
+def requirement_names(rows: list[dict]) -> list[str]:
+    """Every requirement name in the table, in first-seen order."""
+    names: list[str] = []
+    for row in rows:
+        for r in row["requirements"]:
+            if r["name"] not in names:
+                names.append(r["name"])
+    return names
+
+
+def run_passed(row: dict) -> bool:
+    """A run passes when it completed and every requirement passed."""
+    return row["status"] == "ok" and all(r["verdict"] == "pass" for r in row["requirements"])
+
+
+def pass_rates(rows: list[dict]) -> dict[str, dict[str, float]]:
+    """Per variant: the pass rate of each requirement, and ``all`` (every requirement and the run).
+
+    A failed run passes none of its requirements: it counts in the denominator of each.
+    """
+    names = requirement_names(rows)
+    rates = {}
+    for variant, group in by_variant(rows).items():
+        n = len(group)
+        rate = {}
+        for name in names:
+            passes = sum(1 for row in group if row["status"] == "ok" and
+                         any(r["name"] == name and r["verdict"] == "pass" for r in row["requirements"]))
+            rate[name] = passes / n
+        rate["all"] = sum(run_passed(row) for row in group) / n
+        rates[variant] = rate
+    return rates
+
+
+def worst_runs(rows: list[dict], name: str, count: int = WORST_PER_REQUIREMENT) -> list[tuple[dict, dict | None]]:
+    """The ``count`` runs of smallest margin on requirement ``name`` (failed runs and NaN first)."""
+    def key(item):
+        row, evaluation = item
+        if row["status"] != "ok" or evaluation is None:
+            return (0, 0.0)
+        margin = evaluation["margin"]
+        return (1, -math.inf) if margin is None or math.isnan(margin) else (2, margin)
+
+    items = [(row, next((r for r in row["requirements"] if r["name"] == name), None)) for row in rows]
+    return sorted(items, key=key)[:count]
+
+
+def _values_text(values: dict) -> str:
+    """Sampled values as ``--set`` assignments."""
+    return " ".join(f"{path}={v!r}" for path, v in values.items())
+
+
+def box_plot(path: Path, title: str, unit_label: str, groups: dict[str, list[float]], limit=None) -> None:
+    """A PNG box plot of one quantity per variant (finite values only)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    names = list(groups)
+    data = [[v for v in groups[n] if v is not None and math.isfinite(v)] for n in names]
+    fig, ax = plt.subplots(figsize=(1.6 + 1.3 * len(names), 3.6))
+    ax.boxplot([d if d else [math.nan] for d in data], showfliers=True)
+    ax.set_xticks(range(1, len(names) + 1), names)
+    if limit is not None:
+        ax.axhline(limit, color="tab:red", linestyle="--", linewidth=1, label="limit")
+        ax.legend(loc="best")
+    positive = [v for d in data for v in d if v > 0]
+    if positive and len(positive) == sum(len(d) for d in data) and max(positive) / min(positive) > 100:
+        ax.set_yscale("log")
+    ax.set_title(title)
+    ax.set_ylabel(unit_label)
+    ax.grid(True, axis="y", alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def _write_csv(path: Path, rows: list[dict]) -> None:
+    """One line per run: ids, status, sampled values, metrics, each requirement's value and verdict."""
+    value_keys = sorted({k for r in rows for k in r["values"]})
+    metric_keys = sorted({k for r in rows for k in r["metrics"]})
+    names = requirement_names(rows)
+    header = (["run_id", "variant", "index", "seed", "status", "passed", "reason"] + value_keys
+              + metric_keys + [f"{n}.value" for n in names] + [f"{n}.verdict" for n in names])
+    with open(path, "w", newline="") as handle:
+        writer = csv.writer(handle)
+        writer.writerow(header)
+        for r in rows:
+            evaluations = {e["name"]: e for e in r["requirements"]}
+            writer.writerow([r["run_id"], r["variant"], r["index"], r["seed"], r["status"], int(r["passed"]),
+                             r["reason"]] + [r["values"].get(k, "") for k in value_keys]
+                            + [r["metrics"].get(k, "") for k in metric_keys]
+                            + [evaluations.get(n, {}).get("value", "") for n in names]
+                            + [evaluations.get(n, {}).get("verdict", "") for n in names])
+
+
+def write_campaign_report(folder: Path) -> Path:
+    """Write the campaign report files into ``folder``; returns the Markdown file."""
+    rows, campaign = load_table(folder)
+    if not rows:
+        from .campaign import CampaignError
+        raise CampaignError("", "the campaign table has no runs yet", str(folder))
+    goal = float(campaign.get("pass_rate_goal", 1.0))
+    groups = by_variant(rows)
+    names = requirement_names(rows)
+    rates = pass_rates(rows)
+    limits = {}
+    for row in rows:
+        for e in row["requirements"]:
+            limits.setdefault(e["name"], e["limit"])
+    lines = [f"# Campaign report: {campaign.get('name', folder.name)}", ""]
+    if campaign.get("description"):
+        lines += [campaign["description"].strip(), ""]
+    lines += [f"{len(rows)} runs over {len(groups)} variant(s); seed {campaign.get('seed')}; "
+              f"sign-off goal: pass rate >= {goal:.0%} on every requirement.", "",
+              "## Pass rate per requirement", ""]
+    header = ["requirement"] + list(groups)
+    table = [[n] + [f"{rates[v][n]:.1%}" + ("" if rates[v][n] >= goal else " (below goal)")
+                    for v in groups] for n in names]
+    table.append(["all requirements"] + [f"{rates[v]['all']:.1%}" for v in groups])
+    table.append(["runs failed"] + [str(sum(r["status"] != "ok" for r in groups[v])) for v in groups])
+    lines += [markdown_table(header, table), ""]
+    signed = [v for v in groups if all(rates[v][n] >= goal for n in names)]
+    lines += [f"Variants meeting the goal on every requirement: {', '.join(signed) or 'none'}.", ""]
+    lines += _metric_section(folder, rows, groups)
+    lines += _requirement_plots(folder, groups, names, limits)
+    lines += _worst_section(groups, names)
+    failures = [r for r in rows if r["status"] != "ok"]
+    if failures:
+        lines += ["## Failed runs", "", markdown_table(
+            ["run", "reason", "values"], [[r["run_id"], r["reason"], _values_text(r["values"])] for r in failures[:50]]), ""]
+    report = folder / "report.md"
+    report.write_text("\n".join(lines))
+    _write_csv(folder / "runs.csv", rows)
+    (folder / "summary.json").write_text(json.dumps({"runs": len(rows), "pass_rate_goal": goal,
+                                                     "pass_rates": rates}, indent=2) + "\n")
+    suites = [(f"campaign.{v}", [(n, "pass" if rates[v][n] >= goal else "fail",
+                                  f"pass rate {rates[v][n]:.1%} below the goal {goal:.0%}") for n in names])
+              for v in groups]
+    (folder / "junit.xml").write_bytes(junit_xml(suites))
+    return report
+
+
+def _metric_section(folder: Path, rows, groups) -> list[str]:
+    """Box plots and median/max table of each metric per variant."""
+    metrics = sorted({k for r in rows for k in r["metrics"]})
+    if not metrics:
+        return []
+    lines = ["## Metrics (66)-(67) per variant", ""]
+    table = []
+    for metric in metrics:
+        values = {v: [r["metrics"].get(metric) for r in g if r["status"] == "ok"] for v, g in groups.items()}
+        box_plot(folder / f"metric_{metric}.png", f"{metric} per variant", metric, values)
+        for v, vals in values.items():
+            finite = sorted(x for x in vals if x is not None and math.isfinite(x))
+            if finite:
+                table.append([metric, v, figure(finite[len(finite) // 2]), figure(finite[-1]), str(len(finite))])
+        lines.append(f"![{metric}](metric_{metric}.png)")
+    lines += ["", markdown_table(["metric", "variant", "median", "max", "runs"], table), ""]
+    return lines
+
+
+def _requirement_plots(folder: Path, groups, names, limits) -> list[str]:
+    """A box plot of each requirement's measured value per variant, with its limit."""
+    lines = ["## Measured values per requirement", ""]
+    for name in names:
+        values = {v: [e["value"] for r in g for e in r["requirements"] if e["name"] == name] for v, g in groups.items()}
+        box_plot(folder / f"requirement_{name}.png", name, "measured value", values, limits.get(name))
+        lines.append(f"![{name}](requirement_{name}.png)")
+    return lines + [""]
+
+
+def _worst_section(groups, names) -> list[str]:
+    """The worst runs per variant and requirement, with the values that produced them."""
+    lines = ["## Worst runs", ""]
+    table = []
+    for v, group in groups.items():
+        for name in names:
+            for row, e in worst_runs(group, name):
+                if row["status"] != "ok" or e is None:
+                    table.append([v, name, row["run_id"], "", "", "run failed", _values_text(row["values"])])
+                else:
+                    table.append([v, name, row["run_id"], figure(e["value"]), figure(e["margin"]),
+                                  e["verdict"], _values_text(row["values"])])
+    return lines + [markdown_table(["variant", "requirement", "run", "value", "margin", "verdict",
+                                    "values (cosim run ... --set)"], table), ""]
+
+
+def report_parser() -> argparse.ArgumentParser:
+    """Arguments of ``cosim report``."""
+    p = argparse.ArgumentParser(prog="cosim report", description="Write a campaign's report.")
+    p.add_argument("folder", type=Path, metavar="DIR", help="the campaign's --out folder")
+    return p
+
+
+def main_report(argv=None) -> int:
+    """``cosim report``: 0 when written, 2 on bad input."""
+    args = report_parser().parse_args(argv)
+    try:
+        report = write_campaign_report(args.folder)
+    except ScenarioError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    print(f"report written: {report}")
+    return 0

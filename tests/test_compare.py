@@ -1,0 +1,122 @@
+"""`cosim compare`: the tables' statistics, the published values, and an end-to-end run whose
+indexes agree with the independent sampled-data loop of tests/closed_loop.py."""
+
+from __future__ import annotations
+
+import csv
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from closed_loop import simulate
+from cosim.compare import (
+    PUBLISHED, Run, fault_rows, index_rows, main_compare, markdown_table, published_table,
+    saturation_rows,
+)
+from cosim.controllers import CONTROLLERS
+from cosim.metrics import rms_norm
+
+ROOT = Path(__file__).resolve().parents[1]
+SHORT = ["time.stop=10", "metrics.window=[3.0, 10.0]"]
+
+
+def _run(label="AFTC-ISM", t=None, e=None, tau=None, tau_max=None, saturated=None, indexes=None, name="section5_x"):
+    t = np.arange(0, 20.0001, 1e-3) if t is None else t
+    zeros = np.zeros((len(t), 2))
+    return Run(file=Path("x.yaml"), name=name, label=label, status="ok", t=t, q=zeros, q_ref=zeros,
+               e=zeros if e is None else e, de=zeros, tau=zeros if tau is None else tau, S=None,
+               saturated=saturated, tau_max=tau_max, indexes=indexes or {}, info={}, window=(3.0, 20.0),
+               wall_time=0.0)
+
+
+def test_fault_statistics_are_peak_and_rms_of_each_window():
+    """A sinusoid of amplitude A has peak A and RMS A/sqrt(2) over whole periods."""
+    t = np.arange(0, 20.0001, 1e-3)
+    A = np.where(t <= 8.0, 0.01, 0.03)
+    e = np.c_[A * np.sin(2 * np.pi * t), -A * np.sin(2 * np.pi * t)]
+    rows = fault_rows([_run(t=t, e=e)], onset=8.0)
+    for row in rows:
+        assert row["peak before (rad)"] == pytest.approx(0.01, rel=1e-4)
+        assert row["RMS before (rad)"] == pytest.approx(0.01 / math.sqrt(2), rel=1e-3)
+        assert row["peak after (rad)"] == pytest.approx(0.03, rel=1e-4)
+        assert row["RMS after / before"] == pytest.approx(3.0, rel=2e-3)
+
+
+def test_saturation_counts_samples_and_episodes():
+    """A request over the limit on 3 separate stretches covering 30 % of the samples."""
+    t = np.arange(1000) * 1e-2
+    flags = np.zeros((1000, 2))
+    for start in (100, 400, 700):
+        flags[start:start + 100, 0] = 1.0
+    tau = np.where(flags > 0, 60.0, 10.0)
+    rows = saturation_rows([_run(t=t, tau=tau, tau_max=(51.2, 16.0), saturated=flags)])
+    assert rows[0]["saturated, all samples (%)"] == pytest.approx(30.0)
+    assert rows[0]["episodes"] == 3 and rows[1]["episodes"] == 0
+    assert rows[0]["peak request (N.m)"] == 60.0
+
+
+def test_index_rows_put_the_published_table_2_next_to_ours():
+    run = _run(indexes={"Ep": 3.4e-3, "Ev": 5.7e-3, "Es": 1e-3, "Etau": 19.78})
+    row = index_rows([run], "table2")[0]
+    assert row["Ep paper"] == 1.7e-3 and row["Etau paper"] == 19.78     # Table 2 as published
+    assert row["Ep ratio"] == pytest.approx(2.0)
+    assert index_rows([_run(label="FIBC", indexes={"Es": 1.0})], "table2")[0]["Es paper"] is None
+    assert "Ev paper" not in index_rows([run], "table4")[0]             # Table 4 publishes Ep, Etau
+
+
+def test_published_values_are_the_papers():
+    assert PUBLISHED["table2"]["ANFTSMC"] == {"Ep": 1.37e-2, "Ev": 2.12e-2, "Es": 1.39e-2, "Etau": 32.06}
+    assert PUBLISHED["table4"]["FIBC"] == {"Ep": 0.382, "Etau": 3.1915}
+    assert published_table([_run(name="section6_a"), _run(name="section6_b")]) == "table4"
+    assert published_table([_run(name="section5_a"), _run(name="other")]) == "indexes"
+
+
+def test_markdown_table_layout():
+    text = markdown_table([{"controller": "FIBC", "Ep": 0.0123456, "Es": None}])
+    assert text.splitlines() == ["| controller | Ep | Es |", "|---|---|---|", "| FIBC | 0.01235 | - |"]
+
+
+@pytest.fixture(scope="module")
+def compared(tmp_path_factory):
+    out = tmp_path_factory.mktemp("compare")
+    files = [str(ROOT / "scenarios" / "section5" / f"{k}.yaml") for k in ("aftc_ism", "fibc")]
+    argv = files + ["--out", str(out)] + [a for s in SHORT for a in ("--set", s)]
+    return main_compare(argv), out
+
+
+def test_compare_writes_table_2_and_figures(compared):
+    code, out = compared
+    assert code == 0
+    with open(out / "table2.csv") as handle:
+        rows = list(csv.DictReader(handle))
+    assert [r["controller"] for r in rows] == ["AFTC-ISM", "FIBC"]
+    assert float(rows[1]["Etau paper"]) == 20.38
+    for name in ("table2.md", "fault.csv", "fault.md", "runs.json", "positions.png", "sliding.png",
+                 "position_errors.png", "velocity_errors.png", "torques.png"):
+        assert (out / name).stat().st_size > 0, name
+
+
+@pytest.mark.parametrize("key, rtol", [("fibc", {"Ep": 1e-4, "Ev": 1e-4, "Etau": 1e-4}),
+                                       ("aftc_ism", {"Ep": 0.1, "Ev": 0.01, "Etau": 0.01})])
+def test_co_simulated_indexes_match_the_independent_loop(compared, key, rtol):
+    """The master with the C FMUs and the Python/solve_ivp loop give the same indexes (the
+    switching AFTC-ISM's Ep, a few 1e-6 rad, is sensitive to integration error: 10 %)."""
+    _, out = compared
+    with open(out / "table2.csv") as handle:
+        row = next(r for r in csv.DictReader(handle) if r["scenario"] == f"section5_{key}")
+    r = simulate(CONTROLLERS[key](), 10.0)
+    ours = {"Ep": (r["e[1]"], r["e[2]"]), "Ev": (r["de[1]"], r["de[2]"]), "Etau": (r["tau[1]"], r["tau[2]"])}
+    for index, columns in ours.items():
+        value = rms_norm(r["t"], np.c_[columns], (3.0, 10.0))
+        assert float(row[index]) == pytest.approx(value, rel=rtol[index]), index
+
+
+def test_bad_scenario_is_one_line_and_exit_2(tmp_path, capsys):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text((ROOT / "scenarios" / "section5" / "fibc.yaml").read_text()
+                   .replace("K1: [3.0, 3.0]", "K1: [3.0, -3.0]").replace("../../fmus", str(ROOT / "fmus")))
+    assert main_compare([str(bad), "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("error: ") and "K1[2]" in err and "\n" not in err

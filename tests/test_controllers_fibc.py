@@ -1,0 +1,67 @@
+"""FIBC (59)-(62) against the paper's statements."""
+
+from __future__ import annotations
+
+import random
+
+import pytest
+
+from closed_loop import simulate
+from cosim.controllers import ControllerError, Fibc
+
+
+def test_dphi1_is_the_time_derivative_of_phi1_away_from_the_switch():
+    """(62) for |x1| >= varsigma is d/dt phi1(x1(t)) of (61) (compare with a difference)."""
+    c = Fibc()
+    rng = random.Random(3)
+    for _ in range(50):
+        x1 = (rng.choice([-1, 1]) * rng.uniform(0.06, 2), rng.choice([-1, 1]) * rng.uniform(0.06, 2))
+        x2 = (rng.uniform(-1, 1), rng.uniform(-1, 1))
+        h = 1e-7
+        ahead = c.phi1((x1[0] + h * x2[0], x1[1] + h * x2[1]))
+        back = c.phi1((x1[0] - h * x2[0], x1[1] - h * x2[1]))
+        d = c.dphi1(x1, x2)
+        for i in range(2):
+            assert d[i] == pytest.approx((ahead[i] - back[i]) / (2 * h), rel=1e-6, abs=1e-9)
+
+
+def test_dphi1_is_bounded_and_continuous_at_the_switch_with_default_delta():
+    """Below varsigma (62) uses Delta (default varsigma): no singularity at x1 = 0, no jump."""
+    c = Fibc()
+    s = c.varsigma
+    below, above = c.dphi1((s * (1 - 1e-12), 0.0), (1.0, 0.0)), c.dphi1((s, 0.0), (1.0, 0.0))
+    assert below[0] == pytest.approx(above[0], rel=1e-9)
+    assert abs(c.dphi1((0.0, 0.0), (1.0, 1.0))[0]) < 1e3
+
+
+def test_integral_and_adaptive_states_integrate_60():
+    """varpi' = z and chi_hat' = v |z| outside the dead zone eps (60), forward Euler."""
+    c = Fibc(v=0.5)
+    r = simulate(c, 0.5)
+    T = 1e-3
+    varpi, chi = [0.0, 0.0], [2.0, 2.0]
+    for n in range(len(r["t"])):
+        for i in range(2):
+            assert r[f"varpi[{i + 1}]"][n] == pytest.approx(varpi[i], abs=1e-12)
+            assert r[f"chi_hat[{i + 1}]"][n] == pytest.approx(chi[i], abs=1e-12)
+            z = r[f"z[{i + 1}]"][n]
+            varpi[i] += T * z
+            chi[i] += T * 0.5 * abs(z) if abs(z) > c.eps else 0.0
+    assert chi[0] > 2.0
+
+
+def test_z_is_x2_minus_phi1():
+    c = Fibc()
+    c.start(0.0, 1e-3)
+    y = dict(zip(c.outputs, c.step(0.0, [1, 1, 0.3, 0.1, 0.2, 2.0, 0, 0, 0, 0])))
+    p = c.phi1((0.8, -1.0))
+    assert y["z[1]"] == pytest.approx(0.3 - p[0]) and y["z[2]"] == pytest.approx(0.1 - p[1])
+    assert y["tau[1]"] == pytest.approx(y["uN[1]"] + y["uA[1]"])
+
+
+@pytest.mark.parametrize("params, words", [(dict(a=1.2), "'a'"), (dict(K3=[3, 0]), "'K3[2]'"),
+                                           (dict(varsigma=0), "'varsigma'"), (dict(v=-1), "'v'")])
+def test_bad_parameters(params, words):
+    with pytest.raises(ControllerError) as err:
+        Fibc(**params)
+    assert words in str(err.value)
