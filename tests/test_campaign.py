@@ -9,7 +9,6 @@ tests can count what ran.
 
 from __future__ import annotations
 
-import math
 import os
 import signal
 import sys
@@ -137,6 +136,23 @@ def test_plan_crosses_variants_grid_and_samples_with_shared_samples(tmp_path):
     assert moved[0].values != specs[0].values
 
 
+def test_normal_is_clipped_and_choice_stays_in_its_values(tmp_path):
+    path = write_campaign(tmp_path, runs=400, grid=None)
+    document = yaml.safe_load(path.read_text())
+    document["monte_carlo"] = {
+        "components.controller.parameters.k": {"distribution": "normal", "mean": 2.0, "std": 0.5,
+                                               "low": 1.5, "high": 3.0},
+        "components.fault.parameters.effectiveness": {"distribution": "choice", "values": [0.5, 0.7]},
+    }
+    path.write_text(yaml.safe_dump(document))
+    campaign, file = load_campaign(path)
+    specs = plan_runs(campaign, {s.name: s.document for s in prepare_variants(campaign, file)})
+    k = np.array([s.values["components.controller.parameters.k"] for s in specs])
+    assert k.min() == 1.5 and k.max() <= 3.0  # P(k < 1.5) = 16 %: clipped values occur
+    assert abs(np.median(k) - 2.0) < 0.1
+    assert {s.values["components.fault.parameters.effectiveness"] for s in specs} == {0.5, 0.7}
+
+
 def test_fmu_paths_are_rewritten_for_shipping(tmp_path):
     campaign, file = load_campaign(write_campaign(tmp_path))
     [a, _] = prepare_variants(campaign, file)
@@ -196,7 +212,7 @@ def expected_row(row: dict) -> dict:
 
 
 def test_two_workers_give_the_same_table_as_one(tmp_path, two_workers, one_worker):
-    path = write_campaign(tmp_path, runs=6)
+    path = write_campaign(tmp_path, runs=6, sleep=0.02)
     one = run_campaign(path, tmp_path / "one", run=stand_in_run, client=one_worker, progress=False)
     two = run_campaign(path, tmp_path / "two", run=stand_in_run,
                        scheduler=two_workers.scheduler_address, progress=False)
@@ -220,9 +236,11 @@ def test_two_workers_give_the_same_table_as_one(tmp_path, two_workers, one_worke
     assert one.failed > 0  # the seed draws some m1 above the threshold: failures are recorded
 
 
-def test_out_folder_with_runs_needs_resume_and_the_same_campaign(tmp_path, one_worker):
+def test_out_folder_with_runs_needs_resume_and_the_same_campaign(tmp_path, one_worker, capsys):
     path = write_campaign(tmp_path, runs=2, grid=None)
-    run_campaign(path, tmp_path / "out", run=stand_in_run, client=one_worker, progress=False)
+    run_campaign(path, tmp_path / "out", run=stand_in_run, client=one_worker, progress=True)
+    bar = capsys.readouterr().err
+    assert "4/4" in bar and "done=4" in bar and "failed=" in bar and "left=0" in bar
     with pytest.raises(CampaignError, match="already holds 4 finished runs: pass --resume"):
         run_campaign(path, tmp_path / "out", run=stand_in_run, client=one_worker, progress=False)
     changed = write_campaign(tmp_path, runs=3, grid=None)

@@ -133,10 +133,10 @@ def test_progress_bar_only_on_a_terminal_for_long_runs():
     class Terminal(io.StringIO):
         def isatty(self):
             return True
-    assert cli.show_progress(Terminal(), 20_000 * 10)
-    assert not cli.show_progress(Terminal(), 500)
-    assert not cli.show_progress(io.StringIO(), 20_000 * 10)
-    assert not cli.show_progress(Terminal(), 20_000 * 10, disabled=True)
+    assert cli.show_progress(Terminal(), 200_000, 5)          # about 3 s
+    assert not cli.show_progress(Terminal(), 20_000, 5)       # Section 5: about 0.3 s
+    assert not cli.show_progress(io.StringIO(), 200_000, 5)
+    assert not cli.show_progress(Terminal(), 200_000, 5, disabled=True)
 
 
 def test_console_script_exit_codes_and_no_traceback(tmp_path):
@@ -153,3 +153,24 @@ def test_console_script_exit_codes_and_no_traceback(tmp_path):
                            "--set", "time.stop=0.5", "--set", "metrics.window=[0.1, 0.5]"],
                           capture_output=True, text=True)
     assert proc.returncode == 0 and proc.stderr == ""
+
+
+def test_progress_bar_is_drawn_on_a_terminal(capsys, tmp_path, monkeypatch):
+    """With stderr a terminal and a run expected to be long, tqdm draws on stderr."""
+    class Terminal(io.StringIO):
+        def isatty(self):
+            return True
+    terminal = Terminal()
+    monkeypatch.setattr(cli, "SECONDS_PER_STEP", (1.0, 1.0))   # every run counts as long
+    monkeypatch.setattr("sys.stderr", terminal)
+    code = cli.main(["run", str(SECTION5), "--out", str(tmp_path / "p"), "--set", "time.stop=0.2",
+                     "--set", "metrics.window=[0, 0.2]"])
+    assert code == 0
+    assert "/201 [" in terminal.getvalue() and "step/s" in terminal.getvalue()
+
+
+def test_readme_example_is_the_section5_scenario():
+    """The annotated example in README.md is scenarios/section5.yaml (same document)."""
+    readme = (ROOT / "README.md").read_text()
+    block = readme.split("```yaml\n", 1)[1].split("```", 1)[0]
+    assert yaml.safe_load(block) == yaml.safe_load(SECTION5.read_text())

@@ -120,3 +120,25 @@ def test_bad_scenario_is_one_line_and_exit_2(tmp_path, capsys):
     assert main_compare([str(bad), "--out", str(tmp_path / "o")]) == 2
     err = capsys.readouterr().err.strip()
     assert err.startswith("error: ") and "K1[2]" in err and "\n" not in err
+
+
+def test_section6_chain_matches_the_independent_loop():
+    """Section 6 PD through arm, fault, drive (limits, friction) and encoder FMU/Python chain
+    against tests/closed_loop.py's Python plant and drive: same Ep, Etau, and saturation."""
+    from closed_loop import reference68
+    from cosim.arm import ArmModel
+    from cosim.compare import run_scenario
+    from cosim.sensors import EncoderSensor
+
+    run = run_scenario(ROOT / "scenarios" / "section6" / "pd.yaml", SHORT)
+    nominal = dict(m1=4.8, m2=3.2, l1=0.4, l2=0.3, J1=5.0, J2=5.0, g=0.0)
+    r = simulate(CONTROLLERS["pd"](**nominal), 10.0, period=0.002,
+                 plant=ArmModel(m1=6.0, m2=4.0, l1=0.4, l2=0.3, J1=5.0, J2=5.0, g=0.0),
+                 reference=reference68, q0=(0.0, 0.0), disturbance=None, sensor=EncoderSensor(),
+                 drive=dict(tau_max=(51.2, 16.0), fv=(1.0, 0.5), fc=(2.0, 0.8)))
+    for index, columns in (("Ep", ("e[1]", "e[2]")), ("Etau", ("tau[1]", "tau[2]"))):
+        value = rms_norm(r["t"], np.c_[r[columns[0]], r[columns[1]]], (3.0, 10.0))
+        assert run.indexes[index] == pytest.approx(value, rel=1e-3), index
+    # the drive flags gamma*tau (after the fault's gain), the loop's count the raw request: 1 % apart
+    request = np.abs(np.c_[r["tau[1]"], r["tau[2]"]]) > np.array([51.2, 16.0])
+    assert run.saturated.mean(axis=0) == pytest.approx(request.mean(axis=0), abs=0.01)

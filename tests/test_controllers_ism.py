@@ -84,7 +84,7 @@ def test_solved_tau1_tau2_satisfy_26_27(aftc_run):
     assert checked > 900
 
 
-def test_fixed_point_solution_is_unique_for_random_data():
+def test_fixed_point_solves_the_scalar_equation_for_random_data():
     """solve_coupling returns the root of the scalar equation of equations.md."""
     rng = random.Random(7)
     for _ in range(200):

@@ -56,8 +56,10 @@ def refused(fmu: FmuDriver, call, *args, **kwargs) -> str:
 
 # -- invalid parameter and input values -------------------------------------------------------
 
+# dqSmooth divides the speed in tanh(dq / dqSmooth): it must be positive too.
 NON_POSITIVE = [("TwoLinkArm", n) for n in ("m1", "m2", "l1", "l2", "J1", "J2")] + \
-               [("HarmonicDrive", n) for n in ("tauMax[1]", "tauMax[2]", "ratio[1]", "ratio[2]")]
+               [("HarmonicDrive", n) for n in ("tauMax[1]", "tauMax[2]", "ratio[1]", "ratio[2]",
+                                               "dqSmooth")]
 
 
 @pytest.mark.parametrize("model,name", NON_POSITIVE)
@@ -90,6 +92,14 @@ def test_effectiveness_bounds_are_valid(name, value):
     with FmuDriver("ActuatorFault") as fmu:
         fmu.initialize({name: value, "rippleAmplitude[1]": 0.0})
         assert fmu.get([name]) == [value]
+
+
+def test_ripple_reaching_exactly_0_and_1_is_valid():
+    """effectiveness +- |rippleAmplitude| may touch 0 and 1 (values exact in binary)."""
+    with FmuDriver("ActuatorFault") as fmu:
+        fmu.initialize({"effectiveness[1]": 0.75, "rippleAmplitude[1]": 0.25,
+                        "effectiveness[2]": 0.25, "rippleAmplitude[2]": -0.25})
+        fmu.step(1e-3)
 
 
 @pytest.mark.parametrize("amplitude", [0.02, -0.02])

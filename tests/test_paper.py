@@ -32,15 +32,16 @@ def test_ranking_says_whether_aftc_ism_is_best():
 
 
 def test_torque_split_separates_sample_rate_switching():
-    """tau = c + a (-1)^k: the 10 ms average keeps c, the switching share of Etau^2 is a^2/(a^2 + c^2)."""
+    """tau = c + a (-1)^k: the 10 ms average keeps c, the switching share of Etau^2 is a^2/(a^2 + c^2)
+    (to 1e-3: the average is shorter at the last samples)."""
     t = np.arange(0, 20.0001, 1e-3)
     k = np.arange(len(t))
     c, a = 3.0, 4.0
     tau = np.c_[c + a * (-1.0) ** k, np.zeros(len(t))]
     row = paper.torque_split_rows([_run("AFTC-ISM", tau=tau, t=t)])[0]
     assert row["Etau (N.m)"] == pytest.approx(5.0, rel=1e-9)
-    assert row["Etau of 10 ms average (N.m)"] == pytest.approx(c, rel=1e-9)
-    assert row["switching share of Etau^2 (%)"] == pytest.approx(100 * a**2 / (a**2 + c**2), rel=1e-9)
+    assert row["Etau of 10 ms average (N.m)"] == pytest.approx(c, rel=1e-3)
+    assert row["switching share of Etau^2 (%)"] == pytest.approx(100 * a**2 / (a**2 + c**2), rel=1e-3)
 
 
 @pytest.fixture(scope="module")
@@ -90,3 +91,14 @@ def test_readme_states_every_reading(report):
                   "Reference (68) read as", "g = 0", "Coriolis", "20 s", "k0_hat(0) = k1_hat(0) = 0",
                   "forward Euler", "Table 4 states no units", "AFTC-ISM best"):
         assert words in text, words
+
+
+def test_section6_runs_with_the_drive_limits_and_counts_saturation(report):
+    """Issue 4, point 4: every Section 6 controller runs against the 51.2 / 16 N.m limits."""
+    _, out, _ = report
+    with open(out / "section6_saturation.csv") as handle:
+        rows = list(csv.DictReader(handle))
+    assert len(rows) == 10
+    assert {(r["joint"], float(r["limit (N.m)"])) for r in rows} == {("1", 51.2), ("2", 16.0)}
+    for r in rows:
+        assert 0.0 <= float(r["saturated, all samples (%)"]) <= 100.0

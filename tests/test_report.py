@@ -12,11 +12,10 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
-import pytest
 import yaml
 
 from cosim.campaign import ResultStore, RunOutcome
-from cosim.report import junit_xml, main_report, main_verify, pass_rates, worst_runs, write_campaign_report
+from cosim.report import junit_xml, main_report, main_verify, pass_rates, worst_runs
 
 
 def row(variant, index, status="ok", e=1e-3, ep=1e-3, m1=0.5):

@@ -67,6 +67,10 @@ CASES = {
                                  "components.ctl.parameters.kq", "unknown parameter of TestPD"),
     "Python parameter refused by the class": (edit("components.ctl.parameters.kp", "high"),
                                               "components.ctl.parameters", "TestPD:"),
+    "parameter refused by a project controller, named": (
+        lambda doc: doc["components"]["ctl"].update(
+            python="cosim.controllers.pd:ComputedTorquePd", parameters={"q_e": -1.0}) or doc,
+        "components.ctl.parameters.q_e", "ComputedTorquePd"),
     "unknown FMU variable": (edit("components.arm.parameters.mass", 1.0),
                              "components.arm.parameters.mass", "has no variable 'mass'"),
     "FMU parameter out of its domain": (edit("components.arm.parameters.m1", -1.0),

@@ -11,6 +11,7 @@ from __future__ import annotations
 import importlib
 import importlib.util
 import inspect
+import re
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -166,7 +167,11 @@ def _python(where: str, name: str, spec, folder: Path, period: int) -> PythonCom
     try:
         instance = cls(**spec.parameters)
     except Exception as err:  # the class validates its own parameters
-        raise ScenarioError(f"{where}.parameters", f"{cls.__name__}: {err}") from None
+        text = str(err) if str(err).startswith(cls.__name__) else f"{cls.__name__}: {err}"
+        named = re.search(r"parameter '(\w+)'", text)
+        field_name = f"{where}.parameters" + (f".{named.group(1)}" if named and
+                                               named.group(1) in spec.parameters else "")
+        raise ScenarioError(field_name, text) from None
     try:
         return PythonComponent(name, instance, period)
     except ValueError as err:

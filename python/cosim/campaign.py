@@ -52,13 +52,13 @@ import sys
 import tempfile
 import time as wallclock
 import warnings
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Annotated, Any, Callable, Literal, Union
 
 import numpy as np
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, TypeAdapter, ValidationError, model_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from .errors import ScenarioError
 from .requirements import Requirement, evaluate_all, parse_requirements, validation_message
@@ -884,6 +884,8 @@ def _execute(campaign, by_name, pending, store, summary, run, workers, scheduler
                                        retries=campaign.retries, pure=False)
             futures[future] = spec
         for future in as_completed(list(futures)):
+            if future.status == "cancelled":  # not run: left for --resume, never stored
+                continue
             row = _row_of(future, futures[future])
             store.insert(row)
             summary.executed += 1
@@ -943,8 +945,8 @@ def sweep_parser() -> argparse.ArgumentParser:
 def main_sweep(argv=None) -> int:
     """``cosim sweep``: exit 0 when every run is stored, 2 on bad input, 130 when interrupted."""
     args = sweep_parser().parse_args(argv)
+    out = args.out
     try:
-        out = args.out
         if out is None:
             campaign, _ = load_campaign(args.campaign)
             out = Path("results") / campaign.name
@@ -954,7 +956,8 @@ def main_sweep(argv=None) -> int:
         print(f"error: {err}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
-        print(f"interrupted: finished runs are stored in {out}; run again with --resume", file=sys.stderr)
+        print(f"interrupted: the finished runs are stored in {out or 'the output folder'}; "
+              "run again with --resume", file=sys.stderr)
         return 130
     print(f"{args.campaign}: {summary.total} runs, {summary.skipped} already done, "
           f"{summary.executed} run now ({summary.failed} failed); table {summary.out / 'campaign.sqlite'}")

@@ -13,8 +13,9 @@ from pathlib import Path
 from .errors import RunError, ScenarioError
 
 EXIT_OK, EXIT_RUN_FAILED, EXIT_BAD_INPUT = 0, 1, 2
-PROGRESS_AFTER_STEPS = 20_000
-"""A run of more base steps than this (about a second of master time) shows a progress bar."""
+SECONDS_PER_STEP = (1e-6, 3e-6)
+"""Expected wall time of a base step: fixed part, and part per component (measured by
+benchmarks/master_overhead.py); a run expected to take over a second shows a progress bar."""
 
 
 def parser() -> argparse.ArgumentParser:
@@ -53,7 +54,12 @@ def main(argv=None) -> int:
 
 
 def _prepare(args):
-    """Load, validate and build a scenario (all checks before anything runs)."""
+    """Load, validate and build a scenario (all checks before anything runs).
+
+    Returns
+    -------
+    cosim.build.Built
+    """
     from .build import build
     from .scenario import load
     scenario = load(args.scenario, args.overrides)
@@ -61,6 +67,7 @@ def _prepare(args):
 
 
 def _validate(args) -> int:
+    """``cosim validate``: every check of ``run``, without stepping."""
     built = _prepare(args)
     check_settings(built)
     master = built.master
@@ -84,18 +91,21 @@ def check_settings(built) -> None:
             component.close()
 
 
-def show_progress(stream, n_steps: int, disabled: bool = False) -> bool:
+def show_progress(stream, n_steps: int, n_components: int, disabled: bool = False) -> bool:
     """A progress bar only on a terminal, and only for a run expected to take over a second."""
     isatty = getattr(stream, "isatty", None)
-    return not disabled and bool(isatty and isatty()) and n_steps > PROGRESS_AFTER_STEPS
+    expected = n_steps * (SECONDS_PER_STEP[0] + SECONDS_PER_STEP[1] * n_components)
+    return not disabled and bool(isatty and isatty()) and expected > 1.0
 
 
 def _run(args) -> int:
+    """``cosim run``: check, run, write the results, print the metrics (66)-(67)."""
     from . import metrics as metrics_module
     from . import results
     built = _prepare(args)
     out = args.out or Path("results") / built.scenario.name
-    progress = show_progress(sys.stderr, built.master.n_steps, args.no_progress)
+    master = built.master
+    progress = show_progress(sys.stderr, master.n_steps, len(master.components), args.no_progress)
     try:
         result = built.master.run(progress=progress)
     except ScenarioError as err:
@@ -119,6 +129,7 @@ def _run(args) -> int:
 
 
 def _info(args) -> int:
+    """``cosim info``: an FMU's variables and its outputs' input dependencies."""
     from .fmu import FmuComponent
     if not args.fmu.is_file():
         raise ScenarioError("", "no such file", str(args.fmu))
@@ -143,6 +154,7 @@ def _info(args) -> int:
 
 
 def _schema(args) -> int:
+    """``cosim schema``: the scenario JSON Schema on stdout."""
     from .scenario import json_schema
     print(json.dumps(json_schema(), indent=2))
     return EXIT_OK

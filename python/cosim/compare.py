@@ -54,6 +54,9 @@ LABELS = {"AftcIsm": "AFTC-ISM", "RftcIsm": "RFTC-ISM", "Anftsmc": "ANFTSMC", "F
           "ComputedTorquePd": "PD (computed torque)"}
 """Row labels by controller class, as the paper names them."""
 
+S_UNITS = {"AftcIsm": "rad/s", "RftcIsm": "rad/s", "Anftsmc": "rad"}
+"""Unit of each law's sliding variable: (21) for the ISM laws, (63) for ANFTSMC."""
+
 LOST_TRACKING = 0.5
 """rad: a run whose |e_i| exceeds this after the transient (t > 3 s) has lost tracking."""
 
@@ -371,8 +374,10 @@ def _pyplot():
     return plt
 
 
-def _legend_label(run) -> str:
-    return run.label if run.tracks else f"{run.label} (lost tracking)"
+def _legend_label(run, suffix=None) -> str:
+    """The run's label, with ``suffix(run)`` appended and a mark when it lost tracking."""
+    text = run.label + (f" [{suffix(run)}]" if suffix else "")
+    return text if run.tracks else f"{text} (lost tracking)"
 
 
 def _limits(runs, series, lo=None, hi=None, margin=1.15):
@@ -389,12 +394,12 @@ def _limits(runs, series, lo=None, hi=None, margin=1.15):
     return -peak, peak
 
 
-def _panel(ax, runs, series, ylabel, onset=None, zoom=None, scale_from=None):
+def _panel(ax, runs, series, ylabel, onset=None, zoom=None, scale_from=None, suffix=None):
     """One joint's signal for every run, with a zoomed inset over ``zoom`` = (t0, t1); the
     y-axis is scaled on t >= ``scale_from`` (all samples when None)."""
     for r in runs:
         color, style = STYLE.get(r.label, (None, "-"))
-        ax.plot(r.t, series(r), color=color, linestyle=style, linewidth=0.8, label=_legend_label(r))
+        ax.plot(r.t, series(r), color=color, linestyle=style, linewidth=0.8, label=_legend_label(r, suffix))
     stop = max(float(r.t[-1]) for r in runs)
     ax.set_ylim(*(_limits(runs, series) if scale_from is None else _limits(runs, series, scale_from, stop)))
     ax.set_ylabel(ylabel)
@@ -415,12 +420,14 @@ def _panel(ax, runs, series, ylabel, onset=None, zoom=None, scale_from=None):
             inset.axvline(onset, color="k", linewidth=0.6, linestyle="--")
 
 
-def _figure(runs, series_of, names, units, title, path, onset=None, zoom=None, limits=None, scale_from=None):
+def _figure(runs, series_of, names, units, title, path, onset=None, zoom=None, limits=None, scale_from=None,
+            suffix=None):
     """Two stacked panels (joints 1 and 2) of one signal for all runs."""
     plt = _pyplot()
     fig, axes = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
     for j, ax in enumerate(axes):
-        _panel(ax, runs, lambda r, j=j: series_of(r)[:, j], f"{names}$_{j + 1}$ ({units})", onset, zoom, scale_from)
+        _panel(ax, runs, lambda r, j=j: series_of(r)[:, j], f"{names}$_{j + 1}$ ({units})", onset, zoom,
+               scale_from, suffix)
         if limits is not None:
             for sign in (1, -1):
                 ax.axhline(sign * limits[j], color="k", linewidth=0.6, linestyle=":")
@@ -461,7 +468,10 @@ def study_figures(runs, out: Path, prefix: str = "", onset: float = 8.0) -> list
     sliding = [r for r in runs if r.S is not None]
     if sliding:
         files.append(out / f"{prefix}sliding.png")
-        _figure(sliding, lambda r: r.S, "S", "as defined by each law", "Sliding variables", files[-1], onset, zoom)
+        units = sorted({S_UNITS.get(r.info.get("class"), "?") for r in sliding})
+        _figure(sliding, lambda r: r.S, "S", " or ".join(units) + ", see legend",
+                "Sliding variables (each law's own S)", files[-1], onset, zoom,
+                suffix=lambda r: S_UNITS.get(r.info.get("class"), "?"))
     torque_zoom = (onset - 0.1, onset + 0.1)
     specs = [("position_errors", lambda r: r.e, "e", "rad", "Position tracking errors", zoom, None),
              ("velocity_errors", lambda r: r.de, r"$\dot e$", "rad/s", "Velocity tracking errors", zoom, None),

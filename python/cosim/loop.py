@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import ctypes
 import math
+import sys
 import time as wallclock
 from dataclasses import dataclass
 from operator import itemgetter
@@ -317,6 +318,9 @@ class Schedule:
                     bar.update(min(first + chunk, n + 1) - first)
         except RunError as err:
             error = err
+        except KeyboardInterrupt:
+            t = master.start + self.k * master.step
+            error = RunError("master", "run", t, "interrupted by the user")
         finally:
             if bar is not None:
                 bar.close()
@@ -366,4 +370,4 @@ def _progress_bar(n: int, enabled: bool):
     if not enabled:
         return None
     from tqdm import tqdm
-    return tqdm(total=n + 1, unit="step", unit_scale=True, leave=False)
+    return tqdm(total=n + 1, unit="step", leave=False, file=sys.stderr)

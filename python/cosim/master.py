@@ -2,8 +2,10 @@
 
 The master knows FMI and time, nothing about robots. At each base step t_k (Gauss-Seidel):
 
-1. each FMU due at k gives the outputs that do not depend on its inputs, and each Python
-   component without direct feedthrough is stepped (it is a source of its outputs at t_k);
+1. each FMU due at k gives the outputs that do not depend on its inputs, then each Python
+   component without direct feedthrough is stepped (it is a source of its outputs at t_k; its
+   inputs are the values at that moment: the FMUs' outputs just read, other signals as held
+   from t_(k-1));
 2. in the topological order of the direct-feedthrough dependencies, each component due at k
    takes its inputs from the connected outputs and gives its feedthrough outputs (an FMU:
    ``fmi2SetReal`` then ``fmi2GetReal`` at the same instant; Python: ``step(t_k, u)``);

@@ -45,6 +45,8 @@ SWEEP5 = (
     ("vartheta=10", ["components.controller.parameters.vartheta=10"]),
     ("gamma0=0.8", ["components.controller.parameters.gamma0=0.8"]),
     ("gamma0=1 (no tau2)", ["components.controller.parameters.gamma0=1.0"]),
+    ("Coriolis (53) as printed", ["components.arm.parameters.coriolisAsPrinted=true",
+                                  "components.controller.parameters.coriolis_as_printed=true"]),
     ("T=2 ms", ["time.step=0.002", "components.controller.period=0.002"]),
     ("T=5 ms", ["time.step=0.005", "components.controller.period=0.005"]),
 )
@@ -90,11 +92,12 @@ def variants(base: Path, table, label_of=lambda name: name):
 
 
 def moving_average(x: np.ndarray, n: int) -> np.ndarray:
-    """Centred moving average over n samples (each column)."""
+    """Centred moving average over n samples (each column; fewer samples at the ends)."""
     if n <= 1:
         return x
-    kernel = np.ones(n) / n
-    return np.column_stack([np.convolve(x[:, j], kernel, mode="same") for j in range(x.shape[1])])
+    kernel = np.ones(n)
+    count = np.convolve(np.ones(len(x)), kernel, mode="same")
+    return np.column_stack([np.convolve(x[:, j], kernel, mode="same") / count for j in range(x.shape[1])])
 
 
 def rms(t, x, lo=TRANSIENT) -> float:
@@ -201,7 +204,8 @@ Equation numbers are the paper's; `../shared/design/equations.md` restates them.
 
 Plant and study set-up
 - Coriolis matrix: the passivity-consistent form (equations.md's reading); (53) as printed is
-  the FMU option `coriolisAsPrinted` (it changes Section 5's AFTC-ISM Ep by less than 5 %).
+  the FMU option `coriolisAsPrinted` (and the controllers' `coriolis_as_printed`); the
+  Section 5 sweep measures it.
 - Section 5 runs 20 s (the paper gives no final time): 12 s of faulty operation after 8 s.
 - The disturbance (56) is evaluated inside the arm FMU's integrator (its 100 Hz term is not
   sampled by the 1 kHz controller); the fault (58) is the ActuatorFault FMU, its health held
@@ -245,13 +249,134 @@ Section 6 (a simulated experiment: no robot is at hand)
 """
 
 
+def _by_label(runs, label):
+    return next((r for r in runs if r.label == label), None)
+
+
+def _row(rows, key, value):
+    return next((r for r in rows if r.get(key) == value), None)
+
+
+def findings(results: dict) -> list[str]:
+    """The report's conclusions, each sentence built from the measured numbers."""
+    return ["## Findings", ""] + findings_section5(results) + findings_section6(results) + [""]
+
+
+def findings_section5(results: dict) -> list[str]:
+    """Section 5: tracking, Table 2's ranking, where the torque goes, the fault."""
+    s5 = results["section5"]
+    lines = []
+    tracking5 = [r.label for r in s5 if r.tracks]
+    lines.append(f"- Section 5: {len(tracking5)} of {len(s5)} controllers track "
+                 f"({', '.join(tracking5)}); no divergence, torques finite." if len(tracking5) == len(s5) else
+                 f"- Section 5: only {', '.join(tracking5) or 'none'} track; "
+                 f"{', '.join(r.label for r in s5 if not r.tracks)} lose tracking.")
+    holds = {row["index"]: row["AFTC-ISM best"] for row in results["rank2"]}
+    lines.append("- Table 2's ranking (AFTC-ISM best among the paper's three): "
+                 + ", ".join(f"{k}: {'holds' if v == 'yes' else 'does not hold'}" for k, v in holds.items()) + ".")
+    aftc, split = _by_label(s5, "AFTC-ISM"), {r["controller"]: r for r in results["split5"]}
+    sweep = {r["variant"]: r for r in results["sweep5"]}
+    if aftc is not None and "AFTC-ISM" in split:
+        smooth_key = next(k for k in split["AFTC-ISM"] if k.startswith("Etau of"))
+        others = [lab for lab in ("FIBC", "ANFTSMC") if lab in split]
+        smooth = [split[lab][smooth_key] for lab in ["AFTC-ISM"] + others]
+        same = max(smooth) <= 1.05 * min(smooth)
+        lines.append(
+            f"- Torque: AFTC-ISM's Etau is {split['AFTC-ISM']['Etau (N.m)']:.3g} N.m against "
+            + ", ".join(f"{lab} {split[lab]['Etau (N.m)']:.3g}" for lab in others)
+            + f". Averaged over 10 ms the torques are {split['AFTC-ISM'][smooth_key]:.3g} (AFTC-ISM), "
+            + ", ".join(f"{split[lab][smooth_key]:.3g} ({lab})" for lab in others) + " N.m"
+            + (": within 5 % of each other, so the slow torque the task needs is the same and "
+               if same else ": they differ by more than 5 %; ")
+            + f"the sample-rate switching of b(S) is {split['AFTC-ISM']['switching share of Etau^2 (%)']:.0f} % "
+            f"of AFTC-ISM's Etau^2, carried by tau1 (RMS {split['AFTC-ISM']['RMS tau1 (N.m)']:.3g} N.m) and "
+            f"tau2 (RMS {split['AFTC-ISM']['RMS tau2 (N.m)']:.3g} N.m).")
+        g1 = sweep.get("gamma0=1 (no tau2)")
+        open_choices = [sweep[k]["Etau"] for k in ("Table 1 as specified", "coupling=delayed", "vartheta=0.1", "vartheta=10") if k in sweep]
+        lo, hi = min(open_choices), max(open_choices)
+        inside = lo <= PUBLISHED["table2"]["AFTC-ISM"]["Etau"] <= hi
+        if g1:
+            lines.append(
+                f"- The sweep measures where that torque comes from: without tau2 (gamma0 = 1, i.e. no "
+                f"fault margin, an ablation) Etau falls to {g1['Etau']:.3g} N.m. Over the choices the paper "
+                f"leaves open (vartheta in 0.1..10, solved or delayed coupling) Etau spans "
+                f"{lo:.3g}..{hi:.3g} N.m, so the published 19.78 N.m is "
+                + ("inside that range." if inside else "outside that range: no open choice alone explains it."))
+        ep_ratio = aftc.indexes["Ep"] / PUBLISHED["table2"]["AFTC-ISM"]["Ep"]
+        t5 = sweep.get("T=5 ms")
+        cor = sweep.get("Coriolis (53) as printed")
+        if cor:
+            lines.append(f"- With the Coriolis matrix (53) as printed (plant and nominal model) AFTC-ISM's Ep is "
+                         f"{cor['Ep']:.3g} rad against {aftc.indexes['Ep']:.3g} with the consistent form.")
+        lines.append(
+            f"- Position error: our AFTC-ISM Ep ({aftc.indexes['Ep']:.3g} rad) is "
+            + (f"{1 / ep_ratio:.3g} times smaller than" if ep_ratio < 1 else f"{ep_ratio:.3g} times")
+            + " the published 1.7e-3 rad"
+            + ((f"; sampling at 5 ms still gives only {t5['Ep']:.2g} rad, so the sampling period does not "
+                f"explain the published value" if t5["Ep"] < PUBLISHED["table2"]["AFTC-ISM"]["Ep"] else
+                f"; sampling at 5 ms gives {t5['Ep']:.2g} rad") if t5 else "")
+            + ". The paper's own text (steady-state errors of about 5e-3 and 10e-3 rad per joint) is "
+            "larger again than its Table 2 Ep; we do not reproduce either magnitude.")
+    if aftc is not None and aftc.S is not None:
+        late = aftc.t > TRANSIENT
+        peak = np.max(np.abs(aftc.S[late]), axis=0)
+        lines.append(f"- AFTC-ISM's sliding variable (21) starts at 0 and stays within {peak[0]:.2g} / {peak[1]:.2g} rad/s "
+                     "(joints 1 / 2, t > 3 s); the paper states about 1e-3 and 4e-3.")
+    fault = results["fault5"]
+    for label in ("AFTC-ISM",) + tuple(lab for lab in ("FIBC", "ANFTSMC", "RFTC-ISM", "PD (computed torque)")):
+        rows = [r for r in fault if r["controller"] == label]
+        if len(rows) == 2:
+            lines.append(f"- Fault at 8 s, {label}: RMS error after / before = "
+                         f"{rows[0]['RMS after / before']:.3g} (joint 1), {rows[1]['RMS after / before']:.3g} "
+                         f"(joint 2); peak after {rows[0]['peak after (rad)']:.2g} / {rows[1]['peak after (rad)']:.2g} rad.")
+    return lines
+
+
+def findings_section6(results: dict) -> list[str]:
+    """Section 6: tracking with the drive limits, the ablation, saturation, Table 4's units."""
+    s6 = results["section6"]
+    lines = []
+    tracking6 = [r.label for r in s6 if r.tracks]
+    lost6 = [r.label for r in s6 if not r.tracks]
+    lines.append(f"- Section 6 (drive limits active): {', '.join(tracking6) or 'none'} track"
+                 + (f"; {', '.join(lost6)} lose tracking." if lost6 else "."))
+    ab = {r["variant"]: r for r in results["ablation6"]}
+    if "as specified" in ab and ab["as specified"]["tracks"] == "no":
+        fixes = [k for k, r in ab.items() if r["tracks"] == "yes"]
+        spec = ab["as specified"]
+        lines.append(
+            "- The ablation locates AFTC-ISM's Section 6 failure. It tracks in these variants: "
+            + ("; ".join(fixes) if fixes else "none") + ". As specified (q(0) = 0, so e(0) = [pi/4, -pi/4]) "
+            f"its request is over the limits on {spec['saturated j1 (%)']:.3g} / {spec['saturated j2 (%)']:.3g} % "
+            "of the samples, S cannot be held at 0 and the adaptive law (47) winds up "
+            f"(k0_hat at 20 s: {spec['k0_hat at stop (N.m)']:.3g} N.m).")
+        nl2, nl1 = ab.get("no torque limits"), ab.get("1 ms sampling, no torque limits")
+        if nl2 and nl1:
+            lines.append(f"- Without torque limits the Table 3 gains {'track' if nl2['tracks'] == 'yes' else 'do not track'} "
+                         f"at 2 ms sampling and {'track' if nl1['tracks'] == 'yes' else 'do not track'} at 1 ms.")
+    sat = results["saturation6"]
+    if sat:
+        lines.append("- Saturation (share of samples with the request over the limit, joint 1 / joint 2): "
+                     + "; ".join(f"{lab} {a['saturated, all samples (%)']:.3g} / {b['saturated, all samples (%)']:.3g} %"
+                                 for lab, a, b in ((r1["controller"], r1, r2) for r1, r2 in zip(sat[::2], sat[1::2]))) + ".")
+    an = _by_label(s6, "ANFTSMC")
+    if an is not None:
+        lines.append(
+            f"- Table 4's Etau of 1-3 (units not stated) is hard to reconcile with a joint torque: our "
+            f"ANFTSMC requests Etau = {an.indexes.get('Etau', math.nan):.3g} N.m, its switching gain "
+            "eta = 50 acting through M0(q), whose size the paper's own bounds gb1, gb2 fix at several "
+            "kg.m2.")
+    return lines
+
+
 def readme(results: dict, wall: float) -> str:
     """The text of ``reports/paper/README.md``."""
     s5, s6 = results["section5"], results["section6"]
     lines = ["# The AFTC-ISM paper, rerun", "",
              f"Produced by `python -m cosim.paper` (`make paper`) in {wall:.0f} s. Every number below is "
-             "computed by that run; the CSV files hold them at full precision.", "",
-             READINGS, "## Section 5: simulation study (Table 2)", "",
+             "computed by that run; the CSV files hold them at full precision.", ""]
+    lines += findings(results)
+    lines += [READINGS, "## Section 5: simulation study (Table 2)", "",
              "Our indexes next to the published Table 2 (`table2.csv`, `table2.md`):", "",
              markdown_table(results["table2"]), "Index by index:", ""]
     lines += index_sentences(s5, "table2")
@@ -271,7 +396,8 @@ def readme(results: dict, wall: float) -> str:
     lines += ["", "Index by index:", ""] + index_sentences(s6, "table4")
     lines += ["", "The paper's ranking:", "", markdown_table(results["rank4"]),
               "How often each controller's request exceeded the drive limits "
-              "(`section6_saturation.*`; the drive's `saturated` flag):", "",
+              "(`section6_saturation.*`; the drive's `saturated` flag, i.e. the request after the "
+              "fault's gain over the limit; `peak request` is the controller's own):", "",
               markdown_table(results["saturation6"]),
               "AFTC-ISM in Section 6 with one assumption of the simulated experiment changed at a "
               "time (`section6_ablation.*`):", "", markdown_table(results["ablation6"]),

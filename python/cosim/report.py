@@ -128,7 +128,7 @@ def verify_rows(results: list[Verified]) -> list[list[str]]:
     for result in results:
         by_name = {r.name: r for r in result.requirements}
         for e in result.evaluations:
-            rows.append([result.name, e.name, e.kind, by_name[e.name].window_text(), figure(e.value),
+            rows.append([result.name, e.name, e.kind, by_name[e.name].window_label(), figure(e.value),
                          figure(e.limit), figure(e.margin), e.verdict.upper(), e.note])
         if result.status != "ok":
             rows.append([result.name, "(run)", "", "", "", "", "", "FAIL", result.reason])
@@ -337,9 +337,11 @@ def write_campaign_report(folder: Path) -> Path:
     lines += [markdown_table(header, table), ""]
     signed = [v for v in groups if all(rates[v][n] >= goal for n in names)]
     lines += [f"Variants meeting the goal on every requirement: {', '.join(signed) or 'none'}.", ""]
+    lines += _worst_case_section(groups)
     lines += _metric_section(folder, rows, groups)
     lines += _requirement_plots(folder, groups, names, limits)
     lines += _worst_section(groups, names)
+    lines += _warnings_section(groups)
     failures = [r for r in rows if r["status"] != "ok"]
     if failures:
         lines += ["## Failed runs", "", markdown_table(
@@ -385,6 +387,51 @@ def _requirement_plots(folder: Path, groups, names, limits) -> list[str]:
     return lines + [""]
 
 
+def relative_margin(evaluation: dict) -> float:
+    """Margin as a fraction of the limit (comparable across requirements); -inf when unknown."""
+    margin, limit = evaluation["margin"], evaluation["limit"]
+    if margin is None or math.isnan(margin):
+        return -math.inf
+    return margin / abs(limit) if limit else margin
+
+
+def worst_case(group: list[dict]) -> tuple[dict, dict | None]:
+    """The worst run of a variant and the requirement it is furthest outside (or least inside).
+
+    A failed run comes first; then the run failing the most requirements, and among those the
+    one with the smallest finite margin relative to its limit (an infinite settling time ties).
+    """
+    failed = [row for row in group if row["status"] != "ok"]
+    if failed:
+        return failed[0], None
+
+    def finite_worst(row):
+        finite = [e for e in row["requirements"] if math.isfinite(relative_margin(e))]
+        return min(finite, key=relative_margin) if finite else row["requirements"][0]
+
+    def key(row):
+        failing = sum(e["verdict"] != "pass" for e in row["requirements"])
+        return (-failing, relative_margin(finite_worst(row)))
+
+    row = min(group, key=key)
+    return row, finite_worst(row)
+
+
+def _worst_case_section(groups) -> list[str]:
+    """One line per variant: its worst case, the requirement and the sampled values."""
+    table = []
+    for v, group in groups.items():
+        row, e = worst_case(group)
+        if e is None:
+            table.append([v, row["run_id"], "run failed", "", "", "", row["reason"], _values_text(row["values"])])
+        else:
+            failing = [x["name"] for x in row["requirements"] if x["verdict"] != "pass"]
+            table.append([v, row["run_id"], ", ".join(failing) or "none", e["name"], figure(e["value"]), figure(e["limit"]),
+                          f"{relative_margin(e):+.1%}", _values_text(row["values"])])
+    return ["## Worst case per variant", "", markdown_table(
+        ["variant", "run", "failing", "requirement", "value", "limit", "margin / limit", "values"], table), ""]
+
+
 def _worst_section(groups, names) -> list[str]:
     """The worst runs per variant and requirement, with the values that produced them."""
     lines = ["## Worst runs", ""]
@@ -399,6 +446,20 @@ def _worst_section(groups, names) -> list[str]:
                                   e["verdict"], _values_text(row["values"])])
     return lines + [markdown_table(["variant", "requirement", "run", "value", "margin", "verdict",
                                     "values (cosim run ... --set)"], table), ""]
+
+
+def _warnings_section(groups) -> list[str]:
+    """The warnings the runs raised (e.g. a gain condition not met), with how many runs each."""
+    table = []
+    for v, group in groups.items():
+        counts: dict[str, int] = {}
+        for row in group:
+            for message in row.get("warnings", []):
+                counts[message] = counts.get(message, 0) + 1
+        table += [[v, message, str(n)] for message, n in sorted(counts.items())]
+    if not table:
+        return []
+    return ["## Warnings raised by the runs", "", markdown_table(["variant", "warning", "runs"], table), ""]
 
 
 def report_parser() -> argparse.ArgumentParser:

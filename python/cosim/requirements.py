@@ -138,6 +138,10 @@ class _Check(BaseModel):
             return f"t <= {self.t_to:g} s"
         return f"{self.t_from:g} <= t <= {self.t_to:g} s"
 
+    def window_label(self) -> str:
+        """The window as tables show it."""
+        return self.window_text()
+
     def _result(self, value: float, limit: float, margin: float, note: str = "") -> Evaluation:
         """An evaluation whose verdict follows from the margin (>= 0 passes)."""
         verdict = "pass" if margin >= 0.0 else "fail"
@@ -248,11 +252,13 @@ class SettlingCheck(_SignalCheck):
     outside the band (0 when no sample after the event is outside; infinite when the last one
     is). ``event`` is a time in s, or the dotted path of a scenario value (e.g. the fault onset
     ``components.fault.parameters.tOnset``; a list there gives its earliest entry), resolved by
-    :meth:`bind` before the check runs.
+    :meth:`bind` before the check runs; ``event_default`` is used when the scenario does not
+    set that value (the component's own default, e.g. 8 s for the fault FMU).
     """
 
     kind: Literal["settling"] = "settling"
     event: float | str
+    event_default: float | None = None
     band: float = Field(gt=0.0)
     max_time: float = Field(ge=0.0)
 
@@ -270,6 +276,8 @@ class SettlingCheck(_SignalCheck):
         try:
             value = get_path(scenario, self.event)
         except KeyError as err:
+            if self.event_default is not None:
+                return self.model_copy(update={"event": self.event_default})
             raise ScenarioError(f"requirements.{self.name}.event", str(err.args[0])) from None
         values = value if isinstance(value, list) else [value]
         try:
@@ -278,6 +286,11 @@ class SettlingCheck(_SignalCheck):
             raise ScenarioError(f"requirements.{self.name}.event",
                                 f"{self.event} is not a time: {value!r}") from None
         return self.model_copy(update={"event": onset})
+
+    def window_label(self) -> str:
+        """``after <event>`` (and the window's end, if any)."""
+        event = self.event if isinstance(self.event, str) else f"{self.event:g} s"
+        return f"after {event}" + (f", t <= {self.t_to:g} s" if self.t_to is not None else "")
 
     def evaluate(self, recorded: dict, time: np.ndarray, metrics: dict) -> Evaluation:
         """Settling time after the event against ``max_time``."""
@@ -376,6 +389,10 @@ class MetricCheck(_Check):
         if self.max is not None and self.min is not None and self.max < self.min:
             raise ValueError(f"max ({self.max}) is below min ({self.min})")
         return self
+
+    def window_label(self) -> str:
+        """A metric has the window of the scenario's ``metrics:`` section."""
+        return "metrics window"
 
     def evaluate(self, recorded: dict, time: np.ndarray, metrics: dict) -> Evaluation:
         """The metric against its bound(s); the margin is the distance to the nearer bound."""

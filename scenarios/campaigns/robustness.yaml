@@ -54,6 +54,7 @@ requirements:
     kind: settling
     signals: ["controller.e[1]", "controller.e[2]"]
     event: components.fault.parameters.tOnset
+    event_default: 8.0       # the fault FMU's default onset, (58)
     band: 5.0e-3
     max_time: 1.0
     description: "|e_i| <= 5e-3 rad from 1 s after the fault onset"

@@ -17,7 +17,7 @@ from cosim.arm import NOMINAL
 
 from .common import (
     TRACKING_INPUTS, TRACKING_UNITS, ControllerError, TrackingController, check_nonnegative,
-    check_positive, check_real, joint_pair, mat_vec, nominal_model,
+    check_real, joint_pair, mat_vec, nominal_model,
 )
 
 
