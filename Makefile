@@ -65,6 +65,9 @@ run: $(STAMP) fmus
 test: $(STAMP) fmus asan
 	$(VENV)/bin/pytest -q
 
+paper: $(STAMP) fmus
+	$(PY) -m cosim.paper --out reports/paper
+
 benchmarks: $(STAMP) fmus
 	$(PY) benchmarks/master_overhead.py
 

@@ -61,9 +61,9 @@ def warm_up(scenario: str) -> int:
     return os.getpid()
 
 
-def measure(workers: int, campaign: Path, out: Path, scenario: str) -> tuple[float, int, float]:
+def measure(workers: int, campaign: Path, out: Path, scenario: str) -> tuple[float, int, float, float]:
     """Wall time of the campaign on ``workers`` workers (after warm-up), its run count, and
-    the mean wall time of one run on its worker (it grows when the cores are contended)."""
+    the mean wall and CPU time of one run on its worker (wall above CPU: the cores are contended)."""
     with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
                       dashboard_address=":0") as cluster, Client(cluster) as client:
         client.run(warm_up, scenario)
@@ -73,9 +73,11 @@ def measure(workers: int, campaign: Path, out: Path, scenario: str) -> tuple[flo
     if summary.failed:
         print(f"warning: {summary.failed} runs failed", file=sys.stderr)
     store = ResultStore(out / "campaign.sqlite")
-    per_run = [r["wall_time"] for r in store.rows()]
+    rows = store.rows()
     store.close()
-    return elapsed, summary.executed, sum(per_run) / len(per_run)
+    wall = sum(r["wall_time"] for r in rows) / len(rows)
+    cpu = sum(r["cpu_time"] for r in rows) / len(rows)
+    return elapsed, summary.executed, wall, cpu
 
 
 def main(argv=None) -> int:
@@ -91,10 +93,11 @@ def main(argv=None) -> int:
         campaign = write_campaign(Path(tmp), args.controller, args.runs, args.stop)
         rates = {}
         for workers in (1, 2):
-            elapsed, runs, per_run = measure(workers, campaign, Path(tmp) / f"out{workers}", scenario)
+            elapsed, runs, wall, cpu = measure(workers, campaign, Path(tmp) / f"out{workers}", scenario)
             rates[workers] = runs / elapsed
-            print(f"{workers} worker(s): {runs} runs in {elapsed:.2f} s = {rates[workers]:.3f} runs/s "
-                  f"(one run: {per_run:.3f} s on its worker; workers busy {runs * per_run / elapsed / workers:.0%})")
+            print(f"{workers} worker(s): {runs} runs in {elapsed:.2f} s = {rates[workers]:.3f} runs/s; "
+                  f"one run {wall:.3f} s wall, {cpu:.3f} s CPU; workers busy "
+                  f"{runs * wall / elapsed / workers:.0%} of the time, on a core {cpu / wall:.0%} of it")
     ratio = rates[2] / rates[1]
     print(f"speed-up with 2 workers: {ratio:.2f} (goal >= 1.7 on 2 cores; cores here: {os.cpu_count()}; "
           f"load average before: {load_before:.2f})")

@@ -19,7 +19,7 @@ def pd_torque(model: ArmModel, kp: float, kd: float, q, dq, q_ref, dq_ref, ddq_r
     return (a * v[0] + b * v[1] + h[0], c * v[0] + d * v[1] + h[1]), e, de
 
 
-class TestPD(StepFunction):
+class SimplePD(StepFunction):
     """Computed-torque PD; inputs q, dq, qRef, dqRef, ddqRef; outputs tau, e, de."""
 
     inputs = ("q[1]", "q[2]", "dq[1]", "dq[2]", "qRef[1]", "qRef[2]", "dqRef[1]", "dqRef[2]",
@@ -103,12 +103,12 @@ class ChainInOne(StepFunction):
     all in one Python function: the torque the arm receives from the
     controller -> ActuatorFault -> HarmonicDrive chain."""
 
-    inputs = TestPD.inputs
+    inputs = SimplePD.inputs
     outputs = ("tau[1]", "tau[2]")
 
     def __init__(self, kp=100.0, kd=20.0, onset=8.0, tau_max=(51.2, 16.0), fv=(0.0, 0.0),
                  fc=(0.0, 0.0), dq_smooth=0.01):
-        self.pd = TestPD(kp, kd)
+        self.pd = SimplePD(kp, kd)
         self.onset, self.tau_max, self.fv, self.fc = onset, tau_max, fv, fc
         self.dq_smooth = dq_smooth
 

@@ -194,6 +194,10 @@ def test_sweep_command_reports_bad_input_without_traceback(tmp_path, capsys):
     assert err.startswith("error: ") and "cannot read" in err and "Traceback" not in err
     assert main_sweep([str(write_campaign(tmp_path)), "--workers", "0", "--out", str(tmp_path / "o")]) == 2
     assert "--workers: must be >= 1" in capsys.readouterr().err
+    assert main_sweep([str(write_campaign(tmp_path)), "--scheduler", "nonsense://x", "--out",
+                       str(tmp_path / "o2")]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: --scheduler: cannot reach nonsense://x") and err.count("\n") == 1
 
 
 # -- running --------------------------------------------------------------------------------------
@@ -324,3 +328,22 @@ def test_killing_a_worker_mid_campaign_still_stores_every_run_once(tmp_path):
         if row["status"] == "ok":
             measured = {r["name"]: r["value"] for r in row["requirements"]}
             assert measured["Ep"] == pytest.approx(expected_row(row)["Ep"], rel=1e-12)
+
+
+def test_robustness_campaign_plans_the_issue_ranges():
+    campaign, file = load_campaign(Path(__file__).resolve().parents[1] / "scenarios" / "campaigns" / "robustness.yaml")
+    setups = prepare_variants(campaign, file)
+    assert [s.name for s in setups] == ["aftc_ism", "anftsmc", "fibc", "pd"]
+    controllers = {s.name: s.document["components"]["controller"]["python"] for s in setups}
+    assert controllers["pd"] == "cosim.controllers:ComputedTorquePd"
+    specs = plan_runs(campaign, {s.name: s.document for s in setups})
+    assert len(specs) == 4 * 200
+    values = {p: np.array([s.values[p] for s in specs]) for p in specs[0].values}
+    m1, m2 = values["components.arm.parameters.m1"], values["components.arm.parameters.m2"]
+    assert 0.4 <= m1.min() and m1.max() <= 0.6 and 1.2 <= m2.min() and m2.max() <= 1.8
+    onset = values["components.fault.parameters.tOnset"]
+    assert 4.0 <= onset.min() and onset.max() <= 12.0
+    for joint in (1, 2):
+        eff = values[f"components.fault.parameters.effectiveness[{joint}]"]
+        assert 0.5 <= eff.min() and eff.max() <= 0.9
+    assert {r.kind for s in setups for r in s.requirements} >= {"bound", "metric", "settling", "torque_limit"}

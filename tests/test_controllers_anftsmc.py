@@ -77,8 +77,9 @@ def test_printed_gains_violate_a_gt_b_and_say_so():
     assert c.warnings and "violates a > b" in c.warnings[0]
     c.start(0.0, 1e-3)
     assert dict(zip(c.outputs, c.step(0.0, [0.0] * 10)))["ab_condition"] == 0.0
+    assert c.summary()["a_gt_b"] is False and c.summary()["warnings"] == c.warnings
     ok = Anftsmc(a=2.0)
-    assert ok.warnings == []
+    assert ok.warnings == [] and ok.summary()["a_gt_b"] is True
 
 
 @pytest.mark.parametrize("params, words", [(dict(b=2.5), "'b'"), (dict(a=0.5), "'a'"),

@@ -34,6 +34,16 @@ def test_dphi1_is_bounded_and_continuous_at_the_switch_with_default_delta():
     assert abs(c.dphi1((0.0, 0.0), (1.0, 1.0))[0]) < 1e3
 
 
+def test_printed_form_of_62_switches_on_x2_without_the_factor_a():
+    c = Fibc(dphi1_form="printed")
+    x1, x2 = (0.5, 0.01), (0.2, 0.3)       # |x2_1| >= varsigma, |x2_2| >= varsigma
+    d = c.dphi1(x1, x2)
+    assert d[0] == pytest.approx(-3 * 0.2 - 1 * 0.5 ** (0.8 - 1) * 0.2, rel=1e-14)
+    assert d[1] == pytest.approx(-3 * 0.3 - 1 * 0.01 ** (0.8 - 1) * 0.3, rel=1e-14)
+    slow = c.dphi1((0.5, 0.5), (0.01, 0.01))   # |x2| < varsigma: Delta
+    assert slow[0] == pytest.approx(-3 * 0.01 - 0.05 ** (0.8 - 1) * 0.01, rel=1e-14)
+
+
 def test_integral_and_adaptive_states_integrate_60():
     """varpi' = z and chi_hat' = v |z| outside the dead zone eps (60), forward Euler."""
     c = Fibc(v=0.5)
@@ -60,7 +70,8 @@ def test_z_is_x2_minus_phi1():
 
 
 @pytest.mark.parametrize("params, words", [(dict(a=1.2), "'a'"), (dict(K3=[3, 0]), "'K3[2]'"),
-                                           (dict(varsigma=0), "'varsigma'"), (dict(v=-1), "'v'")])
+                                           (dict(varsigma=0), "'varsigma'"), (dict(v=-1), "'v'"),
+                                           (dict(dphi1_form="x2"), "'dphi1_form'")])
 def test_bad_parameters(params, words):
     with pytest.raises(ControllerError) as err:
         Fibc(**params)

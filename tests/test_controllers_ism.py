@@ -91,8 +91,11 @@ def test_fixed_point_solves_the_scalar_equation_for_random_data():
         tau0 = (rng.uniform(-50, 50), rng.uniform(-50, 50))
         a = rng.uniform(0, 2 * math.pi)
         b = (math.cos(a), math.sin(a))
+        if rng.random() < 0.25:                       # b along tau0: the norms nearly cancel
+            b = (tau0[0] / math.hypot(*tau0), tau0[1] / math.hypot(*tau0))
         k = rng.uniform(0, 20)
-        w, _ = solve_coupling(tau0, b, k, 0.3793, 0.5385)
+        w, iterations = solve_coupling(tau0, b, k, 0.3793, 0.5385)
+        assert iterations <= 10
         n1 = math.hypot(tau0[0] - w * b[0], tau0[1] - w * b[1])
         rhs = (k + 0.3793 * math.hypot(tau0[0] - 0.5385 * n1 * b[0], tau0[1] - 0.5385 * n1 * b[1])) / (1 - 0.3793)
         assert w == pytest.approx(rhs, rel=1e-13, abs=1e-13)
@@ -149,7 +152,8 @@ def test_rftc_uses_known_bound_30():
     t0 = (r["tau0[1]"][n], r["tau0[2]"][n])
     t2 = (r["tau2[1]"][n], r["tau2[2]"][n])
     dq2 = r["dq"][n][0] ** 2 + r["dq"][n][1] ** 2
-    assert r["w"][n] == pytest.approx((4.0 + 0.5 * dq2 + c.sigma * math.hypot(t0[0] + t2[0], t0[1] + t2[1])) / (1 - c.sigma), rel=1e-12)
+    w30 = (4.0 + 0.5 * dq2 + c.sigma * math.hypot(t0[0] + t2[0], t0[1] + t2[1])) / (1 - c.sigma)
+    assert r["w"][n] == pytest.approx(w30, rel=1e-12)
 
 
 def test_nominal_constants_11_14():
@@ -177,3 +181,9 @@ def test_nan_input_and_call_order_are_reported():
     c.start(0.0, 1e-3)
     with pytest.raises(ControllerError, match=r"input dq\[2\] is nan"):
         c.step(0.0, [0, 0, 0, float("nan"), 0, 0, 0, 0, 0, 0])
+
+
+@pytest.mark.parametrize("coupling", ["solve", "delayed"])
+def test_summary_records_the_coupling_used(coupling):
+    assert AftcIsm(coupling=coupling).summary()["coupling"] == coupling
+    assert RftcIsm(coupling=coupling).summary()["coupling"] == coupling

@@ -14,7 +14,7 @@ from pd_for_tests import write_scenario
 from cosim import cli
 from cosim.fmu import FmuComponent
 
-HELPERS = ROOT / "tests" / "pd_for_tests.py"
+TEST_COMPONENTS = ROOT / "tests" / "pd_for_tests.py"
 
 
 def scenario(mode, at=0.5):
@@ -22,7 +22,7 @@ def scenario(mode, at=0.5):
 time: {{stop: 1.0, step: 0.001}}
 components:
   src:
-    python: "{HELPERS}:Faulty"
+    python: "{TEST_COMPONENTS}:Faulty"
     parameters: {{mode: {mode}, at: {at}}}
   arm: {{fmu: "{fmu_file("TwoLinkArm")}"}}
 connections: [src.y -> arm.tau]

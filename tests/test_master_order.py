@@ -16,7 +16,7 @@ from cosim.pystep import PythonComponent
 from cosim.scenario import load
 from cosim.sources import Step
 
-HELPERS = ROOT / "tests" / "pd_for_tests.py"
+TEST_COMPONENTS = ROOT / "tests" / "pd_for_tests.py"
 DRIVE = "{tauMax: [60.0, 20.0], fv: [0.5, 0.3], fc: [0.2, 0.1]}"
 FAULT = "{tOnset: [0.3, 0.3]}"
 ARM = "parameters: {disturbance: true}\n    start: {q: [1.0, 1.0]}"
@@ -32,7 +32,7 @@ def chain_scenario(order, algorithm="gauss-seidel"):
     """controller -> fault -> drive -> arm, components declared in ``order``."""
     blocks = {
         "ref": "  ref: {source: reference57}",
-        "ctl": f'  ctl: {{python: "{HELPERS}:TestPD"}}',
+        "ctl": f'  ctl: {{python: "{TEST_COMPONENTS}:SimplePD"}}',
         "fault": f'  fault: {{fmu: "{fmu_file("ActuatorFault")}", parameters: {FAULT}}}',
         "drive": f'  drive: {{fmu: "{fmu_file("HarmonicDrive")}", parameters: {DRIVE}}}',
         "arm": f'  arm:\n    fmu: "{fmu_file("TwoLinkArm")}"\n    {ARM}',
@@ -55,7 +55,7 @@ time: {{stop: 0.8, step: 0.001}}
 components:
   ref: {{source: reference57}}
   ctl:
-    python: "{HELPERS}:ChainInOne"
+    python: "{TEST_COMPONENTS}:ChainInOne"
     parameters: {{onset: 0.3, tau_max: [60.0, 20.0], fv: [0.5, 0.3], fc: [0.2, 0.1]}}
   arm:
     fmu: "{fmu_file("TwoLinkArm")}"

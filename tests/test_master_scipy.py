@@ -24,7 +24,7 @@ time: {{start: 0, stop: {stop}, step: 0.001}}
 components:
   ref: {{source: reference57}}
   ctl:
-    python: "{pd}:TestPD"
+    python: "{pd}:SimplePD"
     period: {period}
     parameters: {{kp: 100.0, kd: 20.0}}
   arm:

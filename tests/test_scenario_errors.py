@@ -13,7 +13,7 @@ from pd_for_tests import write_scenario
 
 from cosim import cli
 
-HELPERS = ROOT / "tests" / "pd_for_tests.py"
+TEST_COMPONENTS = ROOT / "tests" / "pd_for_tests.py"
 
 
 def base():
@@ -23,7 +23,7 @@ def base():
         "time": {"start": 0.0, "stop": 0.01, "step": 0.001},
         "components": {
             "ref": {"source": "reference57"},
-            "ctl": {"python": f"{HELPERS}:TestPD", "parameters": {"kp": 100.0}},
+            "ctl": {"python": f"{TEST_COMPONENTS}:SimplePD", "parameters": {"kp": 100.0}},
             "arm": {"fmu": str(fmu_file("TwoLinkArm")), "parameters": {"disturbance": True},
                     "start": {"q": [1.0, 1.0]}},
         },
@@ -64,9 +64,9 @@ CASES = {
     "entry point without class": (edit("components.ctl.python", "cosim.sources:Nothing"),
                                   "components.ctl.python", "no StepFunction subclass 'Nothing'"),
     "unknown Python parameter": (edit("components.ctl.parameters.kq", 5.0),
-                                 "components.ctl.parameters.kq", "unknown parameter of TestPD"),
+                                 "components.ctl.parameters.kq", "unknown parameter of SimplePD"),
     "Python parameter refused by the class": (edit("components.ctl.parameters.kp", "high"),
-                                              "components.ctl.parameters", "TestPD:"),
+                                              "components.ctl.parameters", "SimplePD:"),
     "parameter refused by a project controller, named": (
         lambda doc: doc["components"]["ctl"].update(
             python="cosim.controllers.pd:ComputedTorquePd", parameters={"q_e": -1.0}) or doc,

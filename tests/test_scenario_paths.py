@@ -26,7 +26,7 @@ def make_project(tmp_path):
         "time": {"stop": 0.05, "step": 0.001},
         "components": {
             "ref": {"source": "reference57"},
-            "ctl": {"python": "../controllers/pd.py:TestPD"},
+            "ctl": {"python": "../controllers/pd.py:SimplePD"},
             "arm": {"fmu": "../models/Arm.fmu", "start": {"q": [1.0, 1.0]}},
         },
         "connections": ["ref.qRef -> ctl.qRef", "ref.dqRef -> ctl.dqRef", "ref.ddqRef -> ctl.ddqRef",

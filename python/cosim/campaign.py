@@ -589,7 +589,7 @@ def execute_run(spec: RunSpec, document: dict, file: str, requirements: list, ru
     (e.g. a controller's gain condition not met) are kept in the row; the recorded signals
     stay on the worker, only the metrics and the requirements' outcomes travel back.
     """
-    started = wallclock.perf_counter()
+    started, cpu_started = wallclock.perf_counter(), wallclock.process_time()
     row = {"run_id": spec.run_id, "variant": spec.variant, "index": spec.index,
            "grid_index": spec.grid_index, "sample": spec.sample, "seed": spec.seed,
            "values": _clean(spec.values), "metrics": {}, "requirements": [],
@@ -609,6 +609,7 @@ def execute_run(spec: RunSpec, document: dict, file: str, requirements: list, ru
     except Exception as err:  # a run's failure is data: recorded with its reason, not raised
         row["reason"] = f"{type(err).__name__}: {err}".splitlines()[0]
     row["wall_time"] = wallclock.perf_counter() - started
+    row["cpu_time"] = wallclock.process_time() - cpu_started
     row["worker"] = f"{socket.gethostname()}:{os.getpid()}"
     return row
 
@@ -651,6 +652,7 @@ CREATE TABLE IF NOT EXISTS runs (
     requirements_json TEXT NOT NULL,
     warnings_json TEXT NOT NULL,
     wall_time REAL,
+    cpu_time REAL,
     worker TEXT,
     finished_at REAL
 );
@@ -697,11 +699,12 @@ class ResultStore:
         """Store one run's row (replacing an older row of the same run)."""
         passed = row["status"] == "ok" and all(r["verdict"] == "pass" for r in row["requirements"])
         self.db.execute(
-            "INSERT OR REPLACE INTO runs VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)",
+            "INSERT OR REPLACE INTO runs VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)",
             (row["run_id"], row["variant"], row["index"], row["grid_index"], row["sample"], row["seed"],
              row["status"], row["reason"], int(passed), json.dumps(row["values"]),
              json.dumps(row["metrics"]), json.dumps(row["requirements"]),
-             json.dumps(row.get("warnings", [])), row.get("wall_time"), row.get("worker"), wallclock.time()))
+             json.dumps(row.get("warnings", [])), row.get("wall_time"), row.get("cpu_time"),
+             row.get("worker"), wallclock.time()))
 
     def rows(self) -> list[dict]:
         """Every stored row as a dict, in run order (variant, then index)."""
@@ -797,8 +800,8 @@ def _client(workers: int, scheduler: str | None):
 
     if scheduler:
         try:
-            return Client(scheduler, timeout="20s"), None
-        except OSError as err:
+            return Client(scheduler, timeout="10s"), None
+        except (OSError, ValueError) as err:
             raise CampaignError("--scheduler", f"cannot reach {scheduler}: {err}") from None
     cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
                            dashboard_address=":0")

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from pathlib import Path
 
@@ -50,6 +51,9 @@ def main(argv=None) -> int:
     except ScenarioError as err:
         print(f"error: {err}", file=sys.stderr)
         code = EXIT_BAD_INPUT
+    except BrokenPipeError:  # `cosim schema | head`: the reader left, nothing to report
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        code = EXIT_OK
     return code
 
 
@@ -119,8 +123,8 @@ def _run(args) -> int:
     results.write(out, built, result, indexes)
     if result.error is not None:
         print(f"error: run failed: {result.error}", file=sys.stderr)
-        print(f"results up to t = {result.time[-1] if len(result.time) else built.scenario.time.start:.6g} s "
-              f"written to {out}", file=sys.stderr)
+        last = result.time[-1] if len(result.time) else built.scenario.time.start
+        print(f"results up to t = {last:.6g} s written to {out}", file=sys.stderr)
         return EXIT_RUN_FAILED
     print(f"{built.scenario.name}: {result.steps} steps in {result.wall_time:.2f} s, results in {out}")
     for name, value in indexes.items():

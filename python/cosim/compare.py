@@ -123,13 +123,9 @@ class Run:
 
 def controller_info(function) -> dict:
     """What a run's summary must say about the controller: class, readings, warnings."""
-    info = {"class": type(function).__name__}
-    for key in ("coupling", "vartheta", "Delta", "Kp", "Kd"):
-        if hasattr(function, key):
-            value = getattr(function, key)
-            info[key] = list(value) if isinstance(value, tuple) else value
-    info["warnings"] = list(getattr(function, "warnings", []))
-    return info
+    if hasattr(function, "summary"):
+        return function.summary()
+    return {"class": type(function).__name__, "warnings": list(getattr(function, "warnings", []))}
 
 
 def _find(master, predicate):
@@ -197,7 +193,7 @@ def run_scenario(path, overrides=(), name=None) -> Run:
     drive = _find(master, lambda c: c.kind == "fmu" and "saturated[1]" in c.outputs)
     result = master.run()
     if not len(result.time):
-        raise ScenarioError("", f"run failed before the first sample: {result.error}", str(path))
+        raise result.error          # a RunError: the run failed before its first sample
     indexes = metrics_module.compute(result, built.metrics, built.window) if built.metrics else {}
     e = _columns(result, ctrl.name, "e")
     de = _columns(result, ctrl.name, "de")

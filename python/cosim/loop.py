@@ -110,6 +110,10 @@ class Schedule:
                 rest = [o for o in outputs if o in late]
             else:
                 early, rest = [], outputs
+            if component.kind == "fmu":  # connected first: one contiguous range to check
+                connected = set(master.links.values())
+                early.sort(key=lambda o: (name, o) not in connected)
+                rest.sort(key=lambda o: (name, o) not in connected)
             self.early[name], self.late[name] = early, rest
             for output in early + rest:
                 self.slot[(name, output)] = len(self.slot)
@@ -158,7 +162,11 @@ class Schedule:
         """Gather of the connected ones among ``outputs`` (None when none is connected)."""
         connected = set(self.master.links.values())
         indices = [self.slot[(component.name, o)] for o in outputs if (component.name, o) in connected]
-        return _gather(indices) if indices else None
+        if not indices:
+            return None
+        if indices == list(range(indices[0], indices[0] + len(indices))):
+            return itemgetter(slice(indices[0], indices[-1] + 1))  # one C-level slice
+        return _gather(indices)
 
     def _non_finite(self, component, call: str, t: float) -> RunError:
         """The :class:`RunError` naming the first connected output that is not finite."""

@@ -138,7 +138,7 @@ def ablation_rows(runs) -> list[dict]:
         sat = saturation_rows([r])
         rows.append({
             "variant": r.extra.get("variant", r.name), "tracks": "yes" if r.tracks else "no",
-            "max |e| t > 3 s (rad)": float(np.max(np.abs(r.e[late]))) if late.any() else None,
+            "max abs(e_i), t > 3 s (rad)": float(np.max(np.abs(r.e[late]))) if late.any() else None,
             "Ep": r.indexes.get("Ep"), "Etau": r.indexes.get("Etau"),
             "saturated j1 (%)": sat[0]["saturated, all samples (%)"] if sat else None,
             "saturated j2 (%)": sat[1]["saturated, all samples (%)"] if sat else None,
@@ -213,6 +213,10 @@ Plant and study set-up
 - Indexes (66)-(67) over the samples with 3 s < t <= 20 s, computed on the controller's own
   e, de, S and requested tau. S is each law's own sliding variable ((21) for the ISM laws,
   (63) for ANFTSMC), so Es is not the same quantity across rows.
+- AFTC-ISM's and RFTC-ISM's Ep (a few 1e-6 rad) move by about 10 % under rounding-level
+  changes (integrator tolerance, the order of floating-point operations), which the switching of
+  b(S) amplifies: read their first digit only. The smooth laws agree with an independent
+  Python/solve_ivp loop to 1e-5 (tests/test_compare.py).
 - Controller states (e_s, mu_I, estimates, varpi, chi_hat) are integrated by forward Euler at
   the sampling period, as a digital controller does; outputs at t_k use the states at t_k.
 
@@ -292,7 +296,8 @@ def findings_section5(results: dict) -> list[str]:
             f"of AFTC-ISM's Etau^2, carried by tau1 (RMS {split['AFTC-ISM']['RMS tau1 (N.m)']:.3g} N.m) and "
             f"tau2 (RMS {split['AFTC-ISM']['RMS tau2 (N.m)']:.3g} N.m).")
         g1 = sweep.get("gamma0=1 (no tau2)")
-        open_choices = [sweep[k]["Etau"] for k in ("Table 1 as specified", "coupling=delayed", "vartheta=0.1", "vartheta=10") if k in sweep]
+        open_keys = ("Table 1 as specified", "coupling=delayed", "vartheta=0.1", "vartheta=10")
+        open_choices = [sweep[k]["Etau"] for k in open_keys if k in sweep]
         lo, hi = min(open_choices), max(open_choices)
         inside = lo <= PUBLISHED["table2"]["AFTC-ISM"]["Etau"] <= hi
         if g1:
@@ -352,8 +357,9 @@ def findings_section6(results: dict) -> list[str]:
             f"(k0_hat at 20 s: {spec['k0_hat at stop (N.m)']:.3g} N.m).")
         nl2, nl1 = ab.get("no torque limits"), ab.get("1 ms sampling, no torque limits")
         if nl2 and nl1:
-            lines.append(f"- Without torque limits the Table 3 gains {'track' if nl2['tracks'] == 'yes' else 'do not track'} "
-                         f"at 2 ms sampling and {'track' if nl1['tracks'] == 'yes' else 'do not track'} at 1 ms.")
+            verdict = {"yes": "track", "no": "do not track"}
+            lines.append(f"- Without torque limits the Table 3 gains {verdict[nl2['tracks']]} at 2 ms sampling "
+                         f"and {verdict[nl1['tracks']]} at 1 ms.")
     sat = results["saturation6"]
     if sat:
         lines.append("- Saturation (share of samples with the request over the limit, joint 1 / joint 2): "

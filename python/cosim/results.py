@@ -16,7 +16,7 @@ from .fmu import sha256_of
 def write_timeseries(path: Path, result) -> None:
     """CSV: ``time`` then the recorded variables, named as in the scenario, full precision."""
     header = ",".join(["time"] + result.names)
-    table = np.column_stack([result.time, result.data]) if len(result.time) else np.zeros((0, 1 + len(result.names)))
+    table = np.hstack([np.asarray(result.time).reshape(-1, 1), result.data])
     np.savetxt(path, table, delimiter=",", header=header, comments="", fmt="%.17g")
 
 

@@ -1,6 +1,6 @@
 """The scenario schema: the one place that says what a scenario file may contain.
 
-A scenario is a YAML file (read with ``yaml.safe_load``) validated by :class:`Scenario`;
+A scenario is a YAML file (read with PyYAML's safe loader) validated by :class:`Scenario`;
 ``cosim schema`` prints the same definition as JSON Schema. Structural errors (unknown
 field, wrong type, missing field) are reported as :class:`~cosim.errors.ScenarioError` with
 the field path; what needs the FMUs or the Python classes (variable names, units, parameter
@@ -14,7 +14,9 @@ from pathlib import Path
 from typing import Annotated, Any, Literal, Optional, Union
 
 import yaml
-from pydantic import AfterValidator, BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+from pydantic import (
+    AfterValidator, BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator,
+)
 
 from .errors import ScenarioError
 from .sources import BY_NAME
@@ -25,6 +27,7 @@ SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 CONNECTION = re.compile(r"^\s*(\S+)\s*->\s*(\S+)\s*$")
 
+
 def _arrow(text: str) -> str:
     """A connection must read ``a.out -> b.in``."""
     if not CONNECTION.match(text):
@@ -34,14 +37,15 @@ def _arrow(text: str) -> str:
 
 Connection = Annotated[str, AfterValidator(_arrow)]
 
-Value = Union[bool, int, float, str, list[Any]]
-"""A parameter or start value: a number, a bool, a string, or a list (arrays, matrices)."""
+Value = Union[bool, int, Annotated[float, Field(allow_inf_nan=True)], str, list[Any]]
+"""A parameter or start value: a number, a bool, a string, or a list (arrays, matrices).
+NaN passes here so that the FMU or the class refuses it by name."""
 
 
 class Strict(BaseModel):
-    """Base: unknown fields are errors."""
+    """Base: unknown fields are errors, and so are NaN and infinite numbers."""
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
 
 
 class TimeSpan(Strict):

@@ -90,6 +90,10 @@ class Anftsmc(TrackingController):
         self.c_hat0 = tuple(check_real(n, f"c{i}_hat0", v) for i, v in enumerate((c0_hat0, c1_hat0, c2_hat0)))
         self.model = nominal_model(n, m1, m2, l1, l2, J1, J2, g, coriolis_as_printed)
 
+    def readings(self) -> dict:
+        """Whether the condition a > b of (63) holds."""
+        return {"a": self.a, "b": self.b, "a_gt_b": self.a > self.b}
+
     def reset(self) -> None:
         """Estimates back to their initial values."""
         self.c_hat = list(self.c_hat0)

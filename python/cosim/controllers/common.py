@@ -163,6 +163,15 @@ class TrackingController(StepFunction):
         self._t_last = None
         self.reset()
 
+    def summary(self) -> dict:
+        """What a run's summary should record about this controller: its class, the readings it
+        used (``readings``, per subclass) and its warnings."""
+        return {"class": type(self).__name__, **self.readings(), "warnings": list(getattr(self, "warnings", []))}
+
+    def readings(self) -> dict:
+        """The options and readings of the paper this instance uses (subclasses)."""
+        return {}
+
     def reset(self) -> None:
         """Reset the internal states (subclasses)."""
 

@@ -13,9 +13,11 @@
                -k1i x2i - a k4i Delta_i^(a-1) x2i     if |x1i| <  varsigma         (62) [reading]
 
 Readings (``equations.md``): phi2 is the usual integral-backstepping form (the printed one is
-scrambled); (62) switches on |x1i| and carries the factor a; ``Delta`` is a named parameter
-(default ``varsigma``, which makes phi1' continuous at the switch). varpi and chi_hat are
-integrated by forward Euler at the sampling period.
+scrambled); (62) switches on |x1i| and carries the factor a (``dphi1_form="reading"``, the
+default; ``"printed"`` switches on |x2i| and drops the factor a, as the extraction shows, and
+falls back to Delta where |x1i| = 0 to avoid the division by zero); ``Delta`` is a named
+parameter (default ``varsigma``, which makes phi1' continuous at the switch). varpi and
+chi_hat are integrated by forward Euler at the sampling period.
 """
 
 from __future__ import annotations
@@ -26,6 +28,9 @@ from .common import (
     TRACKING_INPUTS, TRACKING_UNITS, ControllerError, TrackingController, check_nonnegative,
     check_positive, check_real, joint_pair, mat_vec, nominal_model, sig, sign,
 )
+
+
+DPHI1_FORMS = ("reading", "printed")
 
 
 class Fibc(TrackingController):
@@ -51,6 +56,8 @@ class Fibc(TrackingController):
         Adaptation gains of (60); Table 1: 0.01.
     Delta : float or list of 2 or None
         The constant of (62) [not given]; None means ``varsigma``.
+    dphi1_form : {"reading", "printed"}
+        Form of (62): equations.md's reading (default) or the extraction as printed.
     m1, m2, l1, l2, J1, J2, g, coriolis_as_printed :
         The controller's nominal model M0(q), C0, G0.
     """
@@ -68,7 +75,7 @@ class Fibc(TrackingController):
     )
 
     def __init__(self, K1=3.0, K2=3.0, K3=3.0, K4=1.0, K5=1.0, K6=1.0, a=0.8, chi0=2.0, varpi0=0.0,
-                 eps=0.05, varsigma=0.05, v=0.01, Delta=None, m1=NOMINAL["m1"], m2=NOMINAL["m2"],
+                 eps=0.05, varsigma=0.05, v=0.01, Delta=None, dphi1_form="reading", m1=NOMINAL["m1"], m2=NOMINAL["m2"],
                  l1=NOMINAL["l1"], l2=NOMINAL["l2"], J1=NOMINAL["J1"], J2=NOMINAL["J2"],
                  g=NOMINAL["g"], coriolis_as_printed=False):
         n = self.name
@@ -82,7 +89,14 @@ class Fibc(TrackingController):
         self.varsigma = check_positive(n, "varsigma", varsigma)
         self.v = joint_pair(n, "v", v, check_nonnegative)
         self.Delta = joint_pair(n, "Delta", self.varsigma if Delta is None else Delta)
+        if dphi1_form not in DPHI1_FORMS:
+            raise ControllerError(f"{n}: parameter 'dphi1_form' must be one of {DPHI1_FORMS}, got {dphi1_form!r}")
+        self.dphi1_form = dphi1_form
         self.model = nominal_model(n, m1, m2, l1, l2, J1, J2, g, coriolis_as_printed)
+
+    def readings(self) -> dict:
+        """Delta and the form of (62)."""
+        return {"Delta": list(self.Delta), "dphi1_form": self.dphi1_form}
 
     def reset(self) -> None:
         """varpi and chi_hat back to their initial values."""
@@ -95,12 +109,15 @@ class Fibc(TrackingController):
         return tuple(-K1[i] * x1[i] - K4[i] * sig(x1[i], self.a) for i in range(2))
 
     def dphi1(self, x1, x2) -> tuple[float, float]:
-        """Singularity-free time derivative of phi1, (62)."""
+        """Singularity-free time derivative of phi1, (62), in the form ``dphi1_form``."""
         K1, K4, a = self.K[0], self.K[3], self.a
+        printed = self.dphi1_form == "printed"
+        factor = 1.0 if printed else a
         out = []
         for i in range(2):
-            base = abs(x1[i]) if abs(x1[i]) >= self.varsigma else self.Delta[i]
-            out.append(-K1[i] * x2[i] - a * K4[i] * base ** (a - 1.0) * x2[i])
+            switch = abs(x2[i]) if printed else abs(x1[i])
+            base = abs(x1[i]) if switch >= self.varsigma and x1[i] != 0.0 else self.Delta[i]
+            out.append(-K1[i] * x2[i] - factor * K4[i] * base ** (a - 1.0) * x2[i])
         return tuple(out)
 
     def phi2(self, z) -> tuple[float, float]:

@@ -113,25 +113,35 @@ class IntegralSlidingManifold:
         self.mu_I = (self.mu_I[0] + period * dmu_I[0], self.mu_I[1] + period * dmu_I[1])
 
 
-def solve_coupling(tau0, b, k, sigma, c, tol=1e-15, max_iter=200):
+def solve_coupling(tau0, b, k, sigma, c, tol=1e-15, max_iter=50):
     """Solve (26)-(27) with (30)/(46): tau1 = -b w, tau2 = -c b ||tau0 + tau1||,
     w = (k + sigma ||tau0 + tau2||)/(1 - sigma).
 
-    Both parts lie along -b, so w solves the scalar fixed point
-    ``w = (k + sigma ||tau0 - c ||tau0 - w b|| b||)/(1 - sigma)``, a contraction with factor at
-    most sigma c/(1 - sigma).
+    Both parts lie along -b (a unit vector), so w solves the scalar fixed point
+    ``w = F(w) = (k + sigma ||tau0 - c n1(w) b||)/(1 - sigma)``, ``n1(w) = ||tau0 - w b||``,
+    a contraction with |F'| <= sigma c/(1 - sigma) < 1. Newton's method on w - F(w) (with the
+    exact F') converges in a few iterations; where F' is undefined (a norm at 0) the step is a
+    plain fixed-point step.
 
     Returns
     -------
     w : float
         The magnitude of tau1.
     iterations : int
-        Fixed-point iterations used.
+        Iterations used.
     """
-    w = (k + sigma * norm(tau0)) / (1.0 - sigma)
+    p = tau0[0] * b[0] + tau0[1] * b[1]
+    gain = sigma / (1.0 - sigma)
+    w = (k + sigma * math.hypot(tau0[0], tau0[1])) / (1.0 - sigma)
     for iteration in range(1, max_iter + 1):
         n1 = math.hypot(tau0[0] - w * b[0], tau0[1] - w * b[1])
-        w_new = (k + sigma * math.hypot(tau0[0] - c * n1 * b[0], tau0[1] - c * n1 * b[1])) / (1.0 - sigma)
+        m = math.hypot(tau0[0] - c * n1 * b[0], tau0[1] - c * n1 * b[1])
+        F = (k + sigma * m) / (1.0 - sigma)
+        if n1 > 0.0 and m > 0.0:
+            dF = gain * (c * c * n1 - c * p) / m * (w - p) / n1
+            w_new = w - (w - F) / (1.0 - dF)
+        else:
+            w_new = F
         if abs(w_new - w) <= tol * (1.0 + abs(w_new)):
             return w_new, iteration
         w = w_new
@@ -190,7 +200,9 @@ class IsmController(TrackingController):
         self.gb2 = check_positive(n, "gb2", gb2)
         if not self.gb1 < self.gb2:
             raise ControllerError(f"{n}: parameters must satisfy gb1 < gb2, got gb1={gb1!r}, gb2={gb2!r}")
-        self.gamma0 = check_open_interval(n, "gamma0", gamma0, 0.0, 1.0 + 1e-12)
+        self.gamma0 = check_positive(n, "gamma0", gamma0)
+        if self.gamma0 > 1.0:
+            raise ControllerError(f"{n}: parameter 'gamma0' must satisfy 0 < gamma0 <= 1 (58), got {gamma0!r}")
         self.vartheta = check_positive(n, "vartheta", vartheta)
         if coupling not in COUPLINGS:
             raise ControllerError(f"{n}: parameter 'coupling' must be one of {COUPLINGS}, got {coupling!r}")
@@ -205,6 +217,10 @@ class IsmController(TrackingController):
                 f"{n}: coupling='solve' needs sigma c/(1 - sigma) < 1, got {self.contraction:.3g} "
                 f"(gb1={gb1!r}, gb2={gb2!r}, gamma0={gamma0!r}); use coupling='delayed'")
         self.manifold = IntegralSlidingManifold(self.alpha, self.beta, self.kappa, self.r, self.gamma1)
+
+    def readings(self) -> dict:
+        """coupling of (26)-(27), vartheta of (25), and the fixed point's contraction factor."""
+        return {"coupling": self.coupling, "vartheta": self.vartheta, "contraction": self.contraction}
 
     def reset(self) -> None:
         """Clear the delayed tau2 and the manifold states (set at the first sample)."""
@@ -247,7 +263,8 @@ class IsmController(TrackingController):
         if self.coupling == "solve":
             w, _ = solve_coupling(tau0, b, k, self.sigma, self.c)
         else:
-            w = (k + self.sigma * math.hypot(tau0[0] + self._tau2_prev[0], tau0[1] + self._tau2_prev[1])) / (1.0 - self.sigma)
+            t2p = self._tau2_prev                      # previous sample's tau2 in (30)/(46)
+            w = (k + self.sigma * math.hypot(tau0[0] + t2p[0], tau0[1] + t2p[1])) / (1.0 - self.sigma)
         tau1 = (-b[0] * w, -b[1] * w)                  # (26) / (45)
         n01 = math.hypot(tau0[0] + tau1[0], tau0[1] + tau1[1])
         tau2 = (-self.c * b[0] * n01, -self.c * b[1] * n01)   # (27)

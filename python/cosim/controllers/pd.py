@@ -69,6 +69,10 @@ class ComputedTorquePd(TrackingController):
         self.Kd = (gains[0][1], gains[1][1])
         self.model = nominal_model(n, m1, m2, l1, l2, J1, J2, g, coriolis_as_printed)
 
+    def readings(self) -> dict:
+        """The designed gains."""
+        return {"Kp": list(self.Kp), "Kd": list(self.Kd)}
+
     def _joint_poles(self, poles):
         """Per-joint pole pairs from the ``poles`` parameter."""
         if poles is None:
