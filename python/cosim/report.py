@@ -330,8 +330,7 @@ def write_campaign_report(folder: Path) -> Path:
               f"sign-off goal: pass rate >= {goal:.0%} on every requirement.", "",
               "## Pass rate per requirement", ""]
     header = ["requirement"] + list(groups)
-    table = [[n] + [f"{rates[v][n]:.1%}" + ("" if rates[v][n] >= goal else " (below goal)")
-                    for v in groups] for n in names]
+    table = [[n] + [_rate_cell(rates[v][n], goal, _errors(groups[v], n)) for v in groups] for n in names]
     table.append(["all requirements"] + [f"{rates[v]['all']:.1%}" for v in groups])
     table.append(["runs failed"] + [str(sum(r["status"] != "ok" for r in groups[v])) for v in groups])
     lines += [markdown_table(header, table), ""]
@@ -356,6 +355,17 @@ def write_campaign_report(folder: Path) -> Path:
               for v in groups]
     (folder / "junit.xml").write_bytes(junit_xml(suites))
     return report
+
+
+def _errors(group: list[dict], name: str) -> int:
+    """How many runs of a group could not evaluate requirement ``name`` (verdict error)."""
+    return sum(1 for row in group for e in row["requirements"] if e["name"] == name and e["verdict"] == "error")
+
+
+def _rate_cell(rate: float, goal: float, errors: int) -> str:
+    """A pass-rate cell: the rate, whether it is below the goal, and the runs not evaluable."""
+    cell = f"{rate:.1%}" + ("" if rate >= goal else " (below goal)")
+    return cell + (f", {errors} not evaluable" if errors else "")
 
 
 def _metric_section(folder: Path, rows, groups) -> list[str]:
