@@ -3,8 +3,9 @@
 Three measurements on the same machine, same FMU files, 20 000 steps of 1 ms each:
 
 1. ``fmpy.simulate_fmu`` on the TwoLinkArm FMU alone (Co-Simulation, output_interval = 1 ms,
-   which is its communication step; see shared/design/fmi-tools.md);
-2. the master on the same FMU alone (same start values and parameters, q and dq recorded);
+   which is its communication step; see shared/design/fmi-tools.md), recording all outputs
+   (its default) and recording q and dq only;
+2. the master on the same FMU alone (same start values and parameters, same outputs);
 3. the master on the full Section 5 loop (scenarios/section5.yaml: reference, Python
    controller, ActuatorFault, HarmonicDrive, TwoLinkArm).
 
@@ -39,23 +40,25 @@ STOP, STEP = 20.0, 1e-3
 STEPS = round(STOP / STEP)
 
 
-def fmpy_arm() -> float:
-    """Wall time of fmpy.simulate_fmu on the arm alone, s."""
+STATES = ["q[1]", "q[2]", "dq[1]", "dq[2]"]
+
+
+def fmpy_arm(output=STATES) -> float:
+    """Wall time of fmpy.simulate_fmu on the arm alone, s (``output=None``: all outputs)."""
     began = time.perf_counter()
     simulate_fmu(str(ARM), stop_time=STOP, output_interval=STEP, fmi_type="CoSimulation",
-                 start_values={"q[1]": 1.0, "q[2]": 1.0, "disturbance": True},
-                 output=["q[1]", "q[2]", "dq[1]", "dq[2]"])
+                 start_values={"q[1]": 1.0, "q[2]": 1.0, "disturbance": True}, output=output)
     return time.perf_counter() - began
 
 
-def master_arm() -> tuple[float, float]:
-    """(total, loop) wall time of the master on the arm alone, s."""
+def master_arm(output=STATES) -> tuple[float, float]:
+    """(total, loop) wall time of the master on the arm alone, s (``output=None``: all)."""
     began = time.perf_counter()
     arm = FmuComponent("arm", ARM)
     arm.add_setting("components.arm.parameters", "disturbance", True, "parameters")
     arm.add_setting("components.arm.start", "q", [1.0, 1.0], "start")
-    master = Master([arm], [], 0.0, STOP, STEP,
-                    record=["arm.q[1]", "arm.q[2]", "arm.dq[1]", "arm.dq[2]"])
+    record = None if output is None else [f"arm.{name}" for name in output]
+    master = Master([arm], [], 0.0, STOP, STEP, record=record)
     result = master.run()
     assert result.error is None, result.error
     return time.perf_counter() - began, result.wall_time
@@ -89,12 +92,17 @@ def main() -> None:
     parser.add_argument("--repeat", type=int, default=5)
     args = parser.parse_args()
     fmpy_times, arm_times, loop_times, controller_times = [], [], [], []
+    fmpy_all_times, arm_all_times = [], []
     for _ in range(args.repeat):
         fmpy_times.append(fmpy_arm())
         arm_times.append(master_arm())
+        fmpy_all_times.append(fmpy_arm(None))
+        arm_all_times.append(master_arm(None))
         loop_times.append(master_section5())
         controller_times.append(controller_alone())
     controller_t = statistics.median(controller_times)
+    fmpy_all = statistics.median(fmpy_all_times)
+    arm_all = statistics.median(t for t, _ in arm_all_times)
     fmpy_t = statistics.median(fmpy_times)
     arm_total = statistics.median(t for t, _ in arm_times)
     arm_loop = statistics.median(t for _, t in arm_times)
@@ -102,6 +110,13 @@ def main() -> None:
     s5_loop = statistics.median(t for _, t in loop_times)
     us = 1e6 / STEPS
     print(f"{STEPS} steps of {STEP * 1e3:g} ms, median of {args.repeat} runs")
+    print("arm alone, recording all 9 outputs:")
+    print(f"  fmpy.simulate_fmu                   : {fmpy_all * us:7.2f} us/step")
+    print(f"  master (whole call)                 : {arm_all * us:7.2f} us/step  "
+          f"ratio {arm_all / fmpy_all:.2f}  (goal <= 0.5)")
+    print(f"  Section 5 loop / fmpy arm alone     : {s5_total / fmpy_all:.2f} (whole call), "
+          f"{s5_loop / fmpy_all:.2f} (loop only)  (goal < 1.5)")
+    print("arm alone, recording q and dq (the Section 5 scenario records these and more):")
     print(f"  fmpy.simulate_fmu, arm alone        : {fmpy_t * us:7.2f} us/step")
     print(f"  master, arm alone  (whole call)     : {arm_total * us:7.2f} us/step  "
           f"ratio {arm_total / fmpy_t:.2f}  (goal <= 0.5)")

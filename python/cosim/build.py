@@ -80,6 +80,7 @@ def build(scenario: Scenario, file: str | Path) -> Built:
 
 
 def _build(scenario: Scenario, file: Path) -> Built:
+    """Components, scalar connections, recording and metrics, then the master."""
     step = scenario.time.step
     components = []
     for name, spec in scenario.components.items():

@@ -57,6 +57,7 @@ class TimeSpan(Strict):
 
     @model_validator(mode="after")
     def _stop_after_start(self):
+        """time.stop > time.start."""
         if not self.stop > self.start:
             raise ValueError(f"stop ({self.stop}) must be after start ({self.start})")
         return self
@@ -82,6 +83,7 @@ class Component(Strict):
 
     @model_validator(mode="after")
     def _one_kind(self):
+        """Exactly one of fmu, python, source; start values only for FMUs."""
         kinds = [k for k in ("fmu", "python", "source") if getattr(self, k) is not None]
         if len(kinds) != 1:
             raise ValueError("give exactly one of fmu, python, source"
@@ -122,6 +124,7 @@ class Metrics(Strict):
 
     @model_validator(mode="after")
     def _window_order(self):
+        """The metrics window ends after it starts."""
         if self.window is not None and not self.window[1] > self.window[0]:
             raise ValueError(f"window end ({self.window[1]}) must be after its start "
                              f"({self.window[0]})")
@@ -146,6 +149,7 @@ class Scenario(Strict):
     @field_validator("components")
     @classmethod
     def _names(cls, components):
+        """Component names are identifiers (they prefix variable names)."""
         for name in components:
             if not NAME.match(name):
                 raise ValueError(f"component name '{name}' must be an identifier")
