@@ -44,6 +44,11 @@ class ArmModel:
         Gravity, m/s^2 (0 for a horizontal SCARA).
     coriolis_as_printed : bool
         False: the passivity-consistent C (equations.md's reading). True: (53) as printed.
+
+    Attributes
+    ----------
+    W : tuple of float
+        W1..W6 of (55), computed once.
     """
 
     m1: float = SECTION5["m1"]
@@ -55,11 +60,9 @@ class ArmModel:
     g: float = SECTION5["g"]
     coriolis_as_printed: bool = False
 
-    @property
-    def W(self) -> tuple[float, float, float, float, float, float]:
-        """W1..W6 of (55)."""
+    def __post_init__(self):
         W3 = self.m2 * self.l2**2
-        return (
+        W = (
             (self.m1 + self.m2) * self.l1**2 + self.m2 * self.l2**2 + self.J1,
             self.m2 * self.l1 * self.l2,
             W3,
@@ -67,6 +70,7 @@ class ArmModel:
             (self.m1 + self.m2) * self.l1 * self.g,
             self.m2 * self.l2 * self.g,
         )
+        object.__setattr__(self, "W", W)  # computed once: the controllers read it every sample
 
     def M(self, q):
         """Inertia matrix (52)."""

@@ -6,9 +6,11 @@ Exit codes: 0 success, 1 the run failed, 2 the scenario or the command line is w
 from __future__ import annotations
 
 import argparse
+import importlib
 import json
 import os
 import sys
+import warnings
 from pathlib import Path
 
 from .errors import RunError, ScenarioError
@@ -17,6 +19,16 @@ EXIT_OK, EXIT_RUN_FAILED, EXIT_BAD_INPUT = 0, 1, 2
 SECONDS_PER_STEP = (1e-6, 3e-6)
 """Expected wall time of a base step: fixed part, and part per component (measured by
 benchmarks/master_overhead.py); a run expected to take over a second shows a progress bar."""
+
+
+DELEGATED = {
+    "compare": ("cosim.compare", "main_compare",
+                "run several scenarios; the paper's tables and figures"),
+    "verify": ("cosim.report", "main_verify", "run scenarios and check their requirements"),
+    "sweep": ("cosim.campaign", "main_sweep", "run a verification campaign (grid, Monte Carlo) on Dask"),
+    "report": ("cosim.report", "main_report", "write a campaign's report"),
+}
+"""Subcommands whose own modules parse their arguments (``cosim COMMAND -h``)."""
 
 
 def parser() -> argparse.ArgumentParser:
@@ -39,11 +51,28 @@ def parser() -> argparse.ArgumentParser:
     info = commands.add_parser("info", help="describe an FMU's variables and dependencies")
     info.add_argument("fmu", type=Path)
     commands.add_parser("schema", help="print the scenario JSON Schema")
+    for name, (_, _, text) in DELEGATED.items():
+        commands.add_parser(name, help=text + f" (cosim {name} -h)", add_help=False)
     return top
+
+
+def _one_line_warning(message, category, filename, lineno, file=None, line=None):
+    """A user-facing warning (e.g. a controller's parameter condition) on one line."""
+    print(f"warning: {message}", file=file or sys.stderr)
 
 
 def main(argv=None) -> int:
     """Entry point of the ``cosim`` console script; returns the exit code."""
+    with warnings.catch_warnings():
+        warnings.showwarning = _one_line_warning
+        return _dispatch(sys.argv[1:] if argv is None else list(argv))
+
+
+def _dispatch(argv: list) -> int:
+    """Run one subcommand."""
+    if argv and argv[0] in DELEGATED:
+        module, function, _ = DELEGATED[argv[0]]
+        return getattr(importlib.import_module(module), function)(argv[1:])
     args = parser().parse_args(argv)
     handlers = {"run": _run, "validate": _validate, "info": _info, "schema": _schema}
     try:

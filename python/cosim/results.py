@@ -25,6 +25,17 @@ def _finite_or_none(value: float):
     return value if math.isfinite(value) else None
 
 
+def _python_summaries(built) -> dict:
+    """What each Python component reports of itself (a controller: the readings it used, such
+    as the tau1/tau2 coupling of (26)-(27), and its warnings)."""
+    out = {}
+    for name, component in built.master.components.items():
+        report = getattr(getattr(component, "function", None), "summary", None)
+        if component.kind == "python" and callable(report):
+            out[name] = report()
+    return out
+
+
 def summary(built, result, metrics: dict[str, float]) -> dict:
     """The content of ``summary.json``."""
     scenario = built.scenario
@@ -40,6 +51,7 @@ def summary(built, result, metrics: dict[str, float]) -> dict:
         "wall_time": result.wall_time,
         "metrics": {k: _finite_or_none(v) for k, v in metrics.items()},
         "metrics_window": list(built.window) if built.metrics else None,
+        "components": _python_summaries(built),
     }
     if result.error is not None:
         error = result.error

@@ -19,6 +19,7 @@ from pydantic import (
 )
 
 from .errors import ScenarioError
+from .requirements import KINDS, Requirements
 from .sources import BY_NAME
 
 SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
@@ -145,6 +146,9 @@ class Scenario(Strict):
         "`src.output -> dst.input`; `src.q -> dst.q` connects whole arrays element by element."))
     record: Record = Field(default_factory=Record)
     metrics: Optional[Metrics] = None
+    requirements: Requirements = Field(default_factory=list, description=(
+        "Named checks on recorded signals and metrics, evaluated by `cosim verify` and "
+        "`cosim sweep` (docs/verification.md)."))
 
     @field_validator("components")
     @classmethod
@@ -171,6 +175,8 @@ def field_path(loc) -> str:
     for item in loc:
         if isinstance(item, int):
             parts.append(f"[{item}]")
+        elif item in KINDS:  # the union's tag: requirements[0].max, not requirements[0].bound.max
+            continue
         else:
             parts.append(("." if parts else "") + str(item))
     return "".join(parts)
