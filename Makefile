@@ -16,10 +16,13 @@ DIST    := fmus/dist
 FMUS    := $(MODELS:%=$(DIST)/%.fmu)
 FUZZERS := $(MODELS:%=$(BUILD)/asan/fuzz_%)
 COMMON  := fmus/common/fmi2_glue.c fmus/common/model.h
+KERNEL  := python/cosim/_kernel.so
 
-.PHONY: all venv fmus asan run test paper benchmarks clean
+.PHONY: all venv fmus kernel asan run test paper benchmarks clean
 
-all: fmus
+all: fmus kernel
+
+.SECONDARY: $(MODELS:%=$(BUILD)/lib/%.so)
 
 venv: $(STAMP)
 
@@ -35,6 +38,12 @@ $(STAMP): requirements.lock pyproject.toml
 FMI_INC = $(shell $(PY) -c "import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), 'c-code'))")
 
 fmus: $(FMUS)
+
+# The master's compiled inner loop of FMU calls (python/cosim/kernel.py).
+kernel: $(KERNEL)
+
+$(KERNEL): python/cosim/kernel.c $(STAMP)
+	$(CC) $(CFLAGS) -shared -I$(FMI_INC) -o $@ $< -lm
 
 $(BUILD)/lib/%.so: fmus/%/model.c fmus/%/config.h $(COMMON) $(STAMP)
 	@mkdir -p $(dir $@)
@@ -59,17 +68,17 @@ $(BUILD)/asan/fuzz_%: tests/fuzz/fmi_fuzz.c fmus/%/model.c fmus/%/config.h $(COM
 	$(CC) $(ASFLAGS) -I$(FMI_INC) -Ifmus/common -Ifmus/$* -o $@ \
 	    tests/fuzz/fmi_fuzz.c fmus/common/fmi2_glue.c fmus/$*/model.c -lm
 
-run: $(STAMP) fmus
+run: $(STAMP) fmus kernel
 	$(VENV)/bin/cosim run scenarios/section5.yaml --out results/section5
 
-test: $(STAMP) fmus asan
+test: $(STAMP) fmus kernel asan
 	$(VENV)/bin/pytest -q
 
-paper: $(STAMP) fmus
+paper: $(STAMP) fmus kernel
 	$(PY) -m cosim.paper --out reports/paper
 
-benchmarks: $(STAMP) fmus
+benchmarks: $(STAMP) fmus kernel
 	$(PY) benchmarks/master_overhead.py
 
 clean:
-	rm -rf $(BUILD) $(DIST) results
+	rm -rf $(BUILD) $(DIST) $(KERNEL) results

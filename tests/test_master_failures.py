@@ -3,6 +3,7 @@ recorded so far written; summary.json with status failed and the reason."""
 
 from __future__ import annotations
 
+import ctypes
 import json
 
 import numpy as np
@@ -95,13 +96,17 @@ def test_fmu_discard_stops_the_run(tmp_path, capsys, monkeypatch):
     """fmi2DoStep returning fmi2Discard (2) is a failure like fmi2Error."""
     original = FmuComponent._bind_raw_functions
 
+    prototype = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_double, ctypes.c_double,
+                                 ctypes.c_int)
+
     def bind_with_discard(self):
         original(self)
         real = self.do_step
 
         def do_step(comp, t, h, flag):
-            return 2 if t.value >= 0.3 - 1e-12 else real(comp, t, h, flag)
-        self.do_step = do_step
+            return 2 if t >= 0.3 - 1e-12 else real(ctypes.c_void_p(comp), ctypes.c_double(t),
+                                                   ctypes.c_double(h), flag)
+        self.do_step = prototype(do_step)  # a C function pointer, as the master's kernel calls it
 
     monkeypatch.setattr(FmuComponent, "_bind_raw_functions", bind_with_discard)
     code, err, summary, _ = run_failing(tmp_path, capsys, "nan", at=10.0)

@@ -17,6 +17,7 @@ from operator import itemgetter
 import numpy as np
 
 from .errors import RunError
+from .kernel import OP_GET, OP_SET, OP_SNAPSHOT, OP_STEP, Op, Segment
 
 
 @dataclass
@@ -128,35 +129,23 @@ class Schedule:
 
     # -- closures ---------------------------------------------------------------------------
 
-    def _view(self, component, outputs):
-        """(value references, n, writable view into the slot array) for an FMU read."""
-        n = len(outputs)
-        vrs = (ctypes.c_uint * n)(*[component.vr(o) for o in outputs])
-        offset = self.slot[(component.name, outputs[0])]
-        view = (ctypes.c_double * n).from_buffer(self.values, offset * 8)
-        return vrs, ctypes.c_size_t(n), view
+    def _address(self, function) -> int:
+        """The C address of a ctypes function."""
+        return ctypes.cast(function, ctypes.c_void_p).value
 
-    def _fmu_read(self, component, outputs):
-        """Closure: fmi2GetReal of ``outputs`` straight into their slots."""
-        vrs, n, view = self._view(component, outputs)
-        get, comp = component.get_real, component.comp_arg
-        checked = self._finite_check(component, outputs)
-        values = self.values
-        if checked is None:
-            def read(t):
-                status = get(comp, vrs, n, view)
-                if status > 1:
-                    raise component.fail(status, "fmi2GetReal", t)
-            return read
+    def _connected_count(self, component, outputs) -> int:
+        """How many of ``outputs`` are connected; _assign_slots puts them first."""
+        connected = set(self.master.links.values())
+        return sum((component.name, o) in connected for o in outputs)
 
-        def read(t):
-            status = get(comp, vrs, n, view)
-            if status > 1:
-                raise component.fail(status, "fmi2GetReal", t)
-            total = sum(checked(values))
-            if total - total != 0.0:
-                raise self._non_finite(component, "fmi2GetReal", t)
-        return read
+    def _fmu_read(self, component, outputs) -> Op:
+        """fmi2GetReal of ``outputs`` straight into their slots; connected ones must be finite."""
+        vrs = (ctypes.c_uint * len(outputs))(*[component.vr(o) for o in outputs])
+        fields = dict(kind=OP_GET, component=component.comp, getReal=self._address(component.get_real),
+                      vr=ctypes.addressof(vrs), n=len(outputs),
+                      offset=self.slot[(component.name, outputs[0])],
+                      check=self._connected_count(component, outputs))
+        return Op(component, "fmi2GetReal", fields, [vrs])
 
     def _finite_check(self, component, outputs):
         """Gather of the connected ones among ``outputs`` (None when none is connected)."""
@@ -183,47 +172,25 @@ class Schedule:
         names = [i for i in component.inputs if (component.name, i) in self.master.links]
         return [self.slot[self.master.links[(component.name, i)]] for i in names], names
 
-    def _fmu_evaluate(self, component):
-        """Closure: set the connected inputs, then read the late outputs (phase 2)."""
+    def _fmu_evaluate(self, component) -> list:
+        """Set the connected inputs, then read the late outputs (phase 2)."""
         indices, names = self._sources(component)
-        source = self.snapshot if self.jacobi else self.values
-        in_vrs = (ctypes.c_uint * len(names))(*[component.vr(i) for i in names])
-        n_in = ctypes.c_size_t(len(names))
-        if indices == list(range(indices[0], indices[0] + len(indices))):
-            # the sources are consecutive slots: fmi2SetReal reads them in place
-            in_buf = (ctypes.c_double * len(names)).from_buffer(source, indices[0] * 8)
-            gather = None
-        else:
-            in_buf = (ctypes.c_double * len(names))()
-            gather = _gather(indices)
-        put, comp = component.set_real, component.comp_arg
         late = self.late[component.name]
-        if not late:
-            def evaluate(t):
-                if gather is not None:
-                    in_buf[:] = gather(source)
-                status = put(comp, in_vrs, n_in, in_buf)
-                if status > 1:
-                    raise component.fail(status, "fmi2SetReal", t)
-            return evaluate
-        vrs, n, view = self._view(component, late)
-        get = component.get_real
-        checked = self._finite_check(component, late) or (lambda values: ())
-        values = self.values
-
-        def evaluate(t):
-            if gather is not None:
-                in_buf[:] = gather(source)
-            status = put(comp, in_vrs, n_in, in_buf)
-            if status > 1:
-                raise component.fail(status, "fmi2SetReal", t)
-            status = get(comp, vrs, n, view)
-            if status > 1:
-                raise component.fail(status, "fmi2GetReal", t)
-            total = sum(checked(values))
-            if total - total != 0.0:
-                raise self._non_finite(component, "fmi2GetReal", t)
-        return evaluate
+        reads = [self._fmu_read(component, late)] if late else []
+        if not names:
+            return reads
+        vrs = (ctypes.c_uint * len(names))(*[component.vr(i) for i in names])
+        keep = [vrs]
+        fields = dict(kind=OP_SET, component=component.comp, setReal=self._address(component.set_real),
+                      vr=ctypes.addressof(vrs), n=len(names), fromSnapshot=int(self.jacobi))
+        if indices == list(range(indices[0], indices[0] + len(indices))):
+            fields["offset"] = indices[0]  # consecutive sources: fmi2SetReal reads them in place
+        else:
+            gather = (ctypes.c_long * len(indices))(*indices)
+            buffer = (ctypes.c_double * len(indices))()
+            keep += [gather, buffer]
+            fields.update(offset=-1, gather=ctypes.addressof(gather), buffer=ctypes.addressof(buffer))
+        return [Op(component, "fmi2SetReal", fields, keep)] + reads
 
     def _python_step(self, component):
         """Closure: ``outputs = step(t, inputs)`` written into the component's slots."""
@@ -249,18 +216,11 @@ class Schedule:
                 raise self._non_finite(component, "step", t)
         return evaluate
 
-    def _fmu_advance(self, component):
-        """Closure: fmi2DoStep(t, period)."""
-        do_step, comp = component.do_step, component.comp_arg
-        h = ctypes.c_double(component.period * self.master.step)
-        now = ctypes.c_double(0.0)
-
-        def advance(t):
-            now.value = t
-            status = do_step(comp, now, h, 1)
-            if status > 1:
-                raise component.fail(status, "fmi2DoStep", t)
-        return advance
+    def _fmu_advance(self, component) -> Op:
+        """fmi2DoStep(t, period)."""
+        fields = dict(kind=OP_STEP, component=component.comp, doStep=self._address(component.do_step),
+                      h=component.period * self.master.step)
+        return Op(component, "fmi2DoStep", fields)
 
     def _compile(self) -> None:
         """Per residue of k modulo the periods' least common multiple: the list of closures
@@ -270,36 +230,46 @@ class Schedule:
         phase1, phase2, advance = [], [], []
         for c in components:
             if c.kind == "fmu" and self.early[c.name]:
-                phase1.append((c, self._fmu_read(c, self.early[c.name])))
+                phase1.append((c, [self._fmu_read(c, self.early[c.name])]))
         for c in components:
             if c.kind == "python" and not c.direct_feedthrough:
-                phase1.append((c, self._python_step(c)))
+                phase1.append((c, [self._python_step(c)]))
         if self.jacobi:
-            phase1.append((None, self._take_snapshot()))
+            phase1.append((None, [self._take_snapshot()]))
         for name in master.order:
             c = master.components[name]
-            phase2.append((c, self._python_step(c) if c.kind == "python" else self._fmu_evaluate(c)))
+            phase2.append((c, [self._python_step(c)] if c.kind == "python" else self._fmu_evaluate(c)))
         for c in components:
             if c.kind == "fmu":
-                advance.append((c, self._fmu_advance(c)))
+                advance.append((c, [self._fmu_advance(c)]))
         self.cycle = math.lcm(*[c.period for c in components]) if components else 1
         self.evaluate = [self._due(phase1 + phase2, r) for r in range(self.cycle)]
         self.advance = [self._due(advance, r) for r in range(self.cycle)]
         self._compile_checks()
 
     def _due(self, ops, r):
-        """The closures of components due at residue ``r`` (None marks the snapshot)."""
-        return [op for c, op in ops if c is None or r % c.period == 0]
+        """The closures of components due at residue ``r`` (None marks the snapshot), with
+        consecutive FMU calls fused."""
+        return self._fuse([op for c, group in ops if c is None or r % c.period == 0 for op in group])
 
-    def _take_snapshot(self):
-        """Closure: copy the slot array (Jacobi: inputs read the start-of-step values)."""
-        dst, src = self.snapshot, self.values
-        size = ctypes.sizeof(self.values)
-        memmove = ctypes.memmove
+    def _take_snapshot(self) -> Op:
+        """Copy the slot array (Jacobi: inputs read the start-of-step values)."""
+        return Op(None, "snapshot", dict(kind=OP_SNAPSHOT, offset=self.n_slots))
 
-        def snapshot(t):
-            memmove(dst, src, size)
-        return snapshot
+    def _fuse(self, items) -> list:
+        """Closures for one residue: each run of consecutive FMU ops becomes one kernel call."""
+        closures, run = [], []
+        snapshot = self.snapshot if self.jacobi else self.values
+        for item in items + [None]:
+            if isinstance(item, Op):
+                run.append(item)
+                continue
+            if run:
+                closures.append(Segment(run, self.values, snapshot, self._non_finite).closure())
+                run = []
+            if item is not None:
+                closures.append(item)
+        return closures
 
     def _compile_checks(self) -> None:
         """The slot of each recorded variable."""

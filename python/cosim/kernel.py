@@ -1,0 +1,122 @@
+"""The compiled inner loop of FMU calls (``kernel.c``, built by ``make`` into ``_kernel.so``).
+
+:mod:`cosim.loop` describes every FMU call of a step as an :class:`Op`; each run of
+consecutive ops between two Python components becomes one :class:`Segment`, one call into C.
+"""
+
+from __future__ import annotations
+
+import ctypes
+from dataclasses import dataclass, field
+from pathlib import Path
+
+
+LIBRARY = Path(__file__).with_name("_kernel.so")
+
+OP_GET, OP_SET, OP_STEP, OP_SNAPSHOT = 0, 1, 2, 3
+KERNEL_STATUS, KERNEL_NON_FINITE = 1, 2
+
+
+class OpStruct(ctypes.Structure):
+    """The C ``Op`` of kernel.c, field for field."""
+
+    _fields_ = [
+        ("kind", ctypes.c_int),
+        ("component", ctypes.c_void_p),
+        ("getReal", ctypes.c_void_p),
+        ("setReal", ctypes.c_void_p),
+        ("doStep", ctypes.c_void_p),
+        ("vr", ctypes.c_void_p),
+        ("n", ctypes.c_size_t),
+        ("offset", ctypes.c_long),
+        ("gather", ctypes.c_void_p),
+        ("buffer", ctypes.c_void_p),
+        ("fromSnapshot", ctypes.c_int),
+        ("check", ctypes.c_size_t),
+        ("h", ctypes.c_double),
+    ]
+
+
+@dataclass
+class Op:
+    """One FMU call of a step: what to call, on which slots, and how to name a failure.
+
+    Attributes
+    ----------
+    component : cosim.fmu.FmuComponent or None
+        The FMU (None for the Jacobi snapshot).
+    call : str
+        ``fmi2GetReal``, ``fmi2SetReal``, ``fmi2DoStep`` or ``snapshot``.
+    fields : dict
+        Values of the :class:`OpStruct` fields.
+    keep : list
+        ctypes objects the struct points into, kept alive with it.
+    """
+
+    component: object
+    call: str
+    fields: dict
+    keep: list = field(default_factory=list)
+
+
+def _load():
+    if not LIBRARY.exists():
+        raise RuntimeError(f"{LIBRARY} is missing: build it with `make` (target kernel)")
+    lib = ctypes.CDLL(str(LIBRARY))
+    run = lib.kernel_run
+    run.restype = ctypes.c_int
+    run.argtypes = [ctypes.POINTER(OpStruct), ctypes.c_int, ctypes.c_double,
+                    ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p]
+    return run
+
+
+_run = None
+
+
+def kernel_run():
+    """The C function ``kernel_run``, loaded once."""
+    global _run
+    if _run is None:
+        _run = _load()
+    return _run
+
+
+class Segment:
+    """A run of consecutive :class:`Op` executed by one ``kernel_run`` call.
+
+    Parameters
+    ----------
+    ops : list of Op
+    values, snapshot : ctypes arrays of double
+        The slot array, and the start-of-step copy (Jacobi; may equal ``values``).
+    non_finite : callable
+        ``non_finite(component, call, t) -> RunError`` naming the offending output.
+    """
+
+    def __init__(self, ops, values, snapshot, non_finite):
+        self.ops = ops
+        self.table = (OpStruct * len(ops))(*[OpStruct(**op.fields) for op in ops])
+        self.values, self.snapshot = values, snapshot
+        self.non_finite = non_finite
+        self.failed, self.status = ctypes.c_int(0), ctypes.c_int(0)
+
+    def closure(self):
+        """``step(t)``: execute the ops at time t; raise :class:`RunError` on a failure."""
+        run = kernel_run()
+        table, count = self.table, len(self.ops)
+        values = ctypes.addressof(self.values)
+        snapshot = ctypes.addressof(self.snapshot)
+        failed, status = ctypes.addressof(self.failed), ctypes.addressof(self.status)
+
+        def step(t):
+            code = run(table, count, t, values, snapshot, failed, status)
+            if code:
+                raise self.failure(code, t)
+        return step
+
+    def failure(self, code: int, t: float):
+        """The :class:`~cosim.errors.RunError` of the op that failed at time t."""
+        op = self.ops[self.failed.value]
+        if code == KERNEL_STATUS:
+            return op.component.fail(self.status.value, op.call, t)
+        return self.non_finite(op.component, op.call, t)
