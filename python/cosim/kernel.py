@@ -51,12 +51,15 @@ class Op:
         Values of the :class:`OpStruct` fields.
     keep : list
         ctypes objects the struct points into, kept alive with it.
+    time_offset : float
+        Added to the segment's time when a failure is reported (an op run ahead of its step).
     """
 
     component: object
     call: str
     fields: dict
     keep: list = field(default_factory=list)
+    time_offset: float = 0.0
 
 
 def _load():
@@ -65,8 +68,7 @@ def _load():
     lib = ctypes.CDLL(str(LIBRARY))
     run = lib.kernel_run
     run.restype = ctypes.c_int
-    run.argtypes = [ctypes.POINTER(OpStruct), ctypes.c_int, ctypes.c_double,
-                    ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p]
+    run.argtypes = None  # arguments are passed as ready ctypes objects: no conversion per call
     return run
 
 
@@ -103,13 +105,14 @@ class Segment:
     def closure(self):
         """``step(t)``: execute the ops at time t; raise :class:`RunError` on a failure."""
         run = kernel_run()
-        table, count = self.table, len(self.ops)
-        values = ctypes.addressof(self.values)
-        snapshot = ctypes.addressof(self.snapshot)
-        failed, status = ctypes.addressof(self.failed), ctypes.addressof(self.status)
+        table, count = self.table, ctypes.c_int(len(self.ops))
+        values, snapshot = ctypes.byref(self.values), ctypes.byref(self.snapshot)
+        failed, status = ctypes.byref(self.failed), ctypes.byref(self.status)
+        now = ctypes.c_double(0.0)
 
         def step(t):
-            code = run(table, count, t, values, snapshot, failed, status)
+            now.value = t
+            code = run(table, count, now, values, snapshot, failed, status)
             if code:
                 raise self.failure(code, t)
         return step
@@ -117,6 +120,7 @@ class Segment:
     def failure(self, code: int, t: float):
         """The :class:`~cosim.errors.RunError` of the op that failed at time t."""
         op = self.ops[self.failed.value]
+        t = t + op.time_offset
         if code == KERNEL_STATUS:
             return op.component.fail(self.status.value, op.call, t)
         return self.non_finite(op.component, op.call, t)

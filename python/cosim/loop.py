@@ -11,7 +11,7 @@ import ctypes
 import math
 import sys
 import time as wallclock
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from operator import itemgetter
 
 import numpy as np
@@ -243,14 +243,31 @@ class Schedule:
             if c.kind == "fmu":
                 advance.append((c, [self._fmu_advance(c)]))
         self.cycle = math.lcm(*[c.period for c in components]) if components else 1
-        self.evaluate = [self._due(phase1 + phase2, r) for r in range(self.cycle)]
-        self.advance = [self._due(advance, r) for r in range(self.cycle)]
+        residues = range(self.cycle)
+        items = [self._due(phase1 + phase2, r) for r in residues]
+        lead = [self._leading_ops(group) for group in items]
+        # The FMU reads that open step k + 1 run in the same kernel call as step k's
+        # fmi2DoStep calls; their failures are reported at t_k + h.
+        self.first = self._fuse(lead[0])
+        self.evaluate = [self._fuse(group[len(lead[r]):]) for r, group in enumerate(items)]
+        self.advance = [self._fuse(self._due(advance, r) + [replace(op, time_offset=master.step)
+                                                           for op in lead[(r + 1) % self.cycle]])
+                        for r in residues]
         self._compile_checks()
 
     def _due(self, ops, r):
-        """The closures of components due at residue ``r`` (None marks the snapshot), with
-        consecutive FMU calls fused."""
-        return self._fuse([op for c, group in ops if c is None or r % c.period == 0 for op in group])
+        """The ops and closures of components due at residue ``r`` (None marks the snapshot)."""
+        return [op for c, group in ops if c is None or r % c.period == 0 for op in group]
+
+    @staticmethod
+    def _leading_ops(items) -> list:
+        """The FMU ops before the first Python closure."""
+        lead = []
+        for item in items:
+            if not isinstance(item, Op):
+                break
+            lead.append(item)
+        return lead
 
     def _take_snapshot(self) -> Op:
         """Copy the slot array (Jacobi: inputs read the start-of-step values)."""
@@ -320,6 +337,9 @@ class Schedule:
         try:
             for k in range(first, end):
                 t = t0 + k * h
+                if k == 0:
+                    for op in self.first:
+                        op(t)
                 for op in evaluate[k % cycle]:
                     op(t)
                 if k % every == 0 or k == n:

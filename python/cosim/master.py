@@ -18,9 +18,12 @@ reads the outputs as they were at the start of the step (after step 1: the FMUs'
 they are at t_k, and the Python sources' outputs at t_k), so each direct-feedthrough link adds
 one step of delay, as in libcosim and Maestro.
 
-Performance: the schedule is compiled into flat lists of closures before the run. All signal
-values live in one ctypes array; the FMUs' ``fmi2GetReal`` write straight into it, and their
-functions are called through the loaded library's pointers with preallocated buffers.
+Performance: the schedule is compiled before the run. All signal values live in one ctypes
+array; every FMU call is described once as an op (value references, slots, function pointer),
+and each run of consecutive FMU ops between two Python components is executed by one call
+into the compiled kernel (``kernel.c``): per step of Section 5, two calls into C and the two
+Python step functions. The fmi2DoStep calls of step k and the reads that open step k + 1 share
+one kernel call.
 """
 
 from __future__ import annotations

@@ -181,9 +181,11 @@ class TrackingController(StepFunction):
             raise ControllerError(f"{self.name}: step() called before start(t0, period)")
         if self._t_last is not None and not t > self._t_last:
             raise ControllerError(f"{self.name}: step at t={t!r} does not follow the previous sample t={self._t_last!r}")
-        for name, value in zip(self.inputs, u):
-            if not math.isfinite(value):
-                raise ControllerError(f"{self.name}: input {name} is {value!r} at t={t!r}")
+        total = sum(u)
+        if total - total != 0.0:  # a NaN or an infinity among the inputs: find which
+            for name, value in zip(self.inputs, u):
+                if not math.isfinite(value):
+                    raise ControllerError(f"{self.name}: input {name} is {value!r} at t={t!r}")
         self._t_last = t
         q, dq = (u[0], u[1]), (u[2], u[3])
         qr, dqr, ddqr = (u[4], u[5]), (u[6], u[7]), (u[8], u[9])
