@@ -330,8 +330,9 @@ class Schedule:
         master = self.master
         t0, h, n, every = master.start, master.step, master.n_steps, master.record_every
         evaluate, advance, cycle = self.evaluate, self.advance, self.cycle
-        flat = np.frombuffer(self.values, dtype=np.float64, count=self.n_slots)
-        data = self.data
+        row_bytes = 8 * self.n_slots
+        base, source = self.data.ctypes.data, ctypes.addressof(self.values)
+        memmove = ctypes.memmove
         row = self.row
         k = first
         try:
@@ -343,7 +344,7 @@ class Schedule:
                 for op in evaluate[k % cycle]:
                     op(t)
                 if k % every == 0 or k == n:
-                    data[row] = flat
+                    memmove(base + row * row_bytes, source, row_bytes)  # one sample into self.data
                     row += 1
                 if k == n:
                     break
