@@ -8,7 +8,6 @@ master runs the TwoLinkArm FMU, the Reference57 source and the same PD law in Py
 from __future__ import annotations
 
 import numpy as np
-import pytest
 
 from conftest import ROOT, fmu_file
 from pd_for_tests import sampled_loop_scipy, write_scenario

@@ -172,7 +172,7 @@ def _info(args) -> int:
         raise ScenarioError("", f"not a usable FMU: {err}", str(args.fmu)) from None
     md = fmu.md
     print(f"{md.modelName} (FMI {md.fmiVersion}, GUID {md.guid})")
-    print(f"  kinds: " + ", ".join(k for k, v in (("co-simulation", md.coSimulation),
+    print("  kinds: " + ", ".join(k for k, v in (("co-simulation", md.coSimulation),
                                                  ("model exchange", md.modelExchange)) if v))
     print(f"  sha256: {fmu.sha256}")
     print(f"  {'vr':>4}  {'name':22s} {'type':8s} {'causality':11s} {'unit':10s} start")

@@ -30,7 +30,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import RunError, ScenarioError
+from .errors import RunError, ScenarioError, exit_code
 
 PUBLISHED = {
     "table2": {
@@ -500,12 +500,8 @@ def main_compare(argv=None) -> int:
     args = parser().parse_args(argv)
     try:
         runs = [run_scenario(path, args.overrides) for path in args.scenarios]
-    except ScenarioError as err:
-        print(f"error: {err}", file=sys.stderr)
-        return 2
-    except RunError as err:
-        print(f"error: run failed: {err}", file=sys.stderr)
-        return 1
+    except (ScenarioError, RunError) as err:
+        return exit_code(err)
     table = published_table(runs, args.published)
     tables = write_study(runs, args.out, table, onset=args.onset)
     print(markdown_table(tables[table]), end="")

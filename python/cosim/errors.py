@@ -7,6 +7,8 @@ The command line prints ``str(error)`` and exits with 2 or 1, without a tracebac
 
 from __future__ import annotations
 
+import sys
+
 
 class ScenarioError(Exception):
     """A scenario (or command line) that cannot be run, found before anything runs.
@@ -57,3 +59,13 @@ class RunError(Exception):
 
     def __str__(self) -> str:
         return f"{self.component}: {self.call} at t = {self.time:.6g} s: {self.message}"
+
+
+def exit_code(err: Exception) -> int:
+    """Print a user's error on one line and return the command's exit code: 2 for a wrong
+    scenario or command line (:class:`ScenarioError`), 1 for a failed run (:class:`RunError`)."""
+    if isinstance(err, RunError):
+        print(f"error: run failed: {err}", file=sys.stderr)
+        return 1
+    print(f"error: {err}", file=sys.stderr)
+    return 2

@@ -25,7 +25,7 @@ import numpy as np
 from .compare import (
     PUBLISHED, TRANSIENT, markdown_table, run_scenario, saturation_rows, write_study, write_table,
 )
-from .errors import RunError, ScenarioError
+from .errors import RunError, ScenarioError, exit_code
 
 ROOT = Path(__file__).resolve().parents[2]
 PAPER_CONTROLLERS = ("AFTC-ISM", "ANFTSMC", "FIBC")
@@ -456,12 +456,8 @@ def main(argv=None) -> int:
     start = time.perf_counter()
     try:
         results = build_report(args.out)
-    except ScenarioError as err:
-        print(f"error: {err}", file=sys.stderr)
-        return 2
-    except RunError as err:
-        print(f"error: run failed: {err}", file=sys.stderr)
-        return 1
+    except (ScenarioError, RunError) as err:
+        return exit_code(err)
     wall = time.perf_counter() - start
     (args.out / "README.md").write_text(readme(results, wall))
     print(f"report in {args.out} ({wall:.0f} s)")

@@ -200,6 +200,22 @@ class _SignalCheck(_Check):
             return None, mask, f"no sample in the window {self.window_text()}{extra}"
         return np.vstack(rows), mask, ""
 
+    def judged_samples(self, recorded: dict, time: np.ndarray, limit: float, start: float | None = None):
+        """The window's samples, or the evaluation that ends the check before it measures
+        anything: ``error`` for a missing signal or an empty window, ``fail`` for a NaN.
+
+        Returns
+        -------
+        (ndarray, mask, Evaluation or None)
+        """
+        x, mask, note = self.samples(recorded, time, start)
+        if note:
+            return x, mask, self._error(limit, note)
+        nan = self.nan_note(x, time, mask)
+        if nan:
+            return x, mask, self._nan_failure(limit, nan)
+        return x, mask, None
+
     def nan_note(self, x: np.ndarray, time: np.ndarray, mask: np.ndarray) -> str:
         """Where the first NaN of the window is, or "" when there is none."""
         bad = np.isnan(x)
@@ -217,12 +233,9 @@ class BoundCheck(_SignalCheck):
 
     def evaluate(self, recorded: dict, time: np.ndarray, metrics: dict) -> Evaluation:
         """Peak of ``|x|`` over the window against ``max``."""
-        x, mask, note = self.samples(recorded, time)
-        if note:
-            return self._error(self.max, note)
-        nan = self.nan_note(x, time, mask)
-        if nan:
-            return self._nan_failure(self.max, nan)
+        x, mask, verdict = self.judged_samples(recorded, time, self.max)
+        if verdict is not None:
+            return verdict
         peak = float(np.max(np.abs(x)))
         return self._result(peak, self.max, self.max - peak)
 
@@ -235,12 +248,9 @@ class RmsCheck(_SignalCheck):
 
     def evaluate(self, recorded: dict, time: np.ndarray, metrics: dict) -> Evaluation:
         """RMS of the Euclidean norm of the signals over the window against ``max``."""
-        x, mask, note = self.samples(recorded, time)
-        if note:
-            return self._error(self.max, note)
-        nan = self.nan_note(x, time, mask)
-        if nan:
-            return self._nan_failure(self.max, nan)
+        x, mask, verdict = self.judged_samples(recorded, time, self.max)
+        if verdict is not None:
+            return verdict
         rms = float(np.sqrt(np.mean(np.sum(x * x, axis=0))))
         return self._result(rms, self.max, self.max - rms)
 
@@ -298,12 +308,9 @@ class SettlingCheck(_SignalCheck):
             return self._error(self.max_time, f"event '{self.event}' was not resolved (bind the "
                                               "requirement to its scenario first)")
         t = np.asarray(time, dtype=float)
-        x, mask, note = self.samples(recorded, t, start=self.event)
-        if note:
-            return self._error(self.max_time, note)
-        nan = self.nan_note(x, t, mask)
-        if nan:
-            return self._nan_failure(self.max_time, nan)
+        x, mask, verdict = self.judged_samples(recorded, t, self.max_time, start=self.event)
+        if verdict is not None:
+            return verdict
         outside = np.flatnonzero(np.any(np.abs(x) > self.band, axis=0))
         t_window = t[mask]
         if outside.size == 0:
@@ -341,12 +348,9 @@ class TorqueLimitCheck(_SignalCheck):
 
     def evaluate(self, recorded: dict, time: np.ndarray, metrics: dict) -> Evaluation:
         """Largest ``max |tau_i| / limit_i`` against 1."""
-        x, mask, note = self.samples(recorded, time)
-        if note:
-            return self._error(1.0, note)
-        nan = self.nan_note(x, time, mask)
-        if nan:
-            return self._nan_failure(1.0, nan)
+        x, mask, verdict = self.judged_samples(recorded, time, 1.0)
+        if verdict is not None:
+            return verdict
         usage = float(np.max(np.max(np.abs(x), axis=1) / np.asarray(self.limits)))
         return self._result(usage, 1.0, 1.0 - usage)
 
@@ -364,12 +368,9 @@ class SaturationCheck(_SignalCheck):
 
     def evaluate(self, recorded: dict, time: np.ndarray, metrics: dict) -> Evaluation:
         """Saturated fraction of the window against ``max_fraction``."""
-        x, mask, note = self.samples(recorded, time)
-        if note:
-            return self._error(self.max_fraction, note)
-        nan = self.nan_note(x, time, mask)
-        if nan:
-            return self._nan_failure(self.max_fraction, nan)
+        x, mask, verdict = self.judged_samples(recorded, time, self.max_fraction)
+        if verdict is not None:
+            return verdict
         fraction = float(np.mean(np.any(np.abs(x) > self.threshold, axis=0)))
         return self._result(fraction, self.max_fraction, self.max_fraction - fraction)
 
