@@ -13,7 +13,7 @@ import sys
 import warnings
 from pathlib import Path
 
-from .errors import RunError, ScenarioError
+from .errors import RunError, ScenarioError, exit_code, output_folder
 
 EXIT_OK, EXIT_RUN_FAILED, EXIT_BAD_INPUT = 0, 1, 2
 SECONDS_PER_STEP = (1e-6, 3e-6)
@@ -78,8 +78,7 @@ def _dispatch(argv: list) -> int:
     try:
         code = handlers[args.command](args)
     except ScenarioError as err:
-        print(f"error: {err}", file=sys.stderr)
-        code = EXIT_BAD_INPUT
+        code = exit_code(err)
     except BrokenPipeError:  # `cosim schema | head`: the reader left, nothing to report
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         code = EXIT_OK
@@ -136,7 +135,7 @@ def _run(args) -> int:
     from . import metrics as metrics_module
     from . import results
     built = _prepare(args)
-    out = args.out or Path("results") / built.scenario.name
+    out = output_folder(args.out or Path("results") / built.scenario.name)
     master = built.master
     progress = show_progress(sys.stderr, master.n_steps, len(master.components), args.no_progress)
     try:

@@ -30,7 +30,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import RunError, ScenarioError, exit_code
+from .errors import RunError, ScenarioError, exit_code, output_folder
 
 PUBLISHED = {
     "table2": {
@@ -499,6 +499,7 @@ def main_compare(argv=None) -> int:
     """Entry point of ``cosim compare``; returns the exit code (0 ok, 1 a run failed, 2 bad input)."""
     args = parser().parse_args(argv)
     try:
+        output_folder(args.out)
         runs = [run_scenario(path, args.overrides) for path in args.scenarios]
     except (ScenarioError, RunError) as err:
         return exit_code(err)

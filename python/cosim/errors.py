@@ -8,6 +8,7 @@ The command line prints ``str(error)`` and exits with 2 or 1, without a tracebac
 from __future__ import annotations
 
 import sys
+from pathlib import Path
 
 
 class ScenarioError(Exception):
@@ -59,6 +60,18 @@ class RunError(Exception):
 
     def __str__(self) -> str:
         return f"{self.component}: {self.call} at t = {self.time:.6g} s: {self.message}"
+
+
+def output_folder(out) -> Path:
+    """Create the output folder ``out`` (a path) before anything runs, or raise a
+    :class:`ScenarioError` naming ``--out`` (an existing file, no permission, ...)."""
+    out = Path(out)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as err:
+        raise ScenarioError("--out", f"cannot create the folder {out}: {err.strerror or err}",
+                            "command line") from None
+    return out
 
 
 def exit_code(err: Exception) -> int:

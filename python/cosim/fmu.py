@@ -14,9 +14,11 @@ import ctypes
 import hashlib
 import math
 import shutil
+import zipfile
 from collections import deque
 from pathlib import Path
 
+import fmpy
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import (
     FMU2Slave,
@@ -117,6 +119,7 @@ class FmuComponent:
         self.md = read_model_description(str(self.path))
         if self.md.fmiVersion != "2.0" or self.md.coSimulation is None:
             raise ValueError("is not an FMI 2.0 Co-Simulation FMU")
+        self._check_binary()
         self.variables = {v.name: v for v in self.md.modelVariables}
         reals = [v for v in self.md.modelVariables if v.type == "Real"]
         self.inputs = tuple(v.name for v in reals if v.causality == "input")
@@ -129,6 +132,15 @@ class FmuComponent:
         self.log: deque[str] = deque(maxlen=20)
         self.slave = None
         self.unzipdir = None
+
+    def _check_binary(self) -> None:
+        """The FMU must carry a binary for this platform (its sources are not built here)."""
+        binary = (f"binaries/{fmpy.platform}/{self.md.coSimulation.modelIdentifier}"
+                  f"{fmpy.sharedLibraryExtension}")
+        with zipfile.ZipFile(self.path) as archive:
+            if binary not in archive.namelist():
+                raise ValueError(f"has no binary for this platform ({binary}); rebuild it from "
+                                 "its sources/ (see fmus/README.md)")
 
     def _dependencies(self) -> dict[str, frozenset[str]]:
         """Output -> inputs it depends on, from ModelStructure."""
@@ -176,6 +188,9 @@ class FmuComponent:
         except ValueError as err:
             raise ScenarioError(where, f"'{name}' {err}") from None
         for scalar, item in pairs:
+            if scalar in self.field_of:
+                raise ScenarioError(where, f"'{scalar}' is already set by {self.field_of[scalar]}: "
+                                           "give each variable once")
             variable = self.variables[scalar]
             is_parameter = variable.causality == "parameter"
             if kind == "parameters" and not is_parameter:

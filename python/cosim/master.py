@@ -38,6 +38,10 @@ from .loop import Result, Schedule
 __all__ = ["ALGORITHMS", "Master", "Result", "count_steps", "split_name"]
 
 ALGORITHMS = ("gauss-seidel", "jacobi")
+MAX_STEPS = 10**9
+"""Most base steps in a run (about three hours at the Section 5 loop's cost per step)."""
+MAX_RECORD_BYTES = 4 * 2**30
+"""Largest sample array a run may keep in memory."""
 
 
 def split_name(text: str) -> tuple[str, str]:
@@ -57,6 +61,9 @@ def count_steps(start: float, stop: float, step: float) -> int:
     if stop <= start:
         raise ScenarioError("time.stop", f"must be after start ({start}), got {stop}")
     n = round((stop - start) / step)
+    if n > MAX_STEPS:
+        raise ScenarioError("time.step", f"{step:g} s gives {n:.3g} steps from {start:g} to "
+                                         f"{stop:g} s, more than {MAX_STEPS:.0e}")
     if abs(n * step - (stop - start)) > 1e-9 * max(1.0, abs(stop - start)):
         raise ScenarioError("time.stop", f"stop - start = {stop - start} is not a multiple of "
                                          f"the step {step}")
@@ -111,9 +118,20 @@ class Master:
         self.links = self._resolve(connections)
         self._check_python_inputs()
         self.record = self._resolve_record(record)
+        self._check_record_size()
         self.depends = self._effective_dependencies()
         self._refuse_cycles()
         self.order = self._order()
+
+    def _check_record_size(self) -> None:
+        """Refuse a run whose samples would not fit in memory (the loop keeps every signal)."""
+        columns = max(1, sum(len(c.outputs) for c in self.components.values()))
+        rows = self.n_steps // self.record_every + 2
+        need = 8.0 * rows * columns
+        if need > MAX_RECORD_BYTES:
+            raise ScenarioError("record.interval", f"{rows:.3g} samples of {columns} signals need "
+                                f"{need / 2**30:.3g} GiB (at most {MAX_RECORD_BYTES / 2**30:g}): "
+                                "record less often, or use a larger time.step")
 
     # -- graph -------------------------------------------------------------------------------
 

@@ -25,7 +25,7 @@ import numpy as np
 from .compare import (
     PUBLISHED, TRANSIENT, markdown_table, run_scenario, saturation_rows, write_study, write_table,
 )
-from .errors import RunError, ScenarioError, exit_code
+from .errors import RunError, ScenarioError, exit_code, output_folder
 
 ROOT = Path(__file__).resolve().parents[2]
 PAPER_CONTROLLERS = ("AFTC-ISM", "ANFTSMC", "FIBC")
@@ -455,6 +455,7 @@ def main(argv=None) -> int:
     args = p.parse_args(argv)
     start = time.perf_counter()
     try:
+        output_folder(args.out)
         results = build_report(args.out)
     except (ScenarioError, RunError) as err:
         return exit_code(err)
