@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import copy
+import zipfile
 
 import pytest
 import yaml
@@ -108,6 +109,12 @@ CASES = {
                                 "window end (1.0) must be after its start (3.0)"),
     "metrics of a missing signal": (edit("metrics.e", "ctl.S"), "metrics.e", "ctl has no output 'S'"),
     "negative step": (edit("time.step", -0.001), "time.step", "greater than 0"),
+    "absurdly many steps": (edit("time.step", 1e-300), "time.step", "steps from 0 to 0.01 s, more than"),
+    "samples that do not fit in memory": (
+        lambda doc: doc["time"].update(stop=5e3, step=1e-4) or doc, "record.interval", "GiB"),
+    "FMU variable set twice": (
+        lambda doc: doc["components"]["arm"]["start"].update({"q[2]": 0.5}) or doc,
+        "components.arm.start.q[2]", "'q[2]' is already set by components.arm.start.q"),
 }
 
 
@@ -172,3 +179,38 @@ def test_override_is_validated_like_the_file(tmp_path, capsys):
     code = cli.main(["validate", str(path), "--set", "components.arm.parameters.m1=-2"])
     err = capsys.readouterr().err.strip().splitlines()
     assert code == 2 and err[0].startswith(f"error: {path}: components.arm.parameters.m1: refused")
+
+
+def test_fmu_without_a_binary_for_this_platform(tmp_path, capsys):
+    """An FMU that carries only its sources is refused with what to do, not an fmpy error."""
+    source = zipfile.ZipFile(fmu_file("TwoLinkArm"))
+    stripped = tmp_path / "Arm.fmu"
+    with zipfile.ZipFile(stripped, "w") as out:
+        for item in source.namelist():
+            if not item.startswith("binaries/"):
+                out.writestr(item, source.read(item))
+    doc = base()
+    doc["components"]["arm"]["fmu"] = str(stripped)
+    code, path, err, _ = validate(tmp_path, capsys, yaml.safe_dump(doc))
+    assert code == 2 and len(err) == 1
+    assert err[0].startswith(f"error: {path}: components.arm.fmu: ")
+    assert "no binary for this platform (binaries/linux64/TwoLinkArm.so)" in err[0]
+
+
+def test_scenario_file_that_is_not_text(tmp_path, capsys):
+    path = tmp_path / "binary.yaml"
+    path.write_bytes(b"\xff\xfe\x00bad")
+    code = cli.main(["validate", str(path)])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and err == [f"error: {path}: cannot read: not UTF-8 text (byte 0)"]
+
+
+def test_output_folder_that_is_a_file(tmp_path, capsys):
+    """`--out` naming a file is refused before the run, not after it."""
+    path = write_scenario(tmp_path, yaml.safe_dump(base()))
+    taken = tmp_path / "taken"
+    taken.write_text("")
+    code = cli.main(["run", str(path), "--out", str(taken)])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and len(err) == 1
+    assert err[0].startswith("error: command line: --out: cannot create the folder")
