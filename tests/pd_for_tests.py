@@ -45,10 +45,31 @@ def write_scenario(folder, text: str, name: str = "scenario.yaml"):
     return path
 
 
+class Held(StepFunction):
+    """``controller`` evaluated every ``every`` calls, its outputs held in between (a controller
+    sampled ``every`` times slower than the loop calling it)."""
+
+    def __init__(self, controller, every=1):
+        self.controller, self.every = controller, int(every)
+        self.inputs, self.outputs = controller.inputs, controller.outputs
+
+    def start(self, t0, period):
+        self.controller.start(t0, period * self.every)
+        self.calls, self.held = 0, None
+
+    def step(self, t, u):
+        if self.calls % self.every == 0:
+            self.held = tuple(self.controller.step(t, u))
+        self.calls += 1
+        return self.held
+
+
 def sampled_loop_scipy(stop, step, controller_every=1, kp=100.0, kd=20.0, q0=(1.0, 1.0),
                        disturbance=True):
-    """The monolithic sampled-data loop: arm (1) integrated by scipy at rtol 1e-11 between
-    samples, PD torque computed every ``controller_every`` samples and held in between.
+    """The monolithic sampled-data loop of tests/closed_loop.py: the Section 5 arm (1)
+    integrated by scipy at rtol 1e-11 between samples, the disturbance (56) inside the
+    integrator, no fault, the reference (57) in closed form (closed_loop.reference57), the PD
+    torque computed every ``controller_every`` samples and held in between.
 
     Returns
     -------
@@ -56,33 +77,14 @@ def sampled_loop_scipy(stop, step, controller_every=1, kp=100.0, kd=20.0, q0=(1.
         q(t_k) at every base step t_k = k step, k = 0 .. stop/step.
     """
     import math
-    from scipy.integrate import solve_ivp
-    from cosim.arm import ArmModel, disturbance56
-    from cosim.sources import Reference57
+    from closed_loop import reference57, simulate
+    from cosim.arm import disturbance56
 
-    plant, nominal = ArmModel(), ArmModel(**NOMINAL)
-    reference = Reference57()
-    n = round(stop / step)
-    y = [q0[0], q0[1], 0.0, 0.0]
-    times, qs = [0.0], [tuple(y[:2])]
-    tau = (0.0, 0.0)
-    for k in range(n):
-        t = k * step
-        if k % controller_every == 0:
-            r = reference.step(t, ())
-            tau, _, _ = pd_torque(nominal, kp, kd, y[:2], y[2:], r[0:2], r[2:4], r[4:6])
-
-        def rhs(s, x, tau=tau):
-            d = disturbance56(s) if disturbance else (0.0, 0.0)
-            a = plant.ddq(x[:2], x[2:], (tau[0] + d[0], tau[1] + d[1]))
-            return [x[2], x[3], a[0], a[1]]
-
-        sol = solve_ivp(rhs, (t, t + step), y, method="DOP853", rtol=1e-11, atol=1e-12)
-        y = list(sol.y[:, -1])
-        times.append((k + 1) * step)
-        qs.append(tuple(y[:2]))
-    assert all(math.isfinite(v) for v in y)
-    return times, qs
+    r = simulate(Held(SimplePD(kp, kd), controller_every), stop, period=step, reference=reference57,
+                 q0=q0, disturbance=disturbance56 if disturbance else None, fault=None,
+                 rtol=1e-11, atol=1e-12)
+    assert not r["diverged"] and all(math.isfinite(v) for v in r["q"][-1])
+    return list(r["t"]), [tuple(q) for q in r["q"]]
 
 
 class Gain(StepFunction):

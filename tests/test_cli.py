@@ -17,6 +17,7 @@ import pytest
 import yaml
 
 from conftest import ROOT, fmu_file
+from study_helpers import Terminal
 
 from cosim import __version__, cli
 
@@ -130,9 +131,6 @@ def test_record_interval_thins_the_samples(capsys, tmp_path):
 
 
 def test_progress_bar_only_on_a_terminal_for_long_runs():
-    class Terminal(io.StringIO):
-        def isatty(self):
-            return True
     assert cli.show_progress(Terminal(), 200_000, 5)          # about 3 s
     assert not cli.show_progress(Terminal(), 20_000, 5)       # Section 5: about 0.3 s
     assert not cli.show_progress(io.StringIO(), 200_000, 5)
@@ -157,9 +155,6 @@ def test_console_script_exit_codes_and_no_traceback(tmp_path):
 
 def test_progress_bar_is_drawn_on_a_terminal(capsys, tmp_path, monkeypatch):
     """With stderr a terminal and a run expected to be long, tqdm draws on stderr."""
-    class Terminal(io.StringIO):
-        def isatty(self):
-            return True
     terminal = Terminal()
     monkeypatch.setattr(cli, "SECONDS_PER_STEP", (1.0, 1.0))   # every run counts as long
     monkeypatch.setattr("sys.stderr", terminal)

@@ -12,24 +12,24 @@ import numpy as np
 import pytest
 
 from closed_loop import simulate
+from study_helpers import make_run as _run
 from cosim.compare import (
-    PUBLISHED, Run, fault_rows, index_rows, main_compare, markdown_table, published_table,
+    PUBLISHED, fault_rows, index_rows, main_compare, markdown_table, published_table,
     saturation_rows,
 )
 from cosim.controllers import CONTROLLERS
-from cosim.metrics import rms_norm
 
 ROOT = Path(__file__).resolve().parents[1]
 SHORT = ["time.stop=10", "metrics.window=[3.0, 10.0]"]
 
 
-def _run(label="AFTC-ISM", t=None, e=None, tau=None, tau_max=None, saturated=None, indexes=None, name="section5_x"):
-    t = np.arange(0, 20.0001, 1e-3) if t is None else t
-    zeros = np.zeros((len(t), 2))
-    return Run(file=Path("x.yaml"), name=name, label=label, status="ok", t=t, q=zeros, q_ref=zeros,
-               e=zeros if e is None else e, de=zeros, tau=zeros if tau is None else tau, S=None,
-               saturated=saturated, tau_max=tau_max, indexes=indexes or {}, info={}, window=(3.0, 20.0),
-               wall_time=0.0)
+def rms_over_window(t, v1, v2, start=3.0, stop=10.0):
+    """(66)-(67) written out: sqrt(mean(v1^2 + v2^2)) over the samples with start < t <= stop."""
+    t = np.asarray(t)
+    inside = (t > start) & (t <= stop)
+    assert inside.sum() == round((stop - start) / (t[1] - t[0]))
+    v1, v2 = np.asarray(v1)[inside], np.asarray(v2)[inside]
+    return float(np.sqrt(np.mean(v1 ** 2 + v2 ** 2)))
 
 
 def test_fault_statistics_are_peak_and_rms_of_each_window():
@@ -113,7 +113,7 @@ def test_co_simulated_indexes_match_the_independent_loop(compared, key, rtol):
     r = simulate(CONTROLLERS[key](), 10.0)
     ours = {"Ep": (r["e[1]"], r["e[2]"]), "Ev": (r["de[1]"], r["de[2]"]), "Etau": (r["tau[1]"], r["tau[2]"])}
     for index, columns in ours.items():
-        value = rms_norm(r["t"], np.c_[columns], (3.0, 10.0))
+        value = rms_over_window(r["t"], *columns)
         assert float(row[index]) == pytest.approx(value, rel=rtol[index]), index
 
 
@@ -141,7 +141,7 @@ def test_section6_chain_matches_the_independent_loop():
                  reference=reference68, q0=(0.0, 0.0), disturbance=None, sensor=EncoderSensor(),
                  drive=dict(tau_max=(51.2, 16.0), fv=(1.0, 0.5), fc=(2.0, 0.8)))
     for index, columns in (("Ep", ("e[1]", "e[2]")), ("Etau", ("tau[1]", "tau[2]"))):
-        value = rms_norm(r["t"], np.c_[r[columns[0]], r[columns[1]]], (3.0, 10.0))
+        value = rms_over_window(r["t"], r[columns[0]], r[columns[1]])
         assert run.indexes[index] == pytest.approx(value, rel=1e-3), index
     # the drive flags gamma*tau (after the fault's gain), the loop's count the raw request: 1 % apart
     request = np.abs(np.c_[r["tau[1]"], r["tau[2]"]]) > np.array([51.2, 16.0])

@@ -63,11 +63,38 @@ def test_adaptive_laws_integrate_65():
 
 
 def test_torque_is_ueq_plus_uasw_64():
-    c = Anftsmc()
-    c.start(0.0, 1e-3)
-    y = dict(zip(c.outputs, c.step(0.0, [1, 1, 0.1, 0, 0.2, 2.0, 0, 0, 1.4, -3.0])))
-    for i in (1, 2):
-        assert y[f"tau[{i}]"] == pytest.approx(y[f"ueq[{i}]"] + y[f"uasw[{i}]"], rel=1e-14)
+    """tau = ueq + uasw (64) written out with Table 1's a = 1.5, b = 5/3, k1 = 1, k2 = 2,
+    Lambda = 150, eta = 0.1, c_hat(0) = 0, and M0, C0, G0 of cosim.arm's nominal model."""
+    a, b, k1, k2, Lam, eta = 1.5, 5.0 / 3.0, 1.0, 2.0, 150.0, 0.1
+    M0 = ArmModel(**NOMINAL)
+    rng = random.Random(5)
+    cases = [((1.0, 1.0), (0.1, 0.0), (0.2, 2.0), (0.0, 0.0), (1.4, -3.0))]
+    for _ in range(30):
+        cases.append(tuple((rng.uniform(-2, 2), rng.uniform(-2, 2)) for _ in range(5)))
+    sgn = lambda x: math.copysign(1.0, x) if x != 0.0 else 0.0
+    for q, dq, q_ref, dq_ref, ddq_ref in cases:
+        c = Anftsmc()
+        c.start(0.0, 1e-3)
+        y = dict(zip(c.outputs, c.step(0.0, [*q, *dq, *q_ref, *dq_ref, *ddq_ref])))
+        e = [q[i] - q_ref[i] for i in range(2)]
+        de = [dq[i] - dq_ref[i] for i in range(2)]
+        S = [e[i] + k1 * abs(e[i]) ** a * sgn(e[i]) + k2 * abs(de[i]) ** b * sgn(de[i]) for i in range(2)]  # (63)
+        v = [1.0 / (b * k2) * abs(de[i]) ** (2 - b) * (1.0 + a * k1 * abs(e[i]) ** (a - 1)) * sgn(de[i])
+             for i in range(2)]
+        (m11, m12), (m21, m22) = M0.M(q)
+        C, G = M0.C(q, dq), M0.G(q)
+        h = [C[i][0] * dq[0] + C[i][1] * dq[1] + G[i] for i in range(2)]                # C0 dq + G0
+        acc = [ddq_ref[i] - v[i] for i in range(2)]
+        ueq = (m11 * acc[0] + m12 * acc[1] + h[0], m21 * acc[0] + m22 * acc[1] + h[1])
+        r = [Lam * S[i] + (0.0 + 0.0 * math.hypot(*q) + 0.0 * (dq[0] ** 2 + dq[1] ** 2) + eta) * sgn(S[i])
+             for i in range(2)]
+        uasw = (-(m11 * r[0] + m12 * r[1]), -(m21 * r[0] + m22 * r[1]))
+        scale = 1.0 + max(abs(x) for x in ueq + uasw)
+        for i in range(2):
+            assert y[f"S[{i + 1}]"] == pytest.approx(S[i], rel=1e-13, abs=1e-14)
+            assert y[f"ueq[{i + 1}]"] == pytest.approx(ueq[i], abs=1e-12 * scale)
+            assert y[f"uasw[{i + 1}]"] == pytest.approx(uasw[i], abs=1e-12 * scale)
+            assert y[f"tau[{i + 1}]"] == pytest.approx(ueq[i] + uasw[i], abs=1e-12 * scale)
 
 
 def test_printed_gains_violate_a_gt_b_and_say_so():

@@ -127,21 +127,96 @@ def test_manifold_states_integrate_18_19(aftc_run):
             e_s[i] += T * f_manifold(e, c.kappa, c.r)
 
 
-def test_delayed_coupling_uses_previous_tau2():
-    """coupling='delayed': (46) uses the previous sample's tau2, (27) the current tau0 + tau1."""
-    c = AftcIsm(coupling="delayed")
-    r = simulate(c, 0.2)
-    for n in range(1, len(r["t"])):
-        S = (r["S[1]"][n], r["S[2]"][n])
+def _inputs_of(r):
+    """The controller's input sequence of a recorded loop: plant q, dq and (57) in closed form."""
+    from closed_loop import reference57
+    inputs = []
+    for n, t in enumerate(r["t"]):
+        qr, dqr, ddqr = reference57(t)
+        inputs.append([r["q"][n][0], r["q"][n][1], r["dq"][n][0], r["dq"][n][1],
+                       qr[0], qr[1], dqr[0], dqr[1], ddqr[0], ddqr[1]])
+    return inputs
+
+
+def _replay(controller, inputs, period=1e-3):
+    """Step ``controller`` through ``inputs`` (one sample per period); outputs by name, per sample."""
+    controller.start(0.0, period)
+    rows = [dict(zip(controller.outputs, controller.step(n * period, u))) for n, u in enumerate(inputs)]
+    return {name: [row[name] for row in rows] for name in controller.outputs}
+
+
+@pytest.fixture(scope="module")
+def delayed_inputs():
+    """The input sequence of AFTC-ISM with coupling='delayed' in the Section 5 loop, 0.2 s."""
+    return _inputs_of(simulate(AftcIsm(coupling="delayed"), 0.2))
+
+
+def _bound(y, n, u, k0k1):
+    """k0 + k1 ||dq||^2: the estimates (46) when ``k0k1`` is None, else the known bound (30)."""
+    dq2 = u[2] ** 2 + u[3] ** 2
+    if k0k1 is None:
+        return y["k0_hat"][n] + y["k1_hat"][n] * dq2
+    return k0k1[0] + k0k1[1] * dq2
+
+
+def _coupling_residuals(c, y, inputs, k0k1):
+    """Per sample with S != 0: |w - (26)/(30) with this sample's tau2| (solved coupling) and
+    |w - the same with the previous sample's tau2| (delayed coupling), and the (27) residual."""
+    solved, delayed, r27 = [], [], []
+    for n in range(1, len(inputs)):
+        S = (y["S[1]"][n], y["S[2]"][n])
         nS = math.hypot(*S)
         if nS == 0.0:
             continue
-        t0 = (r["tau0[1]"][n], r["tau0[2]"][n])
-        t2p = (r["tau2[1]"][n - 1], r["tau2[2]"][n - 1])
-        dq2 = r["dq"][n][0] ** 2 + r["dq"][n][1] ** 2
-        w1 = (r["k0_hat"][n] + r["k1_hat"][n] * dq2 + c.sigma * math.hypot(t0[0] + t2p[0], t0[1] + t2p[1])) / (1 - c.sigma)
-        assert r["w"][n] == pytest.approx(w1, rel=1e-12)
-    assert c.coupling == "delayed"
+        b = (S[0] / nS, S[1] / nS)
+        t0 = (y["tau0[1]"][n], y["tau0[2]"][n])
+        t1 = (y["tau1[1]"][n], y["tau1[2]"][n])
+        t2 = (y["tau2[1]"][n], y["tau2[2]"][n])
+        t2p = (y["tau2[1]"][n - 1], y["tau2[2]"][n - 1])
+        k = _bound(y, n, inputs[n], k0k1)
+        scale = 1.0 + math.hypot(*t0)
+        w_now = (k + c.sigma * math.hypot(t0[0] + t2[0], t0[1] + t2[1])) / (1 - c.sigma)
+        w_prev = (k + c.sigma * math.hypot(t0[0] + t2p[0], t0[1] + t2p[1])) / (1 - c.sigma)
+        n01 = math.hypot(t0[0] + t1[0], t0[1] + t1[1])
+        solved.append(max(abs(t1[i] + b[i] * w_now) for i in range(2)) / scale)      # (26)/(45)-(46)
+        delayed.append(max(abs(t1[i] + b[i] * w_prev) for i in range(2)) / scale)
+        r27.append(max(abs(t2[i] + (1 - c.gamma0) / c.gamma0 * b[i] * n01) for i in range(2)) / scale)
+    return solved, delayed, r27
+
+
+def test_delayed_coupling_uses_previous_tau2(delayed_inputs):
+    """coupling='delayed': (46) uses the previous sample's tau2, (27) the current tau0 + tau1;
+    on the same input sequence coupling='solve' gives another tau, one that satisfies (26)-(27)
+    with the current tau2."""
+    inputs = delayed_inputs
+    late, solve = AftcIsm(coupling="delayed"), AftcIsm(coupling="solve")
+    yd, ys = _replay(late, inputs), _replay(solve, inputs)
+    solved, delayed, r27 = _coupling_residuals(late, yd, inputs, None)
+    assert len(delayed) > 150                                  # samples with S != 0 were checked
+    assert max(delayed) <= 1e-12 and max(r27) <= 1e-12          # delayed (46) and (27)
+    solved_s, _, r27_s = _coupling_residuals(solve, ys, inputs, None)
+    assert len(solved_s) > 150
+    assert max(solved_s) <= 1e-12 and max(r27_s) <= 1e-12      # solved (45)-(46) and (27)
+    dtau = max(abs(ys[f"tau[{i}]"][n] - yd[f"tau[{i}]"][n]) for i in (1, 2) for n in range(len(inputs)))
+    assert dtau > 1e-6, dtau                                  # the two couplings differ
+    assert max(solved) > 1e-6                                  # delayed tau does not solve (26)-(27)
+
+
+@pytest.mark.parametrize("coupling", ["solve", "delayed"])
+@pytest.mark.parametrize("cls, params, k0k1", [(AftcIsm, {}, None), (RftcIsm, dict(k0=4.0, k1=0.5), (4.0, 0.5))],
+                         ids=["aftc", "rftc"])
+def test_summary_records_the_coupling_used(delayed_inputs, coupling, cls, params, k0k1):
+    """summary()['coupling'] names the coupling the torques were computed with: on a fixed input
+    sequence, tau1 satisfies (26)/(46) with this sample's tau2 for 'solve' and with the previous
+    sample's for 'delayed', and not the other one."""
+    c = cls(coupling=coupling, **params)
+    y = _replay(c, delayed_inputs)
+    used = c.summary()["coupling"]
+    assert used == coupling
+    solved, delayed, r27 = _coupling_residuals(c, y, delayed_inputs, k0k1)
+    assert len(solved) > 150 and max(r27) <= 1e-12
+    match, other = (solved, delayed) if used == "solve" else (delayed, solved)
+    assert max(match) <= 1e-12 and max(other) > 1e-6
 
 
 def test_rftc_uses_known_bound_30():
@@ -181,9 +256,3 @@ def test_nan_input_and_call_order_are_reported():
     c.start(0.0, 1e-3)
     with pytest.raises(ControllerError, match=r"input dq\[2\] is nan"):
         c.step(0.0, [0, 0, 0, float("nan"), 0, 0, 0, 0, 0, 0])
-
-
-@pytest.mark.parametrize("coupling", ["solve", "delayed"])
-def test_summary_records_the_coupling_used(coupling):
-    assert AftcIsm(coupling=coupling).summary()["coupling"] == coupling
-    assert RftcIsm(coupling=coupling).summary()["coupling"] == coupling

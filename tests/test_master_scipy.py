@@ -1,7 +1,8 @@
 """The master against a monolithic scipy simulation of the same sampled-data loop.
 
-The reference integrates cosim.arm.ArmModel with solve_ivp (DOP853, rtol 1e-11) sample by
-sample with the PD torque held, the disturbance (56) evaluated inside the integrator; the
+The reference (tests/closed_loop.py's simulate) integrates cosim.arm.ArmModel with solve_ivp
+(DOP853, rtol 1e-11) sample by sample with the PD torque held, the disturbance (56) evaluated
+inside the integrator, the desired trajectory (57) in closed form (not cosim.sources); the
 master runs the TwoLinkArm FMU, the Reference57 source and the same PD law in Python.
 """
 
@@ -103,40 +104,21 @@ def test_fmu_at_twice_the_base_step_equals_a_run_at_that_step(tmp_path):
 
 def test_section5_scenario_matches_scipy_through_the_fault_onset():
     """scenarios/section5.yaml to 8.5 s (fault (58) from 8 s, disturbance (56)) against scipy:
-    the same controller class stepped every 1 ms, Gamma(t) of (58) applied to its torque, the
-    arm integrated with solve_ivp at rtol 1e-11."""
-    import math
-    from scipy.integrate import solve_ivp
-    from cosim.arm import ArmModel, disturbance56, fault58
+    the same controller class stepped every 1 ms by tests/closed_loop.py's simulate, the reference
+    (57) in closed form, Gamma(t) of (58) applied to its torque, the arm integrated with solve_ivp
+    at rtol 1e-11."""
+    from closed_loop import reference57, simulate
+    from cosim.arm import disturbance56, fault58
     from cosim.controllers.pd import ComputedTorquePd
-    from cosim.sources import Reference57
 
     path = ROOT / "scenarios" / "section5.yaml"
     stop, h = 8.5, 1e-3
     result = build(load(path, [f"time.stop={stop}"]), path).master.run()
     assert result.error is None, result.error
-    plant, controller, reference = ArmModel(), ComputedTorquePd(), Reference57()
-    controller.start(0.0, h)
-    y = [1.0, 1.0, 0.0, 0.0]
-    qs = [tuple(y[:2])]
-    for k in range(round(stop / h)):
-        t = k * h
-        r = reference.step(t, ())
-        named = dict(zip(("q[1]", "q[2]", "dq[1]", "dq[2]"), y))
-        named.update(zip(reference.outputs, r))
-        out = dict(zip(controller.outputs, controller.step(t, [named[n] for n in controller.inputs])))
-        tau = (out["tau[1]"], out["tau[2]"])
-        gamma = fault58(t)
-        applied = (gamma[0] * tau[0], gamma[1] * tau[1])
-
-        def rhs(s, x, applied=applied):
-            d = disturbance56(s)
-            a = plant.ddq(x[:2], x[2:], (applied[0] + d[0], applied[1] + d[1]))
-            return [x[2], x[3], a[0], a[1]]
-
-        y = list(solve_ivp(rhs, (t, t + h), y, method="DOP853", rtol=1e-11, atol=1e-12).y[:, -1])
-        qs.append(tuple(y[:2]))
-    assert math.isfinite(y[0])
+    r = simulate(ComputedTorquePd(), stop, period=h, reference=reference57, q0=(1.0, 1.0),
+                 disturbance=disturbance56, fault=fault58, rtol=1e-11, atol=1e-12)
+    assert not r["diverged"] and np.all(np.isfinite(r["q"]))
+    qs = [tuple(q) for q in r["q"]]
     error = max_q_error(result, qs)
     print(f"section5 to {stop} s: max |q - q_scipy| = {error:.3g} rad")
     assert error <= 1e-6

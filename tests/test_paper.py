@@ -10,21 +10,13 @@ import numpy as np
 import pytest
 
 from cosim import paper
-from cosim.compare import Run
-
-
-def _run(label, indexes=None, tau=None, t=None):
-    t = np.arange(0, 20.0001, 1e-3) if t is None else t
-    zeros = np.zeros((len(t), 2))
-    return Run(file=None, name="section5_x", label=label, status="ok", t=t, q=zeros, q_ref=zeros, e=zeros,
-               de=zeros, tau=zeros if tau is None else tau, S=None, saturated=None, tau_max=None,
-               indexes=indexes or {}, info={}, window=(3.0, 20.0), wall_time=0.0)
+from study_helpers import make_run as _run
 
 
 def test_ranking_says_whether_aftc_ism_is_best():
-    runs = [_run("AFTC-ISM", {"Ep": 1.0, "Ev": 1.0, "Es": 1.0, "Etau": 30.0}),
-            _run("FIBC", {"Ep": 2.0, "Ev": 3.0, "Etau": 20.0}),
-            _run("ANFTSMC", {"Ep": 3.0, "Ev": 2.0, "Es": 2.0, "Etau": 25.0})]
+    runs = [_run("AFTC-ISM", indexes={"Ep": 1.0, "Ev": 1.0, "Es": 1.0, "Etau": 30.0}),
+            _run("FIBC", indexes={"Ep": 2.0, "Ev": 3.0, "Etau": 20.0}),
+            _run("ANFTSMC", indexes={"Ep": 3.0, "Ev": 2.0, "Es": 2.0, "Etau": 25.0})]
     rows = {r["index"]: r for r in paper.ranking(runs, "table2")}
     assert rows["Ep"]["AFTC-ISM best"] == "yes" and rows["Ep"]["ours (best first)"] == "AFTC-ISM < FIBC < ANFTSMC"
     assert rows["Ev"]["ours (best first)"] == "AFTC-ISM < ANFTSMC < FIBC"
@@ -44,11 +36,23 @@ def test_torque_split_separates_sample_rate_switching():
     assert row["switching share of Etau^2 (%)"] == pytest.approx(100 * a**2 / (a**2 + c**2), rel=1e-3)
 
 
+CAPTURED = {}
+"""What ``paper.build_report`` returned inside the ``report`` fixture's ``paper.main`` (the runs)."""
+
+
 @pytest.fixture(scope="module")
 def report(tmp_path_factory):
     out = tmp_path_factory.mktemp("paper")
+    build_report = paper.build_report
+
+    def capture(*args, **kwargs):
+        CAPTURED["results"] = build_report(*args, **kwargs)
+        return CAPTURED["results"]
+
     start = time.perf_counter()
-    code = paper.main(["--out", str(out)])
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(paper, "build_report", capture)
+        code = paper.main(["--out", str(out)])
     return code, out, time.perf_counter() - start
 
 
@@ -94,11 +98,29 @@ def test_readme_states_every_reading(report):
 
 
 def test_section6_runs_with_the_drive_limits_and_counts_saturation(report):
-    """Issue 4, point 4: every Section 6 controller runs against the 51.2 / 16 N.m limits."""
+    """Issue 4, point 4: every Section 6 controller runs against the 51.2 / 16 N.m limits, and
+    each saturation share is the share of samples whose request, after the fault (58), exceeds
+    the limit, computed here from the recorded request and the limits."""
     _, out, _ = report
     with open(out / "section6_saturation.csv") as handle:
         rows = list(csv.DictReader(handle))
     assert len(rows) == 10
     assert {(r["joint"], float(r["limit (N.m)"])) for r in rows} == {("1", 51.2), ("2", 16.0)}
+    runs = {(run.name, run.label): run for run in CAPTURED["results"]["section6"]}
+    assert {(r["scenario"], r["controller"]) for r in rows} == set(runs)
     for r in rows:
-        assert 0.0 <= float(r["saturated, all samples (%)"]) <= 100.0
+        run, j, limit = runs[(r["scenario"], r["controller"])], int(r["joint"]) - 1, float(r["limit (N.m)"])
+        t, request = run.t, run.tau[:, j]                  # the controller's recorded request
+        assert len(t) == 10001 and t[-1] == pytest.approx(20.0)
+        # the drive sees gamma(t) request, gamma of (58) written out: 1 before 8 s, then
+        # 0.7 + 0.01 sin(10 t) on joint 1 and 0.65 on joint 2
+        gamma = np.where(t < 8.0, 1.0, 0.7 + 0.01 * np.sin(10.0 * t) if j == 0 else 0.65)
+        expected = 100.0 * float(np.mean(np.abs(gamma * request) > limit))
+        assert float(r["saturated, all samples (%)"]) == pytest.approx(expected, abs=1e-9), r
+        late = t > 3.0
+        expected_late = 100.0 * float(np.mean(np.abs(gamma * request)[late] > limit))
+        assert float(r["saturated, t > 3 s (%)"]) == pytest.approx(expected_late, abs=1e-9), r
+        # the raw request (before the fault's gain) is over the limit at least as often
+        raw = 100.0 * float(np.mean(np.abs(request) > limit))
+        assert expected <= raw <= expected + 100.0 * float(np.mean(t >= 8.0))
+        assert float(r["peak request (N.m)"]) == pytest.approx(float(np.max(np.abs(request))), rel=1e-12)

@@ -1,5 +1,6 @@
-"""Signal sources: the references (57), (68) against the paper's stated values, and every
-source's derivative outputs against central differences of its own position output."""
+"""Signal sources: the references (57), (68) against their closed forms written out here and the
+paper's stated values, and every source's derivative outputs against central differences of its
+own position output."""
 
 from __future__ import annotations
 
@@ -35,6 +36,45 @@ def test_reference57_tends_to_1_25():
     y = outputs_at(Reference57(), 40.0)
     assert y["qRef[1]"] == pytest.approx(1.25, abs=1e-12)
     assert y["qRef[2]"] == pytest.approx(1.25, abs=1e-12)
+
+
+def reference57_closed_form(t):
+    """(57) and its first two derivatives, written out from equations.md."""
+    a, b = math.exp(-t), math.exp(-4.0 * t)
+    return {
+        "qRef[1]": 1.25 - 7.0 / 5.0 * a + 7.0 / 20.0 * b,
+        "qRef[2]": 1.25 + a - 1.0 / 4.0 * b,
+        "dqRef[1]": 7.0 / 5.0 * a - 4.0 * 7.0 / 20.0 * b,
+        "dqRef[2]": -a + 4.0 / 4.0 * b,
+        "ddqRef[1]": -7.0 / 5.0 * a + 16.0 * 7.0 / 20.0 * b,
+        "ddqRef[2]": a - 16.0 / 4.0 * b,
+    }
+
+
+def reference68_closed_form(t):
+    """(68) [reading] and its first two derivatives: q_ref = [-(pi/4), (pi/4)] sin(0.5 t + pi/2)."""
+    s, c = math.sin(0.5 * t + math.pi / 2.0), math.cos(0.5 * t + math.pi / 2.0)
+    k = math.pi / 4.0
+    return {
+        "qRef[1]": -k * s, "qRef[2]": k * s,
+        "dqRef[1]": -0.5 * k * c, "dqRef[2]": 0.5 * k * c,
+        "ddqRef[1]": 0.25 * k * s, "ddqRef[2]": -0.25 * k * s,
+    }
+
+
+TIMES = [0.0, 1e-3, 0.05, 0.25, 0.5, 0.8, 1.0, 1.7, 2.5, 3.0, 4.4, 6.0, 8.0, 9.999, 12.3, 15.0, 20.0, 40.0]
+
+
+@pytest.mark.parametrize("source, closed_form", [(Reference57, reference57_closed_form),
+                                                 (Reference68, reference68_closed_form)], ids=["57", "68"])
+def test_reference_outputs_equal_the_closed_form(source, closed_form):
+    """Reference57/68().step(t): qRef, dqRef, ddqRef equal (57)/(68) and their derivatives,
+    written out above, at many times across the transient and the steady state."""
+    for t in TIMES:
+        y = outputs_at(source(), t)
+        assert set(y) == {f"{v}Ref[{i}]" for v in ("q", "dq", "ddq") for i in (1, 2)}
+        for name, value in closed_form(t).items():
+            assert y[name] == pytest.approx(value, rel=1e-13, abs=1e-14), (t, name)
 
 
 def test_reference68_is_pi_over_4_cosine():
