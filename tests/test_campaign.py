@@ -200,6 +200,124 @@ def test_sweep_command_reports_bad_input_without_traceback(tmp_path, capsys):
     assert err.startswith("error: --scheduler: cannot reach nonsense://x") and err.count("\n") == 1
 
 
+def campaign_with(tmp_path, **change) -> Path:
+    """The stand-in campaign file with some top-level sections replaced."""
+    path = write_campaign(tmp_path)
+    document = {**yaml.safe_load(path.read_text()), **change}
+    path.write_text(yaml.safe_dump(document))
+    return path
+
+
+M1 = "components.plant.parameters.m1"
+
+
+@pytest.mark.parametrize("grid, fragment", [
+    ({M1: [0.45, 0.5]}, "varied in monte_carlo too ({\"relative\": 0.2}), so the values [0.45, 0.5]"),
+    ({f" {M1} ": [0.45]}, "varied in monte_carlo too"),                       # the same path, spaced
+    ({"components.plant.parameters": [{"m1": 0.45}]}, f"overlaps monte_carlo.{M1}"),  # one inside the other
+])
+def test_a_path_in_both_grid_and_monte_carlo_is_refused(tmp_path, grid, fragment):
+    path = campaign_with(tmp_path, grid=grid)
+    with pytest.raises(CampaignError) as info:
+        load_campaign(path)
+    [where] = grid
+    assert str(info.value).startswith(f"{path}: grid.{where}: ") and "\n" not in str(info.value)
+    assert fragment in str(info.value) and "vary each path in one place only" in str(info.value)
+
+
+@pytest.mark.parametrize("grid, monte_carlo, where, fragment", [
+    ({"components.fault.parameters.effectiveness": [float("nan"), 0.5]}, None,
+     "grid.components.fault.parameters.effectiveness", "value 0 is nan"),
+    ({"components.fault.parameters.effectiveness": [0.5, float("-inf")]}, None,
+     "grid.components.fault.parameters.effectiveness", "value 1 is -inf"),
+    ({"components.fault.parameters.effectiveness": [[0.5, float("inf")]]}, None,  # inside a list value
+     "grid.components.fault.parameters.effectiveness", "value 0 is [0.5, inf]"),
+    ({}, {"components.controller.parameters.k": {"distribution": "choice", "values": [2.0, float("nan")]}},
+     "monte_carlo.components.controller.parameters.k.values", "value 1 is nan"),
+])
+def test_non_finite_values_are_refused(tmp_path, grid, monte_carlo, where, fragment):
+    change = {"grid": grid} if monte_carlo is None else {"grid": grid, "monte_carlo": monte_carlo}
+    path = campaign_with(tmp_path, **change)
+    with pytest.raises(CampaignError) as info:
+        load_campaign(path)
+    assert str(info.value) == f"{path}: {where}: {fragment}: the values must be finite numbers"
+
+
+def test_nan_grid_with_the_same_path_in_monte_carlo_never_runs(tmp_path, capsys):
+    """The reviewer's case: grid m1 [.nan, 0.5] and monte_carlo m1 {relative: 0.2} ran with rc 0."""
+    path = campaign_with(tmp_path, grid={M1: [float("nan"), 0.5]})
+    assert main_sweep([str(path), "--out", str(tmp_path / "o"), "--no-progress"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith(f"error: {path}: grid.{M1}: ") and "[nan, 0.5]" in err
+    assert not (tmp_path / "o").exists()
+
+
+@pytest.mark.parametrize("grid, where, fragment", [
+    ({"components..k": [1.0]}, "grid.components..k", "PATH has an empty key"),
+    ({"components.fault.parameters.effectiveness.x": [1.0]},
+     "grid.components.fault.parameters.effectiveness.x",
+     "cannot be set in the scenario of variant a: 'effectiveness' is not a mapping"),
+])
+def test_a_varied_path_that_cannot_be_set_is_refused_before_running(tmp_path, capsys, grid, where, fragment):
+    path = campaign_with(tmp_path, grid=grid)
+    assert main_sweep([str(path), "--out", str(tmp_path / "o"), "--no-progress"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and f"{where}: {fragment}" in err and "campaign.yaml" in err
+    assert not (tmp_path / "o").exists()
+
+
+def test_a_variant_set_with_a_bad_path_is_one_line(tmp_path):
+    path = campaign_with(tmp_path, variants=[{"name": "a", "set": {"tag.x": 1}}])
+    campaign, file = load_campaign(path)
+    with pytest.raises(CampaignError) as info:
+        prepare_variants(campaign, file)
+    assert str(info.value) == f"{file}: variants[0].set: tag.x: 'tag' is not a mapping"
+
+
+@pytest.mark.parametrize("make_out, fragment", [
+    (lambda tmp: (tmp / "a_file").write_text("x") and tmp / "a_file", "File exists"),
+    (lambda tmp: (tmp / "a_file").write_text("x") and tmp / "a_file" / "sub", "Not a directory"),
+    (lambda tmp: Path("/proc/cosim-no-such-folder"), "cannot create the folder /proc/cosim-no-such-folder"),
+])
+def test_out_that_cannot_be_a_folder_is_one_line_before_any_run(tmp_path, capsys, make_out, fragment):
+    path = write_campaign(tmp_path, log=tmp_path / "executions.log")
+    out = make_out(tmp_path)
+    assert main_sweep([str(path), "--out", str(out), "--no-progress"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: command line: --out: cannot create the folder ") and fragment in err
+    assert err.count("\n") == 1 and "Traceback" not in err
+    assert logged(tmp_path / "executions.log") == []  # nothing ran
+
+
+@pytest.mark.parametrize("content", [b"x\n", b"SQLite format 3\x00" + b"\xff" * 200])
+def test_corrupt_table_is_one_line_for_sweep_and_resume(tmp_path, capsys, content):
+    path = write_campaign(tmp_path, log=tmp_path / "executions.log")
+    (tmp_path / "out").mkdir()
+    (tmp_path / "out" / "campaign.sqlite").write_bytes(content)
+    for extra in ([], ["--resume"]):
+        assert main_sweep([str(path), "--out", str(tmp_path / "out"), "--no-progress"] + extra) == 2
+        err = capsys.readouterr().err
+        assert err.startswith(f"error: {tmp_path / 'out' / 'campaign.sqlite'}: cannot open the campaign table: ")
+        assert err.count("\n") == 1 and "Traceback" not in err
+    assert (tmp_path / "out" / "campaign.sqlite").read_bytes() == content  # left as it was
+    assert logged(tmp_path / "executions.log") == []
+
+
+def test_foreign_table_is_refused_when_read(tmp_path):
+    import sqlite3
+
+    db = sqlite3.connect(tmp_path / "campaign.sqlite")
+    db.execute("CREATE TABLE runs (run_id TEXT, something TEXT)")
+    db.commit()
+    db.close()
+    store = ResultStore(tmp_path / "campaign.sqlite")
+    with pytest.raises(CampaignError, match="campaign.sqlite: cannot read the campaign table: no such column"):
+        store.finished()
+    with pytest.raises(CampaignError, match="cannot read the campaign table"):
+        store.rows()
+    store.close()
+
+
 # -- running --------------------------------------------------------------------------------------
 
 def expected_row(row: dict) -> dict:
@@ -346,4 +464,21 @@ def test_robustness_campaign_plans_the_issue_ranges():
     for joint in (1, 2):
         eff = values[f"components.fault.parameters.effectiveness[{joint}]"]
         assert 0.5 <= eff.min() and eff.max() <= 0.9
+    # the issue's ranges, all uniform: nominal 0.5, 1.5 kg +-20 %, onset [4, 12] s, effectiveness [0.5, 0.9]
+    ranges = {"components.arm.parameters.m1": (0.4, 0.6), "components.arm.parameters.m2": (1.2, 1.8),
+              "components.fault.parameters.tOnset": (4.0, 12.0),
+              "components.fault.parameters.effectiveness[1]": (0.5, 0.9),
+              "components.fault.parameters.effectiveness[2]": (0.5, 0.9)}
+    assert set(values) == set(ranges)
+    for path, (low, high) in ranges.items():
+        v = values[path]
+        assert np.ptp(v) > 0.8 * (high - low), path                     # the samples spread over the range
+        quarters = np.histogram(v, bins=4, range=(low, high))[0]
+        assert quarters.sum() == len(v) and np.all(quarters >= 0.10 * len(v)), (path, quarters)
+        by_variant = {}                                                  # every variant sees the same 200
+        for spec in specs:
+            by_variant.setdefault(spec.variant, {})[spec.sample] = spec.values[path]
+        first = by_variant["aftc_ism"]
+        assert len(first) == 200 and len(set(first.values())) == 200, path
+        assert all(samples == first for samples in by_variant.values()), path
     assert {r.kind for s in setups for r in s.requirements} >= {"bound", "metric", "settling", "torque_limit"}

@@ -148,3 +148,124 @@ def test_verify_bad_input_is_one_line(tmp_path, capsys):
     path.write_text(yaml.safe_dump(document))
     assert main_verify([str(path)], run=decaying_run) == 2
     assert "requirements: none given" in capsys.readouterr().err
+
+
+# -- bad folders and tables: one line, exit 2, nothing computed lost ----------------------------
+
+def one_error_line(capsys) -> str:
+    """The single stderr line of a refused command (asserting there is just one, no traceback)."""
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "Traceback" not in err, err
+    return err.strip()
+
+
+def test_report_of_a_corrupt_table_is_one_line(tmp_path, capsys):
+    (tmp_path / "campaign.sqlite").write_text("x\n")
+    assert main_report([str(tmp_path)]) == 2
+    assert one_error_line(capsys) == (f"error: {tmp_path / 'campaign.sqlite'}: cannot open the campaign "
+                                      "table: file is not a database")
+    assert (tmp_path / "campaign.sqlite").read_text() == "x\n"
+    assert not (tmp_path / "report.md").exists()
+
+
+def test_report_of_a_table_with_a_broken_row_or_campaign_is_one_line(tmp_path, capsys):
+    stored_rows(tmp_path)
+    store = ResultStore(tmp_path / "campaign.sqlite")
+    store.db.execute("UPDATE runs SET metrics_json = '{' WHERE run_id = 'a/00001'")
+    store.close()
+    assert main_report([str(tmp_path)]) == 2
+    assert "run 'a/00001' is not a campaign row" in one_error_line(capsys)
+    other = tmp_path / "other"
+    other.mkdir()
+    stored_rows(other)
+    store = ResultStore(other / "campaign.sqlite")
+    store.set_meta("campaign", "[1, 2]")
+    store.close()
+    assert main_report([str(other)]) == 2
+    assert "its stored campaign is not a campaign definition" in one_error_line(capsys)
+
+
+def test_report_of_a_file_or_an_unwritable_folder_is_one_line(tmp_path, capsys):
+    (tmp_path / "a_file").write_text("x")
+    assert main_report([str(tmp_path / "a_file")]) == 2
+    assert one_error_line(capsys) == f"error: {tmp_path / 'a_file'}: not a folder (give the campaign's --out folder)"
+    stored_rows(tmp_path)
+    (tmp_path / "report.md").mkdir()  # report.md cannot be written (even by root)
+    assert main_report([str(tmp_path)]) == 2
+    line = one_error_line(capsys)
+    assert line.startswith(f"error: {tmp_path}: cannot write {tmp_path / 'report.md'}: ")
+    assert len(ResultStore(tmp_path / "campaign.sqlite").rows()) == 8  # the table is untouched
+
+
+def counting_run(calls: list):
+    """decaying_run that also counts its calls."""
+    def run(document, file):
+        calls.append(file)
+        return decaying_run(document, file)
+    return run
+
+
+def test_verify_out_that_is_a_file_is_one_line_before_any_run(tmp_path, capsys):
+    path = scenario_file(tmp_path, 1.0, bound=1.0)
+    (tmp_path / "a_file").write_text("x")
+    calls = []
+    for out, fragment in ((tmp_path / "a_file", "File exists"), (tmp_path / "a_file" / "sub", "Not a directory"),
+                          (Path("/proc/cosim-no-such-folder"), "/proc/cosim-no-such-folder")):
+        assert main_verify([str(path), "--out", str(out)], run=counting_run(calls)) == 2
+        line = one_error_line(capsys)
+        assert line.startswith("error: command line: --out: cannot create the folder ") and fragment in line
+    assert calls == []
+
+
+def test_verify_reads_every_scenario_before_running_any(tmp_path, capsys):
+    good = scenario_file(tmp_path, 1.0, bound=1.0)
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("name: [\n")
+    calls = []
+    assert main_verify([str(good), str(bad), "--out", str(tmp_path / "v")], run=counting_run(calls)) == 2
+    assert "not valid YAML" in one_error_line(capsys)
+    assert calls == [] and not (tmp_path / "v").exists()
+
+
+def test_verify_output_that_cannot_be_written_keeps_the_printed_table(tmp_path, capsys):
+    path = scenario_file(tmp_path, 1.0, bound=1.0)
+    (tmp_path / "v" / "junit.xml").mkdir(parents=True)
+    assert main_verify([str(path), "--out", str(tmp_path / "v")], run=decaying_run) == 2
+    captured = capsys.readouterr()
+    assert "e_after_3s" in captured.out and "PASS" in captured.out  # the results are shown
+    assert captured.err.count("\n") == 1
+    assert captured.err.startswith(f"error: command line: --out: cannot write {tmp_path / 'v' / 'junit.xml'}: ")
+
+
+def test_verify_run_error_is_a_failed_run_not_a_traceback(tmp_path, capsys):
+    from cosim.errors import RunError
+
+    good = scenario_file(tmp_path, 1.0, bound=1.0)
+    broken = scenario_file(tmp_path, 2.0, bound=1.0)
+
+    def run(document, file):
+        if file == broken:
+            raise RunError("arm", "fmi2Instantiate", 0.0, "returned NULL")
+        return decaying_run(document, file)
+
+    assert main_verify([str(good), str(broken), "--out", str(tmp_path / "v")], run=run) == 1
+    out = capsys.readouterr().out
+    assert "decay_1.0" in out and "run failed: arm: fmi2Instantiate at t = 0 s: returned NULL" in out
+    assert "run failed: arm" in (tmp_path / "v" / "report.md").read_text()
+
+
+def test_verify_scenario_refused_by_its_run_keeps_the_verified_ones(tmp_path, capsys):
+    from cosim.errors import ScenarioError
+
+    good = scenario_file(tmp_path, 1.0, bound=1.0)
+    wrong = scenario_file(tmp_path, 2.0, bound=1.0)
+
+    def run(document, file):
+        if file == wrong:
+            raise ScenarioError("time.stop", "must be > 0", str(file))
+        return decaying_run(document, file)
+
+    assert main_verify([str(good), str(wrong), "--out", str(tmp_path / "v")], run=run) == 2
+    captured = capsys.readouterr()
+    assert "decay_1.0" in captured.out and "e_after_3s" in captured.out
+    assert captured.err == f"error: {wrong}: time.stop: must be > 0\n"

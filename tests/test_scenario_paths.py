@@ -1,17 +1,22 @@
 """Paths in a scenario are relative to the scenario file, not to the working directory;
-``--set`` overrides and array shorthands expand as documented."""
+``--set`` overrides and array shorthands expand as documented; ``--set``, campaigns and
+requirements follow one set of dotted-path rules (:mod:`cosim.paths`)."""
 
 from __future__ import annotations
 
 import os
 import shutil
 
+import pytest
 import yaml
 
 from conftest import ROOT, fmu_file
 
+from cosim import campaign, paths
 from cosim.build import build
-from cosim.scenario import load
+from cosim.errors import ScenarioError
+from cosim.requirements import parse_requirements
+from cosim.scenario import apply_override, load
 
 
 def make_project(tmp_path):
@@ -66,3 +71,62 @@ def test_override_changes_the_scenario_before_validation(tmp_path):
     result = build(scenario, path).master.run()
     assert result.time[-1] == 0.02
     assert (result.column("arm.q[1]")[0], result.column("arm.q[2]")[0]) == (0.5, 0.25)
+
+
+# -- one set of dotted-path rules: --set, campaigns, requirements --------------------------------
+
+def nested():
+    return {"time": {"stop": 5.0}, "components": {"fault": {"parameters": {"eff": [0.7, 0.8]}}}}
+
+
+def test_get_and_set_follow_keys_and_list_indexes():
+    doc = nested()
+    assert paths.get_path(doc, "components.fault.parameters.eff.1") == 0.8
+    assert paths.get_path(doc, " time.stop ") == 5.0
+    paths.set_path(doc, "components.fault.parameters.eff.0", 0.5)
+    paths.set_path(doc, "components.arm.parameters.m1", 0.6)  # missing mappings are created
+    assert doc["components"]["fault"]["parameters"]["eff"] == [0.5, 0.8]
+    assert doc["components"]["arm"] == {"parameters": {"m1": 0.6}}
+
+
+@pytest.mark.parametrize("path, message", [
+    ("time..stop", "PATH has an empty key"),
+    ("time.", "PATH has an empty key"),
+    (".", "PATH has an empty key"),
+    ("time.stop.x", "'stop' is not a mapping"),
+    ("components.fault.parameters.eff.2", "'2' is not an index of the list"),
+    ("components.fault.parameters.eff.x", "'x' is not an index of the list"),
+    ("components.fault.parameters.eff.-1", "'-1' is not an index of the list"),
+])
+def test_bad_paths_are_refused_alike_by_get_set_and_override(path, message):
+    for call in (lambda d: paths.get_path(d, path), lambda d: paths.set_path(d, path, 1.0)):
+        doc = nested()
+        with pytest.raises(paths.PathError) as info:
+            call(doc)
+        assert str(info.value) == message
+        assert doc == nested()  # nothing half-set
+    with pytest.raises(ScenarioError) as info:
+        apply_override(nested(), f"{path}=1.0")
+    assert str(info.value) == f"command line: --set {path}=1.0: {message}"
+
+
+def test_get_names_the_missing_key_and_campaigns_use_the_same_helpers():
+    with pytest.raises(paths.PathError, match="no 'm9' there"):
+        paths.get_path(nested(), "components.fault.parameters.m9")
+    with pytest.raises(paths.PathError, match="PATH has an empty key"):
+        paths.get_path(nested(), " ")
+    assert campaign.get_path is paths.get_path and campaign.set_path is paths.set_path
+
+
+def test_settling_event_uses_the_same_rules():
+    [req] = parse_requirements([{"name": "s", "kind": "settling", "signal": "x", "band": 0.1,
+                                 "max_time": 1.0, "event": "components.fault.parameters.eff.1"}])
+    assert req.bind(nested()).event == 0.8
+    [missing] = parse_requirements([{"name": "s", "kind": "settling", "signal": "x", "band": 0.1,
+                                     "max_time": 1.0, "event": "components.fault.parameters.tOnset"}])
+    with pytest.raises(ScenarioError, match="requirements.s.event: components.fault.parameters.tOnset: "
+                                            "no 'tOnset' there"):
+        missing.bind(nested())
+    with pytest.raises(ScenarioError, match="PATH has an empty key"):
+        parse_requirements([{"name": "s", "kind": "settling", "signal": "x", "band": 0.1,
+                             "max_time": 1.0, "event": "components..tOnset", "event_default": 8.0}])

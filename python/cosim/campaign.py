@@ -20,8 +20,10 @@ the requirements every run is checked against::
     requirements: [...]                  # added to the base scenario's own
     pass_rate_goal: 0.95                 # the sign-off threshold the report applies
 
-Paths are those of ``cosim run --set PATH=VALUE`` (:func:`cosim.scenario.apply_override`):
-dotted mapping keys, list elements by 0-based index (``...effectiveness.1``).
+Paths are those of ``cosim run --set PATH=VALUE`` (:mod:`cosim.paths`): dotted mapping keys,
+list elements by 0-based index (``...effectiveness.1``). A path varies in one section only
+(not in both ``grid`` and ``monte_carlo``, nor inside another varied path), and grid values
+are finite.
 
 Run ``k`` of a variant uses Monte Carlo sample ``k mod runs`` of grid point ``k div runs``;
 sample ``j`` is drawn from a generator seeded with ``(seed, j)`` alone, so every variant sees
@@ -40,6 +42,7 @@ failed with the reason.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import copy
 import hashlib
 import itertools
@@ -60,7 +63,8 @@ import numpy as np
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
-from .errors import ScenarioError
+from .errors import ScenarioError, exit_code, output_folder
+from .paths import PathError, get_path, set_path, split_path
 from .requirements import Requirement, evaluate_all, parse_requirements, validation_message
 
 FMU_SCHEME = "cosim-fmu:"
@@ -72,59 +76,6 @@ FINISHED = ("ok", "failed")
 
 class CampaignError(ScenarioError):
     """A campaign file, output folder or command line that cannot be used."""
-
-
-# -- dotted paths ------------------------------------------------------------------------------
-
-def _split(path: str) -> list[str]:
-    """The keys of a dotted path; refuses empty keys."""
-    keys = path.strip().split(".")
-    if not path.strip() or any(not k for k in keys):
-        raise KeyError(f"'{path}' is not a dotted path")
-    return keys
-
-
-def _child(node, key: str, path: str):
-    """``node[key]`` for a mapping, ``node[int(key)]`` for a list, else KeyError naming ``path``."""
-    if isinstance(node, dict) and key in node:
-        return node[key]
-    if isinstance(node, list) and key.isdigit() and int(key) < len(node):
-        return node[int(key)]
-    raise KeyError(f"{path}: no '{key}' there")
-
-
-def get_path(document: dict, path: str):
-    """The value at a dotted path of a scenario document (``components.arm.parameters.m1``).
-
-    Raises
-    ------
-    KeyError
-        With a message naming the path and the missing key.
-    """
-    node = document
-    for key in _split(path):
-        node = _child(node, key, path)
-    return node
-
-
-def set_path(document: dict, path: str, value) -> None:
-    """Set the value at a dotted path, creating missing mappings (the rules of ``--set``)."""
-    keys = _split(path)
-    node = document
-    for key in keys[:-1]:
-        if isinstance(node, list) and key.isdigit() and int(key) < len(node):
-            node = node[int(key)]
-        elif isinstance(node, dict):
-            node = node.setdefault(key, {})
-        else:
-            raise KeyError(f"{path}: '{key}' is not a mapping")
-    last = keys[-1]
-    if isinstance(node, list) and last.isdigit() and int(last) < len(node):
-        node[int(last)] = value
-    elif isinstance(node, dict):
-        node[last] = value
-    else:
-        raise KeyError(f"{path}: cannot set '{last}'")
 
 
 # -- the campaign file -------------------------------------------------------------------------
@@ -292,7 +243,61 @@ def load_campaign(path: str | Path) -> tuple[Campaign, Path]:
         if err.errors()[0]["type"] == "union_tag_invalid":
             message = "unknown distribution; use uniform, normal, choice or relative"
         raise CampaignError(field_path.lstrip("."), message, str(path)) from None
+    problem = _section_problem(campaign)
+    if problem:
+        raise CampaignError(*problem, str(path))
     return campaign, path.resolve()
+
+
+def _non_finite(value) -> bool:
+    """Whether a value is, or holds, a NaN or infinite number."""
+    if isinstance(value, float):
+        return not math.isfinite(value)
+    if isinstance(value, dict):
+        return any(_non_finite(v) for v in value.values())
+    if isinstance(value, (list, tuple)):
+        return any(_non_finite(v) for v in value)
+    return False
+
+
+def _section_problem(campaign: Campaign) -> tuple[str, str] | None:
+    """(field, message) of the first varied path or value the sections cannot run, or None.
+
+    Every path must be a dotted path; no path may vary in both ``grid`` and ``monte_carlo``, or
+    inside another varied path (one would silently override the other); grid and choice values
+    must be finite.
+    """
+    varied = []
+    for section in ("grid", "monte_carlo"):
+        for path in getattr(campaign, section):
+            try:
+                varied.append((section, path, tuple(split_path(path))))
+            except PathError as err:
+                return f"{section}.{path}", str(err)
+    for i, (section, path, keys) in enumerate(varied):
+        for other_section, other, other_keys in varied[i + 1:]:
+            if keys[:len(other_keys)] == other_keys or other_keys[:len(keys)] == keys:
+                how = (f"varied in {other_section} too" if keys == other_keys
+                       else f"overlaps {other_section}.{other}")
+                return (f"{section}.{path}",
+                        f"{how} ({_shown(campaign, other_section, other)}), so the values "
+                        f"{_shown(campaign, section, path)} would be overridden: vary each path "
+                        "in one place only")
+    checks = [(f"grid.{p}", values) for p, values in campaign.grid.items()]
+    checks += [(f"monte_carlo.{p}.values", d.values) for p, d in campaign.monte_carlo.items()
+               if isinstance(d, Choice)]
+    for where, values in checks:
+        for k, value in enumerate(values):
+            if _non_finite(value):
+                return where, f"value {k} is {value!r}: the values must be finite numbers"
+    return None
+
+
+def _shown(campaign: Campaign, section: str, path: str) -> str:
+    """A varied path's values (grid) or distribution (monte_carlo), as the file gives them."""
+    if section == "grid":
+        return repr(campaign.grid[path])
+    return json.dumps(campaign.monte_carlo[path].model_dump(exclude_defaults=True), default=str)
 
 
 # -- the plan: one spec per run ----------------------------------------------------------------
@@ -348,9 +353,9 @@ def _nominal(document: dict, path: str) -> float:
     """The base scenario's number at ``path`` (the centre of a relative distribution)."""
     try:
         value = get_path(document, path)
-    except KeyError as err:
+    except PathError as err:
         raise CampaignError(f"monte_carlo.{path}", f"relative needs a nominal value: "
-                                                   f"{err.args[0]} in the base scenario (give 'nominal:')") from None
+                                                   f"{err} in the base scenario (give 'nominal:')") from None
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise CampaignError(f"monte_carlo.{path}", f"the base value {value!r} is not a number")
     return float(value)
@@ -366,6 +371,15 @@ def plan_runs(campaign: Campaign, bases: dict[str, dict]) -> list[RunSpec]:
     bases : dict of str to dict
         Each variant's scenario document (base with the variant's overrides applied).
     """
+    for variant in campaign.variant_list():
+        trial = copy.deepcopy(bases[variant.name])
+        for section in ("grid", "monte_carlo"):
+            for path in getattr(campaign, section):
+                try:
+                    set_path(trial, path, 0.0)
+                except PathError as err:
+                    raise CampaignError(f"{section}.{path}", f"cannot be set in the scenario of "
+                                                             f"variant {variant.name}: {err}") from None
     specs = []
     points = campaign.grid_points()
     for variant in campaign.variant_list():
@@ -526,8 +540,8 @@ def prepare_variants(campaign: Campaign, campaign_file: Path) -> list[VariantSet
         for path, value in variant.set.items():
             try:
                 set_path(document, path, value)
-            except KeyError as err:
-                raise CampaignError(f"variants[{i}].set", str(err.args[0]), str(campaign_file)) from None
+            except PathError as err:
+                raise CampaignError(f"variants[{i}].set", f"{path}: {err}", str(campaign_file)) from None
         own = parse_requirements(document.pop("requirements", None), file=str(file))
         requirements = own + list(campaign.requirements)
         names = [r.name for r in requirements]
@@ -675,54 +689,83 @@ class ResultStore:
 
     def __init__(self, path: Path):
         self.path = Path(path)
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        self.db = sqlite3.connect(self.path, isolation_level=None)
-        self.db.execute("PRAGMA journal_mode=WAL")
-        self.db.execute("PRAGMA synchronous=NORMAL")
-        self.db.executescript(SCHEMA)
+        self.db = None
+        try:
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+        except OSError as err:
+            raise CampaignError("--out", f"cannot create the folder {self.path.parent}: "
+                                         f"{err.strerror or err}", "command line") from None
+        with self._errors("open"):
+            self.db = sqlite3.connect(self.path, isolation_level=None)
+            self.db.execute("PRAGMA journal_mode=WAL")
+            self.db.execute("PRAGMA synchronous=NORMAL")
+            self.db.executescript(SCHEMA)
+
+    @contextlib.contextmanager
+    def _errors(self, doing: str):
+        """Turn a database error (a corrupt or foreign file, a full disk) into a CampaignError
+        naming the file; a store that cannot be opened is closed."""
+        try:
+            yield
+        except sqlite3.Error as err:
+            if doing == "open" and self.db is not None:
+                self.db.close()
+            raise CampaignError("", f"cannot {doing} the campaign table: {err}", str(self.path)) from None
 
     def meta(self, key: str) -> str | None:
         """A stored campaign property (``fingerprint``, ``campaign``), or None."""
-        row = self.db.execute("SELECT value FROM meta WHERE key = ?", (key,)).fetchone()
+        with self._errors("read"):
+            row = self.db.execute("SELECT value FROM meta WHERE key = ?", (key,)).fetchone()
         return row[0] if row else None
 
     def set_meta(self, key: str, value: str) -> None:
         """Store a campaign property."""
-        self.db.execute("INSERT OR REPLACE INTO meta VALUES (?, ?)", (key, value))
+        with self._errors("write"):
+            self.db.execute("INSERT OR REPLACE INTO meta VALUES (?, ?)", (key, value))
 
     def finished(self) -> set[str]:
         """Run ids already stored as ok or failed."""
         marks = ",".join("?" * len(FINISHED))
-        return {r[0] for r in self.db.execute(f"SELECT run_id FROM runs WHERE status IN ({marks})", FINISHED)}
+        with self._errors("read"):
+            return {r[0] for r in self.db.execute(f"SELECT run_id FROM runs WHERE status IN ({marks})", FINISHED)}
 
     def insert(self, row: dict) -> None:
         """Store one run's row (replacing an older row of the same run)."""
         passed = row["status"] == "ok" and all(r["verdict"] == "pass" for r in row["requirements"])
-        self.db.execute(
-            "INSERT OR REPLACE INTO runs VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)",
-            (row["run_id"], row["variant"], row["index"], row["grid_index"], row["sample"], row["seed"],
-             row["status"], row["reason"], int(passed), json.dumps(row["values"]),
-             json.dumps(row["metrics"]), json.dumps(row["requirements"]),
-             json.dumps(row.get("warnings", [])), row.get("wall_time"), row.get("cpu_time"),
-             row.get("worker"), wallclock.time()))
+        with self._errors("write"):
+            self.db.execute(
+                "INSERT OR REPLACE INTO runs VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)",
+                (row["run_id"], row["variant"], row["index"], row["grid_index"], row["sample"], row["seed"],
+                 row["status"], row["reason"], int(passed), json.dumps(row["values"]),
+                 json.dumps(row["metrics"]), json.dumps(row["requirements"]),
+                 json.dumps(row.get("warnings", [])), row.get("wall_time"), row.get("cpu_time"),
+                 row.get("worker"), wallclock.time()))
 
     def rows(self) -> list[dict]:
         """Every stored row as a dict, in run order (variant, then index)."""
-        cursor = self.db.execute("SELECT * FROM runs ORDER BY variant, idx")
-        names = [d[0] for d in cursor.description]
+        with self._errors("read"):
+            cursor = self.db.execute("SELECT * FROM runs ORDER BY variant, idx")
+            names = [d[0] for d in cursor.description]
+            stored = cursor.fetchall()
         out = []
-        for values in cursor.fetchall():
+        for values in stored:
             row = dict(zip(names, values))
-            row["index"] = row.pop("idx")
-            for key in ("values", "metrics", "requirements", "warnings"):
-                row[key] = json.loads(row.pop(f"{key}_json"))
-            row["passed"] = bool(row["passed"])
+            try:
+                row["index"] = row.pop("idx")
+                for key in ("values", "metrics", "requirements", "warnings"):
+                    row[key] = json.loads(row.pop(f"{key}_json"))
+                row["passed"] = bool(row["passed"])
+            except (KeyError, TypeError, ValueError) as err:
+                raise CampaignError("", f"cannot read the campaign table: run {row.get('run_id')!r} "
+                                        f"is not a campaign row ({type(err).__name__}: {err})",
+                                    str(self.path)) from None
             out.append(row)
         return out
 
     def count(self) -> int:
         """Number of stored rows."""
-        return self.db.execute("SELECT COUNT(*) FROM runs").fetchone()[0]
+        with self._errors("read"):
+            return self.db.execute("SELECT COUNT(*) FROM runs").fetchone()[0]
 
     def close(self) -> None:
         """Close the database."""
@@ -779,18 +822,20 @@ def fingerprint(campaign: Campaign, setups: list[VariantSetup], specs: list[RunS
 def open_store(out: Path, key: str, campaign: Campaign, resume: bool) -> ResultStore:
     """The output folder's table, checked against the campaign and ``--resume``."""
     store = ResultStore(out / "campaign.sqlite")
-    stored_key = store.meta("fingerprint")
-    count = store.count()
-    if stored_key is not None and stored_key != key and count:
+    try:
+        stored_key = store.meta("fingerprint")
+        count = store.count()
+        if stored_key is not None and stored_key != key and count:
+            raise CampaignError("--out", f"{out} holds {count} runs of a different campaign (or of a "
+                                         "changed one): choose another --out")
+        if count and not resume:
+            raise CampaignError("--out", f"{out} already holds {count} finished runs: pass --resume "
+                                         "to continue, or choose another --out")
+        store.set_meta("fingerprint", key)
+        store.set_meta("campaign", json.dumps(campaign.model_dump(mode="json")))
+    except BaseException:
         store.close()
-        raise CampaignError("--out", f"{out} holds {count} runs of a different campaign (or of a "
-                                     "changed one): choose another --out")
-    if count and not resume:
-        store.close()
-        raise CampaignError("--out", f"{out} already holds {count} finished runs: pass --resume "
-                                     "to continue, or choose another --out")
-    store.set_meta("fingerprint", key)
-    store.set_meta("campaign", json.dumps(campaign.model_dump(mode="json")))
+        raise
     return store
 
 
@@ -852,8 +897,15 @@ def run_campaign(campaign_file: str | Path, out: str | Path, run: RunFunction = 
         raise CampaignError("--workers", f"must be >= 1, got {workers}")
     setups = prepare_variants(campaign, campaign_file)
     by_name = {s.name: s for s in setups}
-    specs = plan_runs(campaign, {s.name: s.document for s in setups})
-    out = Path(out)
+    try:
+        specs = plan_runs(campaign, {s.name: s.document for s in setups})
+    except CampaignError as err:
+        err.file = err.file or str(campaign_file)
+        raise
+    try:
+        out = output_folder(out)
+    except ScenarioError as err:
+        raise CampaignError(err.field, err.message, err.file) from None
     store = open_store(out, fingerprint(campaign, setups, specs), campaign, resume)
     try:
         done = store.finished()
@@ -956,8 +1008,7 @@ def main_sweep(argv=None) -> int:
         summary = run_campaign(args.campaign, out, workers=args.workers, scheduler=args.scheduler,
                                resume=args.resume, progress=not args.no_progress and sys.stderr.isatty())
     except ScenarioError as err:
-        print(f"error: {err}", file=sys.stderr)
-        return 2
+        return exit_code(err)
     except KeyboardInterrupt:
         print(f"interrupted: the finished runs are stored in {out or 'the output folder'}; "
               "run again with --resume", file=sys.stderr)

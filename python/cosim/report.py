@@ -18,12 +18,11 @@ import argparse
 import csv
 import json
 import math
-import sys
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
 
-from .errors import ScenarioError
+from .errors import RunError, ScenarioError, exit_code, output_folder
 from .requirements import Evaluation, evaluate_all, parse_requirements
 
 WORST_PER_REQUIREMENT = 3
@@ -97,15 +96,14 @@ class Verified:
     requirements: list
 
 
-def verify_scenario(path: Path, overrides=(), run=None) -> Verified:
-    """Run one scenario and evaluate its requirements.
+def read_verified(path: Path, overrides=()) -> tuple[dict, list]:
+    """A scenario's document (overrides applied) and its requirements, before anything runs.
 
     Raises
     ------
     ScenarioError
         The scenario or an override is wrong, or it has no requirements.
     """
-    from .campaign import run_scenario_document
     from .scenario import apply_override, read_yaml
 
     document = read_yaml(path)
@@ -116,7 +114,27 @@ def verify_scenario(path: Path, overrides=(), run=None) -> Verified:
     requirements = parse_requirements(document.get("requirements"), file=str(path))
     if not requirements:
         raise ScenarioError("requirements", "none given: nothing to verify", str(path))
-    outcome = (run or run_scenario_document)(document, path)
+    return document, requirements
+
+
+def verify_scenario(path: Path, overrides=(), run=None, read=None) -> Verified:
+    """Run one scenario and evaluate its requirements.
+
+    ``read`` is the scenario's :func:`read_verified` result when the caller has it already.
+
+    Raises
+    ------
+    ScenarioError
+        The scenario or an override is wrong, or it has no requirements.
+    """
+    from .campaign import run_scenario_document
+
+    document, requirements = read if read is not None else read_verified(path, overrides)
+    try:
+        outcome = (run or run_scenario_document)(document, path)
+    except RunError as err:  # failed before its first sample: a failed run, the others still run
+        return Verified(path, str(document.get("name", path.stem)), "failed", f"run failed: {err}",
+                        [], requirements)
     evaluations = evaluate_all(requirements, outcome.signals, outcome.time, outcome.metrics, document)
     return Verified(path, str(document.get("name", path.stem)), outcome.status, outcome.reason,
                     evaluations, requirements)
@@ -174,13 +192,20 @@ def main_verify(argv=None, run=None) -> int:
     args = verify_parser().parse_args(argv)
     results = []
     try:
-        for path in args.scenarios:
-            results.append(verify_scenario(path, args.overrides, run))
+        read = [read_verified(path, args.overrides) for path in args.scenarios]  # every file first
+        out = output_folder(args.out)  # then the folder, before anything runs
+        for path, known in zip(args.scenarios, read):
+            results.append(verify_scenario(path, args.overrides, run, read=known))
     except ScenarioError as err:
-        print(f"error: {err}", file=sys.stderr)
-        return 2
+        if results:  # the scenarios verified before the wrong one are not lost
+            print(text_table(VERIFY_HEADER, verify_rows(results)))
+        return exit_code(err)
     print(text_table(VERIFY_HEADER, verify_rows(results)))
-    write_verify_outputs(args.out, results)
+    try:
+        write_verify_outputs(out, results)
+    except OSError as err:  # the table above is printed: nothing computed is lost
+        return exit_code(ScenarioError("--out", f"cannot write {err.filename or out}: "
+                                                f"{err.strerror or err}", "command line"))
     ok = all(r.status == "ok" and all(e.passed for e in r.evaluations) for r in results)
     failing = sum(not e.passed for r in results for e in r.evaluations)
     print(f"{'PASS' if ok else 'FAIL'}: {failing} check(s) not passing; junit.xml and report.md in {args.out}")
@@ -194,11 +219,20 @@ def load_table(folder: Path) -> tuple[list[dict], dict]:
     from .campaign import CampaignError, ResultStore
 
     path = folder / "campaign.sqlite"
+    if folder.exists() and not folder.is_dir():
+        raise CampaignError("", "not a folder (give the campaign's --out folder)", str(folder))
     if not path.is_file():
         raise CampaignError("", f"no campaign table here (expected {path}; run cosim sweep first)", str(folder))
     store = ResultStore(path)
     try:
-        campaign = json.loads(store.meta("campaign") or "{}")
+        text = store.meta("campaign") or "{}"
+        try:
+            campaign = json.loads(text)
+        except ValueError:
+            campaign = None
+        if not isinstance(campaign, dict):
+            raise CampaignError("", "cannot read the campaign table: its stored campaign is not "
+                                    "a campaign definition", str(path))
         return store.rows(), campaign
     finally:
         store.close()
@@ -310,11 +344,27 @@ def _write_csv(path: Path, rows: list[dict]) -> None:
 
 
 def write_campaign_report(folder: Path) -> Path:
-    """Write the campaign report files into ``folder``; returns the Markdown file."""
+    """Write the campaign report files into ``folder``; returns the Markdown file.
+
+    Raises
+    ------
+    CampaignError
+        No readable table in ``folder``, no runs in it, or a file that cannot be written.
+    """
+    from .campaign import CampaignError
+
     rows, campaign = load_table(folder)
     if not rows:
-        from .campaign import CampaignError
         raise CampaignError("", "the campaign table has no runs yet", str(folder))
+    try:
+        return _write_report_files(folder, rows, campaign)
+    except OSError as err:
+        raise CampaignError("", f"cannot write {err.filename or 'the report'}: {err.strerror or err}",
+                            str(folder)) from None
+
+
+def _write_report_files(folder: Path, rows: list[dict], campaign: dict) -> Path:
+    """report.md, runs.csv, summary.json, junit.xml and the figures of a campaign's rows."""
     goal = float(campaign.get("pass_rate_goal", 1.0))
     groups = by_variant(rows)
     names = requirement_names(rows)
@@ -485,7 +535,6 @@ def main_report(argv=None) -> int:
     try:
         report = write_campaign_report(args.folder)
     except ScenarioError as err:
-        print(f"error: {err}", file=sys.stderr)
-        return 2
+        return exit_code(err)
     print(f"report written: {report}")
     return 0

@@ -44,6 +44,7 @@ from pydantic import (
 )
 
 from .errors import ScenarioError
+from .paths import PathError, get_path, split_path
 
 VERDICTS = ("pass", "fail", "error")
 """Possible verdicts of a check."""
@@ -275,20 +276,24 @@ class SettlingCheck(_SignalCheck):
     @field_validator("event")
     @classmethod
     def _event_finite(cls, value):
+        if isinstance(value, str):
+            try:
+                split_path(value)
+            except PathError as err:
+                raise ValueError(f"'{value}' is not a dotted path: {err}") from None
+            return value
         return _finite(value, "event") if isinstance(value, float) else value
 
     def bind(self, scenario: dict) -> "SettlingCheck":
         """Resolve a path ``event`` against the scenario's values."""
         if not isinstance(self.event, str):
             return self
-        from .campaign import get_path  # the dotted-path rules live with the campaigns
-
         try:
             value = get_path(scenario, self.event)
-        except KeyError as err:
+        except PathError as err:
             if self.event_default is not None:
                 return self.model_copy(update={"event": self.event_default})
-            raise ScenarioError(f"requirements.{self.name}.event", str(err.args[0])) from None
+            raise ScenarioError(f"requirements.{self.name}.event", f"{self.event}: {err}") from None
         values = value if isinstance(value, list) else [value]
         try:
             onset = min(float(v) for v in values)

@@ -185,9 +185,11 @@ def field_path(loc) -> str:
 def read_yaml(path: Path):
     """The YAML document of a scenario file, or a :class:`ScenarioError`."""
     try:
-        text = path.read_text()
+        text = path.read_text(encoding="utf-8")
     except OSError as err:
         raise ScenarioError("", f"cannot read: {err.strerror}", str(path)) from None
+    except UnicodeDecodeError as err:
+        raise ScenarioError("", f"cannot read: not UTF-8 text (byte {err.start})", str(path)) from None
     try:
         return yaml.load(text, Loader=SAFE_LOADER)
     except yaml.YAMLError as err:
@@ -198,7 +200,12 @@ def read_yaml(path: Path):
 
 
 def apply_override(document: dict, assignment: str) -> None:
-    """Apply one ``--set PATH=VALUE`` (VALUE parsed as YAML) to the raw document."""
+    """Apply one ``--set PATH=VALUE`` (VALUE parsed as YAML) to the raw document.
+
+    PATH follows the rules of :mod:`cosim.paths` (dotted keys, list elements by index).
+    """
+    from .paths import PathError, set_path
+
     path, eq, text = assignment.partition("=")
     where = f"--set {assignment}"
     if not eq or not path.strip():
@@ -207,22 +214,10 @@ def apply_override(document: dict, assignment: str) -> None:
         value = yaml.safe_load(text)
     except yaml.YAMLError:
         raise ScenarioError("", f"{where}: VALUE is not valid YAML", "command line") from None
-    keys = path.strip().split(".")
-    node = document
-    for i, key in enumerate(keys):
-        if not isinstance(node, (dict, list)):
-            raise ScenarioError("", f"{where}: '{keys[i - 1]}' is not a mapping", "command line")
-        if isinstance(node, list):
-            if not (key.isdigit() and int(key) < len(node)):
-                raise ScenarioError("", f"{where}: '{key}' is not an index of the list",
-                                    "command line")
-            key = int(key)
-        elif i < len(keys) - 1:
-            node.setdefault(key, {})
-        if i == len(keys) - 1:
-            node[key] = value
-        else:
-            node = node[key]
+    try:
+        set_path(document, path, value)
+    except PathError as err:
+        raise ScenarioError("", f"{where}: {err}", "command line") from None
 
 
 def parse(document, file: str = "scenario") -> Scenario:
