@@ -29,6 +29,11 @@ REFERENCE_UNITS = {
 }
 
 
+def _channels(*values) -> int:
+    """Number of channels of a source: the longest of its list parameters (a scalar counts 1)."""
+    return max(len(v) if isinstance(v, (list, tuple)) else 1 for v in values)
+
+
 def _as_list(name: str, value, size: int | None = None) -> list[float]:
     """A scalar or a list of finite floats as a list; ``size`` broadcasts a scalar."""
     values = list(value) if isinstance(value, (list, tuple)) else [value] * (size or 1)
@@ -112,7 +117,7 @@ class Step(StepFunction):
     direct_feedthrough = False
 
     def __init__(self, time=0.0, before=0.0, after=1.0):
-        n = max(len(v) if isinstance(v, (list, tuple)) else 1 for v in (time, before, after))
+        n = _channels(time, before, after)
         self.time = _as_list("time", time, n)
         self.before = _as_list("before", before, n)
         self.after = _as_list("after", after, n)
@@ -135,7 +140,7 @@ class Ramp(StepFunction):
     direct_feedthrough = False
 
     def __init__(self, start=0.0, slope=1.0, offset=0.0):
-        n = max(len(v) if isinstance(v, (list, tuple)) else 1 for v in (start, slope, offset))
+        n = _channels(start, slope, offset)
         self.start_time = _as_list("start", start, n)
         self.slope = _as_list("slope", slope, n)
         self.offset = _as_list("offset", offset, n)
@@ -167,7 +172,7 @@ class Sines(StepFunction):
     direct_feedthrough = False
 
     def __init__(self, amplitude=1.0, omega=1.0, phase=0.0, offset=0.0):
-        n = max(len(v) if isinstance(v, (list, tuple)) else 1 for v in (amplitude, omega, phase))
+        n = _channels(amplitude, omega, phase)
         self.amplitude = _as_list("amplitude", amplitude, n)
         self.omega = _as_list("omega", omega, n)
         self.phase = _as_list("phase", phase, n)
