@@ -16,7 +16,7 @@ DIST    := fmus/dist
 FMUS    := $(MODELS:%=$(DIST)/%.fmu)
 FUZZERS := $(MODELS:%=$(BUILD)/asan/fuzz_%)
 COMMON  := fmus/common/fmi2_glue.c fmus/common/model.h
-KERNEL  := python/cosim/_kernel.so
+KERNEL  := python/cosim/engine/_kernel$(shell $(PYTHON) -c "import sysconfig; print(sysconfig.get_config_var('EXT_SUFFIX'))")
 
 .PHONY: all venv fmus kernel asan run test paper benchmarks clean
 
@@ -39,11 +39,12 @@ FMI_INC = $(shell $(PY) -c "import fmpy, os; print(os.path.join(os.path.dirname(
 
 fmus: $(FMUS)
 
-# The master's compiled inner loop of FMU calls (python/cosim/kernel.py).
+# The master's compiled inner loop of FMU calls (python/cosim/engine/kernel.py), built by the
+# package's build backend (setup.py) as pip installs the package; rebuilt here when it changes.
 kernel: $(KERNEL)
 
-$(KERNEL): python/cosim/kernel.c $(STAMP)
-	$(CC) $(CFLAGS) -shared -I$(FMI_INC) -o $@ $< -lm
+$(KERNEL): python/cosim/engine/kernel.c setup.py $(STAMP)
+	$(PY) setup.py --quiet build_ext --inplace
 
 $(BUILD)/lib/%.so: fmus/%/model.c fmus/%/config.h $(COMMON) $(STAMP)
 	@mkdir -p $(dir $@)
@@ -75,10 +76,10 @@ test: $(STAMP) fmus kernel asan
 	$(VENV)/bin/pytest -q
 
 paper: $(STAMP) fmus kernel
-	$(PY) -m cosim.paper --out reports/paper
+	$(PY) -m cosim.aftc.paper --out reports/paper --scenarios scenarios
 
 benchmarks: $(STAMP) fmus kernel
 	$(PY) benchmarks/master_overhead.py
 
 clean:
-	rm -rf $(BUILD) $(DIST) $(KERNEL) results
+	rm -rf $(BUILD) $(DIST) $(KERNEL) build results

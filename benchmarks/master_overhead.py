@@ -28,10 +28,10 @@ from pathlib import Path
 
 from fmpy import simulate_fmu
 
-from cosim.build import build
-from cosim.fmu import FmuComponent
-from cosim.master import Master
-from cosim.scenario import load
+from cosim.engine.build import build
+from cosim.engine.fmu import FmuComponent
+from cosim.engine.master import Master
+from cosim.engine.scenario import load
 
 ROOT = Path(__file__).resolve().parents[1]
 ARM = ROOT / "fmus" / "dist" / "TwoLinkArm.fmu"

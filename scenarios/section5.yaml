@@ -11,7 +11,7 @@ components:                            # instance name -> exactly one of source 
   reference:
     source: reference57                # built-in source: reference57, reference68, step, ramp, sines
   controller:
-    python: "cosim.controllers.pd:ComputedTorquePd"   # package.module:Class, or file.py:Class
+    python: "cosim.aftc.controllers.pd:ComputedTorquePd"   # package.module:Class, or file.py:Class
                                        # (a path relative to this file); a StepFunction subclass
     period: 0.001                      # s, a multiple of time.step (default: time.step)
     parameters: {}                     # keyword arguments of the class's __init__ (names checked)

@@ -1,6 +1,6 @@
 """A sampled-data closed loop independent of the co-simulation master.
 
-The plant is :class:`cosim.arm.ArmModel` (default the Section 5 arm), the disturbance (56) and
+The plant is :class:`cosim.aftc.arm.ArmModel` (default the Section 5 arm), the disturbance (56) and
 the actuator health (58) are evaluated at every stage of the plant's integrator, the controller
 runs at its sampling period, and its torque is held between samples (zero-order hold). The plant
 is integrated between samples by ``scipy.integrate.solve_ivp`` at tight tolerance, or by a
@@ -8,7 +8,7 @@ fixed-step classical Runge-Kutta with ``substeps`` steps per sample (``method="r
 long run must be quick.
 
 Optionally a drive stage (saturation and friction, as the HarmonicDrive FMU states them) sits
-after the fault, and a sensor component (a :class:`cosim.component.StepFunction` taking q and
+after the fault, and a sensor component (a :class:`cosim.engine.component.StepFunction` taking q and
 returning measured q and dq) sits between the plant and the controller.
 """
 
@@ -19,7 +19,8 @@ import math
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from cosim.arm import SECTION5, ArmModel, disturbance56, fault58
+from cosim.aftc.arm import SECTION5, ArmModel
+from reference_laws import disturbance56, fault58
 
 
 def reference57(t: float):
@@ -92,11 +93,11 @@ def simulate(controller, t_end, period=1e-3, plant=None, reference=reference57, 
 
     Parameters
     ----------
-    controller : cosim.component.StepFunction
+    controller : cosim.engine.component.StepFunction
         A tracking controller (inputs q, dq, qRef, dqRef, ddqRef; first outputs tau[1], tau[2]).
     t_end, period : float
         Final time and sampling period, s.
-    plant : cosim.arm.ArmModel or None
+    plant : cosim.aftc.arm.ArmModel or None
         The plant; None is the Section 5 arm.
     reference : callable
         t -> (q_ref, dq_ref, ddq_ref).

@@ -236,8 +236,8 @@ def grid_rows(time: np.ndarray, grid: np.ndarray) -> np.ndarray:
 
 
 def arm_model(instance: Instance):
-    """The cosim.arm.ArmModel with the instance's parameters."""
-    from cosim.arm import ArmModel
+    """The cosim.aftc.arm.ArmModel with the instance's parameters."""
+    from cosim.aftc.arm import ArmModel
 
     names = ("m1", "m2", "l1", "l2", "J1", "J2", "g")
     values = {n: float(instance.parameters[n]) for n in names if n in instance.parameters}
@@ -248,7 +248,7 @@ def arm_model(instance: Instance):
 def integrate_arm(instance: Instance, grid: np.ndarray) -> dict[str, np.ndarray]:
     """Equation (1) with the disturbance (56) integrated by scipy (DOP853, rtol 1e-11);
     returns q, dq, ddq, Ekin and dGen on the grid, by FMU output name."""
-    from cosim.arm import disturbance56
+    from reference_laws import disturbance56
 
     arm = arm_model(instance)
     with_disturbance = bool(instance.parameters.get("disturbance", False))
@@ -276,10 +276,10 @@ def integrate_arm(instance: Instance, grid: np.ndarray) -> dict[str, np.ndarray]
 
 def integrate_scara_chain(bench: Bench) -> dict[str, np.ndarray]:
     """ScaraChainBench stated in Python and integrated by scipy (DOP853, rtol 1e-11): the lag
-    and friction of docs/models.md, the fault (58) (cosim.arm.fault58 with the bench's onset),
-    and equation (1) of cosim.arm; the integration restarts at the onset, where Gamma jumps.
+    and friction of docs/models.md, the fault (58) (reference_laws.fault58 with the bench's onset),
+    and equation (1) of cosim.aftc.arm; the integration restarts at the onset, where Gamma jumps.
     Returns q, dq and the drive's lag state on the grid."""
-    from cosim.arm import fault58
+    from reference_laws import fault58
 
     arm_i, drive_i, fault_i = bench.instances
     arm, p = arm_model(arm_i), drive_i.parameters

@@ -5,8 +5,8 @@ tau = M0(q) (ddq_ref - Kd edot - Kp e) + C0(q, dq) dq + G0(q), with e = q - q_re
 
 from __future__ import annotations
 
-from cosim.arm import NOMINAL, ArmModel
-from cosim.component import StepFunction
+from cosim.aftc.arm import NOMINAL, ArmModel
+from cosim.engine.component import StepFunction
 
 
 def pd_torque(model: ArmModel, kp: float, kd: float, q, dq, q_ref, dq_ref, ddq_ref):
@@ -78,7 +78,7 @@ def sampled_loop_scipy(stop, step, controller_every=1, kp=100.0, kd=20.0, q0=(1.
     """
     import math
     from closed_loop import reference57, simulate
-    from cosim.arm import disturbance56
+    from reference_laws import disturbance56
 
     r = simulate(Held(SimplePD(kp, kd), controller_every), stop, period=step, reference=reference57,
                  q0=q0, disturbance=disturbance56 if disturbance else None, fault=None,
@@ -116,7 +116,7 @@ class ChainInOne(StepFunction):
 
     def step(self, t, u):
         import math
-        from cosim.arm import fault58
+        from reference_laws import fault58
         tau = self.pd.step(t, u)[:2]
         gamma = fault58(t, self.onset)
         dq = u[2:4]

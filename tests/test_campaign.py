@@ -20,10 +20,12 @@ import pytest
 import yaml
 from distributed import Client, LocalCluster
 
-from cosim.campaign import (
-    CampaignError, RunOutcome, ResultStore, deterministic_table, fmu_cache, load_campaign,
-    main_sweep, plan_runs, prepare_variants, run_campaign,
-)
+from cosim.verify.campaign import CampaignError, load_campaign
+from cosim.verify.plan import plan_runs
+from cosim.verify.runs import RunDigest
+from cosim.verify.shipping import fmu_cache, prepare_variants
+from cosim.verify.store import CampaignTable, deterministic_table
+from cosim.verify.sweep import main_sweep, run_campaign
 
 cloudpickle.register_pickle_by_value(sys.modules[__name__])  # workers cannot import tests/
 
@@ -38,7 +40,7 @@ def stand_in_error(t, m1, k, onset, effectiveness):
     return m1 * np.exp(-k * t) + 0.01 * bump
 
 
-def stand_in_run(document: dict, file: Path) -> RunOutcome:
+def stand_in_run(document: dict, file: Path) -> RunDigest:
     """A synthetic run: closed-form error signal, one metric, optional delay and execution log."""
     plant = document["components"]["plant"]
     fmu = Path(plant["fmu"])
@@ -59,7 +61,7 @@ def stand_in_run(document: dict, file: Path) -> RunOutcome:
     t = np.arange(0, 1001) * 1e-2
     e = stand_in_error(t, m1, k, fault["tOnset"], fault["effectiveness"])
     ep = float(np.sqrt(np.mean(e[t > 3.0] ** 2)))
-    return RunOutcome(t, {"controller.e[1]": e}, {"Ep": ep})
+    return RunDigest(t, {"controller.e[1]": e}, {"Ep": ep})
 
 
 def write_campaign(folder: Path, runs=6, grid=(2.0, 3.0), sleep=0.0, log=None, seed=11) -> Path:
@@ -310,7 +312,7 @@ def test_foreign_table_is_refused_when_read(tmp_path):
     db.execute("CREATE TABLE runs (run_id TEXT, something TEXT)")
     db.commit()
     db.close()
-    store = ResultStore(tmp_path / "campaign.sqlite")
+    store = CampaignTable(tmp_path / "campaign.sqlite")
     with pytest.raises(CampaignError, match="campaign.sqlite: cannot read the campaign table: no such column"):
         store.finished()
     with pytest.raises(CampaignError, match="cannot read the campaign table"):
@@ -329,7 +331,7 @@ def expected_row(row: dict) -> dict:
     eff = values["components.fault.parameters.effectiveness"]
     t = np.arange(0, 1001) * 1e-2
     e = stand_in_error(t, m1, k, onset, eff)
-    return {"e_after_3s": float(np.max(np.abs(e[t >= 3.0]))),
+    return {"e_after_3s": float(np.max(np.abs(e[t > 3.0]))),  # the one window rule: t_from < t
             "Ep": float(np.sqrt(np.mean(e[t > 3.0] ** 2)))}
 
 
@@ -339,8 +341,8 @@ def test_two_workers_give_the_same_table_as_one(tmp_path, two_workers, one_worke
     two = run_campaign(path, tmp_path / "two", run=stand_in_run,
                        scheduler=two_workers.scheduler_address, progress=False)
     assert one.executed == two.executed == 24 and one.failed == two.failed
-    rows_one = ResultStore(tmp_path / "one" / "campaign.sqlite").rows()
-    rows_two = ResultStore(tmp_path / "two" / "campaign.sqlite").rows()
+    rows_one = CampaignTable(tmp_path / "one" / "campaign.sqlite").rows()
+    rows_two = CampaignTable(tmp_path / "two" / "campaign.sqlite").rows()
     assert deterministic_table(rows_one) == deterministic_table(rows_two)
     assert len({r["worker"] for r in rows_two}) == 2  # both workers took part
     for row in rows_two:
@@ -399,7 +401,7 @@ def test_interrupt_then_resume_recomputes_nothing_finished(tmp_path, two_workers
         with pytest.raises(KeyboardInterrupt):
             run_campaign(path, tmp_path / "out", run=stand_in_run, client=client,
                          progress=False, on_row=interrupt)
-        store = ResultStore(tmp_path / "out" / "campaign.sqlite")
+        store = CampaignTable(tmp_path / "out" / "campaign.sqlite")
         finished_first = {r["run_id"]: run_key(r) for r in store.rows()}
         assert len(finished_first) == 7
         first_log = logged(log)
@@ -438,7 +440,7 @@ def test_killing_a_worker_mid_campaign_still_stores_every_run_once(tmp_path):
     finally:
         cluster.close()
     assert killed and killed[0] not in pids_after  # the worker really died (and was replaced)
-    rows = ResultStore(tmp_path / "out" / "campaign.sqlite").rows()
+    rows = CampaignTable(tmp_path / "out" / "campaign.sqlite").rows()
     assert summary.executed == 20 == len(rows) == len({r["run_id"] for r in rows})
     for row in rows:
         m1 = row["values"]["components.plant.parameters.m1"]
@@ -453,7 +455,7 @@ def test_robustness_campaign_plans_the_issue_ranges():
     setups = prepare_variants(campaign, file)
     assert [s.name for s in setups] == ["aftc_ism", "anftsmc", "fibc", "pd"]
     controllers = {s.name: s.document["components"]["controller"]["python"] for s in setups}
-    assert controllers["pd"] == "cosim.controllers:ComputedTorquePd"
+    assert controllers["pd"] == "cosim.aftc.controllers:ComputedTorquePd"
     specs = plan_runs(campaign, {s.name: s.document for s in setups})
     assert len(specs) == 4 * 200
     values = {p: np.array([s.values[p] for s in specs]) for p in specs[0].values}

@@ -17,22 +17,24 @@ import yaml
 from distributed import Client, LocalCluster
 
 from conftest import ROOT, fmu_file
-from cosim.campaign import ResultStore, run_campaign
+from cosim.verify.store import CampaignTable
+from cosim.verify.sweep import run_campaign
 
 STOP = 6.0
 
 
 def direct_run(scenario: Path, assignments: list[str]):
     """The ``cosim run --set`` path: load with overrides, build, run, compute (66)-(67)."""
-    from cosim import metrics
-    from cosim.build import build
-    from cosim.scenario import load
+    from cosim.engine.build import build
+    from cosim.engine.scenario import load
+    from cosim.aftc import indexes
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         built = build(load(scenario, assignments), scenario)
         result = built.master.run()
-    return result, metrics.compute(result, built.metrics, built.window)
+    binding = built.bindings["metrics"]
+    return result, indexes.compute(result, binding.signals, binding.window)
 
 
 def check_sampled_values_reach_the_fmus(result, values):
@@ -85,7 +87,7 @@ def test_campaign_rows_equal_direct_runs_with_the_same_values(tmp_path):
             Client(cluster) as client:
         summary = run_campaign(path, tmp_path / "out", client=client, progress=False)
     assert summary.executed == 4 and summary.failed == 0
-    rows = ResultStore(tmp_path / "out" / "campaign.sqlite").rows()
+    rows = CampaignTable(tmp_path / "out" / "campaign.sqlite").rows()
     eps = {}
     for row in rows:
         assert row["status"] == "ok", row["reason"]

@@ -13,11 +13,11 @@ import pytest
 
 from closed_loop import simulate
 from study_helpers import make_run as _run
-from cosim.compare import (
-    PUBLISHED, fault_rows, index_rows, main_compare, markdown_table, published_table,
+from cosim.aftc.compare import (
+    PUBLISHED, fault_rows, index_rows, main_compare, published_table,
     saturation_rows,
 )
-from cosim.controllers import CONTROLLERS
+from cosim.aftc.controllers import CONTROLLERS
 
 ROOT = Path(__file__).resolve().parents[1]
 SHORT = ["time.stop=10", "metrics.window=[3.0, 10.0]"]
@@ -74,11 +74,6 @@ def test_published_values_are_the_papers():
     assert published_table([_run(name="section5_a"), _run(name="other")]) == "indexes"
 
 
-def test_markdown_table_layout():
-    text = markdown_table([{"controller": "FIBC", "Ep": 0.0123456, "Es": None}])
-    assert text.splitlines() == ["| controller | Ep | Es |", "|---|---|---|", "| FIBC | 0.01235 | - |"]
-
-
 @pytest.fixture(scope="module")
 def compared(tmp_path_factory):
     out = tmp_path_factory.mktemp("compare")
@@ -130,13 +125,13 @@ def test_section6_chain_matches_the_independent_loop():
     """Section 6 PD through arm, fault, drive (limits, friction) and encoder FMU/Python chain
     against tests/closed_loop.py's Python plant and drive: same Ep, Etau, and saturation."""
     from closed_loop import reference68
-    from cosim.arm import ArmModel
-    from cosim.compare import run_scenario
-    from cosim.sensors import EncoderSensor
+    from cosim.aftc.arm import ArmModel
+    from cosim.aftc.compare import run_scenario
+    from cosim.aftc.sensors import EncoderSensor
 
     run = run_scenario(ROOT / "scenarios" / "section6" / "pd.yaml", SHORT)
     nominal = dict(m1=4.8, m2=3.2, l1=0.4, l2=0.3, J1=5.0, J2=5.0, g=0.0)
-    r = simulate(CONTROLLERS["pd"](**nominal), 10.0, period=0.002,
+    r = simulate(CONTROLLERS["pd"](nominal=nominal), 10.0, period=0.002,
                  plant=ArmModel(m1=6.0, m2=4.0, l1=0.4, l2=0.3, J1=5.0, J2=5.0, g=0.0),
                  reference=reference68, q0=(0.0, 0.0), disturbance=None, sensor=EncoderSensor(),
                  drive=dict(tau_max=(51.2, 16.0), fv=(1.0, 0.5), fc=(2.0, 0.8)))

@@ -8,8 +8,8 @@ import random
 import pytest
 
 from closed_loop import simulate
-from cosim.arm import NOMINAL, ArmModel
-from cosim.controllers import Anftsmc, ControllerError
+from cosim.aftc.arm import NOMINAL, ArmModel
+from cosim.aftc.controllers import Anftsmc, ControllerError
 
 pytestmark = pytest.mark.filterwarnings("ignore:Anftsmc.*violates a > b:UserWarning")
 
@@ -64,7 +64,7 @@ def test_adaptive_laws_integrate_65():
 
 def test_torque_is_ueq_plus_uasw_64():
     """tau = ueq + uasw (64) written out with Table 1's a = 1.5, b = 5/3, k1 = 1, k2 = 2,
-    Lambda = 150, eta = 0.1, c_hat(0) = 0, and M0, C0, G0 of cosim.arm's nominal model."""
+    Lambda = 150, eta = 0.1, c_hat(0) = 0, and M0, C0, G0 of cosim.aftc.arm's nominal model."""
     a, b, k1, k2, Lam, eta = 1.5, 5.0 / 3.0, 1.0, 2.0, 150.0, 0.1
     M0 = ArmModel(**NOMINAL)
     rng = random.Random(5)

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from closed_loop import simulate
-from cosim.controllers import CONTROLLERS
+from cosim.aftc.controllers import CONTROLLERS
 
 pytestmark = pytest.mark.filterwarnings("ignore:Anftsmc.*violates a > b:UserWarning")
 

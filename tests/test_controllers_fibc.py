@@ -8,8 +8,8 @@ import random
 import pytest
 
 from closed_loop import simulate
-from cosim.arm import NOMINAL, ArmModel
-from cosim.controllers import ControllerError, Fibc
+from cosim.aftc.arm import NOMINAL, ArmModel
+from cosim.aftc.controllers import ControllerError, Fibc
 
 
 def test_dphi1_is_the_time_derivative_of_phi1_away_from_the_switch():
@@ -70,7 +70,7 @@ def _sig(x, a):
 def test_z_is_x2_minus_phi1():
     """z = x2 - phi1(x1) with phi1_i = -K1_i x1_i - K4_i |x1_i|^a sign(x1_i) (61), Table 1's
     K1 = 3, K4 = 1, a = 0.8 written out here; and at the first sample (varpi = 0, chi_hat = 2)
-    uN, uA of (59)-(60) with (62) above varsigma, M0, C0, G0 of cosim.arm's nominal model."""
+    uN, uA of (59)-(60) with (62) above varsigma, M0, C0, G0 of cosim.aftc.arm's nominal model."""
     M0 = ArmModel(**NOMINAL)
     rng = random.Random(11)
     cases = [((1.0, 1.0), (0.3, 0.1), (0.2, 2.0), (0.0, 0.0), (0.0, 0.0))]

@@ -8,8 +8,8 @@ import random
 import pytest
 
 from closed_loop import simulate
-from cosim.controllers import AftcIsm, ControllerError, RftcIsm
-from cosim.controllers.ism import f_manifold, g_manifold, solve_coupling
+from cosim.aftc.controllers import AftcIsm, ControllerError, RftcIsm
+from cosim.aftc.controllers.ism import f_manifold, g_manifold, solve_coupling
 
 TABLE3 = dict(kappa=0.01, r=0.5, alpha=[30, 10], beta=[70, 40], vartheta0=0.7, vartheta1=0.7,
               gamma1=0.5, gb1=0.09, gb2=0.2, gamma0=0.65)
@@ -241,7 +241,7 @@ def test_nominal_constants_11_14():
 @pytest.mark.parametrize("params, words", [
     (dict(r=1.5), "'r'"), (dict(kappa=0.0), "'kappa'"), (dict(gb1=0.3), "gb1 < gb2"),
     (dict(alpha=[1, 2, 3]), "'alpha'"), (dict(vartheta=float("nan")), "'vartheta'"),
-    (dict(coupling="iterate"), "'coupling'"), (dict(m1=-1), "'m1'"), (dict(gamma0=0.1), "coupling='delayed'"),
+    (dict(coupling="iterate"), "'coupling'"), (dict(nominal={"m1": -1}), "'nominal.m1'"), (dict(gamma0=0.1), "coupling='delayed'"),
 ])
 def test_bad_parameters_give_one_line_errors(params, words):
     with pytest.raises(ControllerError) as err:

@@ -7,8 +7,8 @@ import pytest
 from scipy.linalg import solve_continuous_are
 
 from closed_loop import simulate
-from cosim.arm import NOMINAL, ArmModel
-from cosim.controllers import ComputedTorquePd, ControllerError
+from cosim.aftc.arm import NOMINAL, ArmModel
+from cosim.aftc.controllers import ComputedTorquePd, ControllerError
 
 
 def test_lqr_gains_solve_the_riccati_equation():

@@ -1,6 +1,6 @@
 """TwoLinkArm.fmu against scipy integrations of the same equations (1), (52)-(56).
 
-The reference is ``cosim.arm.ArmModel`` (an independent statement of the equations in Python)
+The reference is ``cosim.aftc.arm.ArmModel`` (an independent statement of the equations in Python)
 integrated by scipy's DOP853 at rtol 1e-11, atol 1e-13, piece by piece between the instants
 where the torques change, with the disturbance (56) evaluated inside the integrator.
 
@@ -21,7 +21,8 @@ from fmpy import simulate_fmu
 from scipy.integrate import solve_ivp
 
 from conftest import fmu_file
-from cosim.arm import ArmModel, disturbance56
+from cosim.aftc.arm import ArmModel
+from reference_laws import disturbance56
 from fmu_helpers import FmuDriver, run_cs
 
 H = 1e-3          # communication step, s (the paper's 1 ms sampling period)

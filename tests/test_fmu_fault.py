@@ -2,7 +2,7 @@
 
 At every 1 ms communication point t_k = k h the input tauIn(t_k) is set and the outputs are read
 at the same instant (direct feedthrough): gamma(t_k) and tauOut(t_k) must be those of the closed
-forms, with ``cosim.arm.fault58`` as the reference of (58).
+forms, with ``reference_laws.fault58`` as the reference of (58).
 """
 
 from __future__ import annotations
@@ -13,7 +13,7 @@ import numpy as np
 from fmpy import simulate_fmu
 
 from conftest import fmu_file
-from cosim.arm import fault58
+from reference_laws import fault58
 from fmu_helpers import FmuDriver, run_cs
 
 H = 1e-3

@@ -13,7 +13,7 @@ from conftest import ROOT, fmu_file
 from pd_for_tests import write_scenario
 
 from cosim import cli
-from cosim.fmu import FmuComponent
+from cosim.engine.fmu import FmuComponent
 
 TEST_COMPONENTS = ROOT / "tests" / "pd_for_tests.py"
 

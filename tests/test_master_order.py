@@ -8,13 +8,13 @@ import pytest
 from conftest import ROOT, fmu_file
 from pd_for_tests import Gain, write_scenario
 
-from cosim.build import build
-from cosim.errors import ScenarioError
-from cosim.fmu import FmuComponent
-from cosim.master import Master
-from cosim.pystep import PythonComponent
-from cosim.scenario import load
-from cosim.sources import Step
+from cosim.engine.build import build
+from cosim.engine.errors import ScenarioError
+from cosim.engine.fmu import FmuComponent
+from cosim.engine.master import Master
+from cosim.engine.python_component import PythonComponent
+from cosim.engine.scenario import load
+from cosim.engine.sources import Step
 
 TEST_COMPONENTS = ROOT / "tests" / "pd_for_tests.py"
 DRIVE = "{tauMax: [60.0, 20.0], fv: [0.5, 0.3], fc: [0.2, 0.1]}"

@@ -1,8 +1,8 @@
 """The master against a monolithic scipy simulation of the same sampled-data loop.
 
-The reference (tests/closed_loop.py's simulate) integrates cosim.arm.ArmModel with solve_ivp
+The reference (tests/closed_loop.py's simulate) integrates cosim.aftc.arm.ArmModel with solve_ivp
 (DOP853, rtol 1e-11) sample by sample with the PD torque held, the disturbance (56) evaluated
-inside the integrator, the desired trajectory (57) in closed form (not cosim.sources); the
+inside the integrator, the desired trajectory (57) in closed form (not cosim.aftc.references); the
 master runs the TwoLinkArm FMU, the Reference57 source and the same PD law in Python.
 """
 
@@ -13,8 +13,8 @@ import numpy as np
 from conftest import ROOT, fmu_file
 from pd_for_tests import sampled_loop_scipy, write_scenario
 
-from cosim.build import build
-from cosim.scenario import load
+from cosim.engine.build import build
+from cosim.engine.scenario import load
 
 PD_FILE = ROOT / "tests" / "pd_for_tests.py"
 
@@ -108,8 +108,8 @@ def test_section5_scenario_matches_scipy_through_the_fault_onset():
     (57) in closed form, Gamma(t) of (58) applied to its torque, the arm integrated with solve_ivp
     at rtol 1e-11."""
     from closed_loop import reference57, simulate
-    from cosim.arm import disturbance56, fault58
-    from cosim.controllers.pd import ComputedTorquePd
+    from reference_laws import disturbance56, fault58
+    from cosim.aftc.controllers.pd import ComputedTorquePd
 
     path = ROOT / "scenarios" / "section5.yaml"
     stop, h = 8.5, 1e-3

@@ -7,8 +7,14 @@ import math
 import numpy as np
 import pytest
 
-from cosim.master import Result
-from cosim.metrics import compute, rms_norm
+from cosim.engine.master import Recording
+from cosim.aftc.indexes import compute
+from cosim.engine.signals import window_mask, windowed_rms
+
+
+def rms_norm(t, v, window):
+    """The windowed RMS of (66)-(67) as the indexes compute it."""
+    return windowed_rms(t, v, *window)
 
 
 def test_constant_vector_gives_its_norm():
@@ -42,7 +48,7 @@ def test_compute_names_the_indexes_as_the_paper():
     t = np.array([4.0, 5.0])
     names = ["c.e[1]", "c.e[2]", "c.de[1]", "c.S[1]", "c.tau[1]"]
     data = np.array([[3.0, 4.0, 1.0, 2.0, 10.0], [3.0, 4.0, 1.0, 2.0, 10.0]])
-    result = Result(t, names, data)
+    result = Recording(t, names, data)
     indexes = compute(result, {"e": ["c.e[1]", "c.e[2]"], "edot": ["c.de[1]"], "S": ["c.S[1]"],
                                "tau": ["c.tau[1]"]}, (3.0, 5.0))
     assert indexes == pytest.approx({"Ep": 5.0, "Ev": 1.0, "Es": 2.0, "Etau": 10.0})

@@ -1,7 +1,7 @@
 """The Modelica package modelica/AFTC: structure, documentation, units, and behaviour.
 
 rumoca checks and simulates every class; each bench of AFTC.Examples is compared with an
-independent statement of its equations: scipy's solve_ivp on cosim.arm for the arm, closed-form
+independent statement of its equations: scipy's solve_ivp on cosim.aftc.arm for the arm, closed-form
 solutions for the drive and the fault, and the physical power balance for the SCARA.
 """
 
@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 import rumoca
 
-from cosim.arm import disturbance56, fault58
+from reference_laws import disturbance56, fault58
 from modelica_helpers import (
     BENCHES,
     MODELICA,
@@ -202,7 +202,7 @@ ARM_BENCHES = ("ArmBench", "ArmPrintedCoriolisBench", "ScaraBench")
 @pytest.mark.parametrize("bench", ARM_BENCHES)
 def test_arm_bench_agrees_with_scipy_on_cosim_arm(bench):
     """q, dq (to 1e-7) and ddq, Ekin, dGen of the bench agree with solve_ivp (DOP853, rtol
-    1e-11) of cosim.arm.ArmModel with disturbance56: the same equations (1), (52)-(56) stated
+    1e-11) of cosim.aftc.arm.ArmModel with disturbance56 (tests/reference_laws.py): the same equations (1), (52)-(56) stated
     in Python."""
     instance = BENCHES[bench].instances[0]
     run = simulate_example(bench)
@@ -256,7 +256,7 @@ end PrintedScara;
 
 def test_scara_chain_bench_agrees_with_scipy():
     """Drives, fault (58) from 4 s and SCARA in series: q, dq (to 1e-7) and the lag states
-    agree with solve_ivp on the same chain stated in Python (cosim.arm, fault58)."""
+    agree with solve_ivp on the same chain stated in Python (cosim.aftc.arm, reference_laws.fault58)."""
     run = simulate_example("ScaraChainBench")
     reference = integrate_scara_chain(BENCHES["ScaraChainBench"])
     for name, want in reference.items():
@@ -305,7 +305,7 @@ end LagStart;
 
 
 def test_fault_bench_58_is_58():
-    """With the default parameters, gamma(t) is fault58(t) of cosim.arm and tauOut = gamma tauIn."""
+    """With the default parameters, gamma(t) is fault58(t) of tests/reference_laws.py and tauOut = gamma tauIn."""
     bench = BENCHES["FaultBench58"]
     run = simulate_example("FaultBench58")
     for k, t in enumerate(bench.grid):

@@ -1,4 +1,4 @@
-"""`make paper` (python -m cosim.paper): the measurements behind the report, and one full run."""
+"""`make paper` (python -m cosim.aftc.paper): the measurements behind the report, and one full run."""
 
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ import time
 import numpy as np
 import pytest
 
-from cosim import paper
+from cosim.aftc import paper
 from study_helpers import make_run as _run
 
 

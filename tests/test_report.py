@@ -14,8 +14,11 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from cosim.campaign import ResultStore, RunOutcome
-from cosim.report import junit_xml, main_report, main_verify, pass_rates, worst_runs
+from cosim.verify.runs import RunDigest
+from cosim.verify.store import CampaignTable
+from cosim.verify.check import main_verify
+from cosim.verify.junit import junit_xml
+from cosim.verify.report import main_report, pass_rates, worst_runs
 
 
 def row(variant, index, status="ok", e=1e-3, ep=1e-3, m1=0.5):
@@ -37,7 +40,7 @@ def stored_rows(folder: Path) -> list[dict]:
     """Store a known table: variant a passes 3 of 4 on e, variant b has a failed run."""
     rows = [row("a", 0), row("a", 1, e=3e-3, m1=0.6), row("a", 2, ep=1.5e-3), row("a", 3),
             row("b", 0, ep=2.5e-3, m1=0.41), row("b", 1, status="failed", m1=0.59), row("b", 2), row("b", 3)]
-    store = ResultStore(folder / "campaign.sqlite")
+    store = CampaignTable(folder / "campaign.sqlite")
     store.set_meta("campaign", '{"name": "known", "seed": 7, "pass_rate_goal": 0.75}')
     for r in rows:
         store.insert(r)
@@ -98,12 +101,12 @@ def decaying_run(document: dict, file: Path) -> RunOutcome:
     t = np.arange(0, 501) * 1e-2
     e = a * np.exp(-t)
     if a < 0:
-        return RunOutcome(t[:10], {"controller.e[1]": e[:10]}, {}, "failed", "controller: step at t = 0.1 s: NaN")
-    return RunOutcome(t, {"controller.e[1]": e}, {"Ep": float(np.sqrt(np.mean(e[t > 3] ** 2)))})
+        return RunDigest(t[:10], {"controller.e[1]": e[:10]}, {}, "failed", "controller: step at t = 0.1 s: NaN")
+    return RunDigest(t, {"controller.e[1]": e}, {"Ep": float(np.sqrt(np.mean(e[t > 3] ** 2)))})
 
 
 def scenario_file(folder: Path, a: float, bound: float) -> Path:
-    """A scenario whose requirement is |e| <= bound for t >= 3 s (e(3) = a e^-3)."""
+    """A scenario whose requirement is |e| <= bound for t > 3 s (the first sample: e(3.01) = a e^-3.01)."""
     document = {"name": f"decay_{a}", "components": {"controller": {"parameters": {"a": a}}},
                 "requirements": [{"name": "e_after_3s", "kind": "bound", "signal": "controller.e[1]",
                                   "max": bound, "t_from": 3.0},
@@ -115,7 +118,7 @@ def scenario_file(folder: Path, a: float, bound: float) -> Path:
 
 def test_verify_prints_table_writes_junit_and_exits_by_verdict(tmp_path, capsys):
     a = 1.0
-    exact = a * math.exp(-3.0)  # the peak of |e| over t >= 3 s
+    exact = a * math.exp(-3.01)  # the peak of |e| over t > 3 s, the window rule of (66)-(67)
     good = scenario_file(tmp_path, a, bound=exact * 1.01)
     assert main_verify([str(good), "--out", str(tmp_path / "v1")], run=decaying_run) == 0
     out = capsys.readouterr().out
@@ -125,7 +128,7 @@ def test_verify_prints_table_writes_junit_and_exits_by_verdict(tmp_path, capsys)
     suites = ET.parse(tmp_path / "v2" / "junit.xml").getroot()
     failed = [(s.get("name"), c.get("name")) for s in suites for c in s if c.find("failure") is not None]
     assert failed == [("decay_2.0", "e_after_3s")]
-    assert "| decay_2.0 | e_after_3s | bound | t >= 3 s |" in (tmp_path / "v2" / "report.md").read_text()
+    assert "| decay_2.0 | e_after_3s | bound | t > 3 s |" in (tmp_path / "v2" / "report.md").read_text()
 
 
 def test_verify_failed_run_fails_and_is_reported(tmp_path, capsys):
@@ -170,7 +173,7 @@ def test_report_of_a_corrupt_table_is_one_line(tmp_path, capsys):
 
 def test_report_of_a_table_with_a_broken_row_or_campaign_is_one_line(tmp_path, capsys):
     stored_rows(tmp_path)
-    store = ResultStore(tmp_path / "campaign.sqlite")
+    store = CampaignTable(tmp_path / "campaign.sqlite")
     store.db.execute("UPDATE runs SET metrics_json = '{' WHERE run_id = 'a/00001'")
     store.close()
     assert main_report([str(tmp_path)]) == 2
@@ -178,7 +181,7 @@ def test_report_of_a_table_with_a_broken_row_or_campaign_is_one_line(tmp_path, c
     other = tmp_path / "other"
     other.mkdir()
     stored_rows(other)
-    store = ResultStore(other / "campaign.sqlite")
+    store = CampaignTable(other / "campaign.sqlite")
     store.set_meta("campaign", "[1, 2]")
     store.close()
     assert main_report([str(other)]) == 2
@@ -194,7 +197,7 @@ def test_report_of_a_file_or_an_unwritable_folder_is_one_line(tmp_path, capsys):
     assert main_report([str(tmp_path)]) == 2
     line = one_error_line(capsys)
     assert line.startswith(f"error: {tmp_path}: cannot write {tmp_path / 'report.md'}: ")
-    assert len(ResultStore(tmp_path / "campaign.sqlite").rows()) == 8  # the table is untouched
+    assert len(CampaignTable(tmp_path / "campaign.sqlite").rows()) == 8  # the table is untouched
 
 
 def counting_run(calls: list):
@@ -238,7 +241,7 @@ def test_verify_output_that_cannot_be_written_keeps_the_printed_table(tmp_path, 
 
 
 def test_verify_run_error_is_a_failed_run_not_a_traceback(tmp_path, capsys):
-    from cosim.errors import RunError
+    from cosim.engine.errors import RunError
 
     good = scenario_file(tmp_path, 1.0, bound=1.0)
     broken = scenario_file(tmp_path, 2.0, bound=1.0)
@@ -255,7 +258,7 @@ def test_verify_run_error_is_a_failed_run_not_a_traceback(tmp_path, capsys):
 
 
 def test_verify_scenario_refused_by_its_run_keeps_the_verified_ones(tmp_path, capsys):
-    from cosim.errors import ScenarioError
+    from cosim.engine.errors import ScenarioError
 
     good = scenario_file(tmp_path, 1.0, bound=1.0)
     wrong = scenario_file(tmp_path, 2.0, bound=1.0)

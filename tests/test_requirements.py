@@ -13,8 +13,8 @@ import numpy as np
 import pytest
 import yaml
 
-from cosim.errors import ScenarioError
-from cosim.requirements import evaluate_all, parse_requirements
+from cosim.engine.errors import ScenarioError
+from cosim.verify.requirements import evaluate_all, parse_requirements
 
 DT = 1e-3
 TIME = np.arange(0, 10001) * DT  # 0 .. 10 s inclusive
@@ -54,7 +54,7 @@ def test_empty_window_is_an_error_not_a_pass():
     req = one({"name": "late", "kind": "bound", "signal": "x", "max": 1.0, "t_from": 11.0})
     r = req.evaluate({"x": np.zeros_like(TIME)}, TIME, {})
     assert r.verdict == "error" and not r.passed
-    assert math.isnan(r.value) and "no sample in the window t >= 11 s" in r.note
+    assert math.isnan(r.value) and "no sample in the window t > 11 s" in r.note
     r = req.evaluate({"x": np.zeros(0)}, np.zeros(0), {})  # a run that recorded nothing
     assert r.verdict == "error"
 
@@ -192,7 +192,7 @@ def test_yaml_example_parses_into_each_kind():
     ({"name": "a", "kind": "bound", "signal": "x", "max": float("nan")}, "requirements[0].max", "finite"),
     ({"name": "a", "kind": "bound", "signal": "x", "max": -1}, "requirements[0].max", "greater than or equal to 0"),
     ({"name": "a", "kind": "bound", "signal": "x", "max": 1, "t_from": 5, "t_to": 2}, "requirements[0]", "before t_from"),
-    ({"name": "a", "kind": "bound", "signal": "x", "max": 1, "maximum": 2}, "requirements[0].maximum", "Extra"),
+    ({"name": "a", "kind": "bound", "signal": "x", "max": 1, "maximum": 2}, "requirements[0].maximum", "unknown field"),
     ({"name": "a", "kind": "metric", "metric": "Ep"}, "requirements[0]", "give 'max', 'min'"),
     ({"name": "a", "kind": "torque_limit", "signals": ["x", "y"], "limits": [1, 2, 3]}, "requirements[0]", "2 signals but 3 limits"),
     ({"name": "a", "kind": "saturation", "signal": "x", "max_fraction": 1.5}, "requirements[0].max_fraction", "less than or equal to 1"),

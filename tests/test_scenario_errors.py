@@ -57,12 +57,12 @@ CASES = {
     "wrong type": (edit("time.stop", "soon"), "time.stop", "valid number"),
     "missing field": (edit("time.step", None), "time.step", "Field required"),
     "missing FMU": (edit("components.arm.fmu", "nowhere/Arm.fmu"), "components.arm.fmu", "no such file"),
-    "two kinds in one component": (edit("components.ref.python", "cosim.sources:Step"),
+    "two kinds in one component": (edit("components.ref.python", "cosim.engine.sources:Step"),
                                    "components.ref", "exactly one of fmu, python, source"),
     "unknown source": (edit("components.ref.source", "reference99"), "components.ref.source", "reference57"),
     "entry point not importable": (edit("components.ctl.python", "no_such_module:PD"),
                                    "components.ctl.python", "cannot import no_such_module"),
-    "entry point without class": (edit("components.ctl.python", "cosim.sources:Nothing"),
+    "entry point without class": (edit("components.ctl.python", "cosim.engine.sources:Nothing"),
                                   "components.ctl.python", "no StepFunction subclass 'Nothing'"),
     "unknown Python parameter": (edit("components.ctl.parameters.kq", 5.0),
                                  "components.ctl.parameters.kq", "unknown parameter of SimplePD"),
@@ -70,7 +70,7 @@ CASES = {
                                               "components.ctl.parameters", "SimplePD:"),
     "parameter refused by a project controller, named": (
         lambda doc: doc["components"]["ctl"].update(
-            python="cosim.controllers.pd:ComputedTorquePd", parameters={"q_e": -1.0}) or doc,
+            python="cosim.aftc.controllers.pd:ComputedTorquePd", parameters={"q_e": -1.0}) or doc,
         "components.ctl.parameters.q_e", "ComputedTorquePd"),
     "unknown FMU variable": (edit("components.arm.parameters.mass", 1.0),
                              "components.arm.parameters.mass", "has no variable 'mass'"),

@@ -1,6 +1,6 @@
 """Paths in a scenario are relative to the scenario file, not to the working directory;
 ``--set`` overrides and array shorthands expand as documented; ``--set``, campaigns and
-requirements follow one set of dotted-path rules (:mod:`cosim.paths`)."""
+requirements follow one set of dotted-path rules (:mod:`cosim.engine.paths`)."""
 
 from __future__ import annotations
 
@@ -12,11 +12,12 @@ import yaml
 
 from conftest import ROOT, fmu_file
 
-from cosim import campaign, paths
-from cosim.build import build
-from cosim.errors import ScenarioError
-from cosim.requirements import parse_requirements
-from cosim.scenario import apply_override, load
+from cosim.engine import paths
+from cosim.verify import plan
+from cosim.engine.build import build
+from cosim.engine.errors import ScenarioError
+from cosim.verify.requirements import parse_requirements
+from cosim.engine.scenario import apply_override, load
 
 
 def make_project(tmp_path):
@@ -115,7 +116,7 @@ def test_get_names_the_missing_key_and_campaigns_use_the_same_helpers():
         paths.get_path(nested(), "components.fault.parameters.m9")
     with pytest.raises(paths.PathError, match="PATH has an empty key"):
         paths.get_path(nested(), " ")
-    assert campaign.get_path is paths.get_path and campaign.set_path is paths.set_path
+    assert plan.get_path is paths.get_path and plan.set_path is paths.set_path
 
 
 def test_settling_event_uses_the_same_rules():

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from cosim.sensors import EncoderSensor, SensorError
+from cosim.aftc.sensors import EncoderSensor, SensorError
 
 
 def _run(sensor, q_of_t, period, n):

@@ -8,7 +8,9 @@ import math
 
 import pytest
 
-from cosim.sources import BY_NAME, Ramp, Reference57, Reference68, Sines, Step
+from cosim.aftc.references import Reference57, Reference68
+from cosim.engine.plugins import sources
+from cosim.engine.sources import Ramp, Sines, Step
 
 
 def outputs_at(source, t):
@@ -124,7 +126,7 @@ def test_ramp_value_and_slope():
 
 def test_sources_are_not_feedthrough_and_have_no_inputs():
     """The master evaluates sources first: no inputs, no direct feedthrough."""
-    for cls in BY_NAME.values():
+    for cls in sources().values():
         assert cls.inputs == ()
         assert cls.direct_feedthrough is False
 

@@ -1,4 +1,8 @@
-"""The ``cosim`` command: run, validate, inspect FMUs, print the scenario schema.
+"""The ``cosim`` command: the one place that knows all three layers.
+
+``run``, ``validate``, ``info`` and ``schema`` are the engine's (:mod:`cosim.engine`);
+``compare`` is the paper's application (:mod:`cosim.aftc`); ``verify``, ``sweep`` and
+``report`` are the verification layer's (:mod:`cosim.verify`).
 
 Exit codes: 0 success, 1 the run failed, 2 the scenario or the command line is wrong.
 """
@@ -13,20 +17,19 @@ import sys
 import warnings
 from pathlib import Path
 
-from .errors import RunError, ScenarioError, exit_code, output_folder
+from .engine.errors import EXIT_OK, EXIT_RUN_FAILED, RunError, ScenarioError, exit_code, output_folder
 
-EXIT_OK, EXIT_RUN_FAILED, EXIT_BAD_INPUT = 0, 1, 2
 SECONDS_PER_STEP = (1e-6, 3e-6)
 """Expected wall time of a base step: fixed part, and part per component (measured by
 benchmarks/master_overhead.py); a run expected to take over a second shows a progress bar."""
 
 
 DELEGATED = {
-    "compare": ("cosim.compare", "main_compare",
+    "compare": ("cosim.aftc.compare", "main_compare",
                 "run several scenarios; the paper's tables and figures"),
-    "verify": ("cosim.report", "main_verify", "run scenarios and check their requirements"),
-    "sweep": ("cosim.campaign", "main_sweep", "run a verification campaign (grid, Monte Carlo) on Dask"),
-    "report": ("cosim.report", "main_report", "write a campaign's report"),
+    "verify": ("cosim.verify.check", "main_verify", "run scenarios and check their requirements"),
+    "sweep": ("cosim.verify.sweep", "main_sweep", "run a verification campaign (grid, Monte Carlo) on Dask"),
+    "report": ("cosim.verify.report", "main_report", "write a campaign's report"),
 }
 """Subcommands whose own modules parse their arguments (``cosim COMMAND -h``)."""
 
@@ -90,12 +93,10 @@ def _prepare(args):
 
     Returns
     -------
-    cosim.build.Built
+    cosim.engine.build.Built
     """
-    from .build import build
-    from .scenario import load
-    scenario = load(args.scenario, args.overrides)
-    return build(scenario, args.scenario)
+    from .engine.run import prepare
+    return prepare(args.scenario, args.overrides)
 
 
 def _validate(args) -> int:
@@ -131,38 +132,30 @@ def show_progress(stream, n_steps: int, n_components: int, disabled: bool = Fals
 
 
 def _run(args) -> int:
-    """``cosim run``: check, run, write the results, print the metrics (66)-(67)."""
-    from . import metrics as metrics_module
-    from . import results
+    """``cosim run``: check, run, write the results, print the metrics."""
+    from .engine import output
+    from .engine.run import execute
     built = _prepare(args)
     out = output_folder(args.out or Path("results") / built.scenario.name)
     master = built.master
     progress = show_progress(sys.stderr, master.n_steps, len(master.components), args.no_progress)
-    try:
-        result = built.master.run(progress=progress)
-    except ScenarioError as err:
-        err.file = str(built.file)
-        raise
-    indexes = metrics_module.compute(result, built.metrics, built.window) if built.metrics else {}
-    if built.metrics and built.window[0] >= built.scenario.time.stop:
-        print(f"warning: {built.file}: metrics.window starts at {built.window[0]:g} s, not before "
-              f"the stop time {built.scenario.time.stop:g} s: no sample, metrics are null",
-              file=sys.stderr)
-    results.write(out, built, result, indexes)
-    if result.error is not None:
-        print(f"error: run failed: {result.error}", file=sys.stderr)
-        last = result.time[-1] if len(result.time) else built.scenario.time.start
+    outcome = execute(built, progress)
+    output.write(out, outcome)
+    recording = outcome.recording
+    if recording.error is not None:
+        print(f"error: run failed: {recording.error}", file=sys.stderr)
+        last = recording.time[-1] if len(recording.time) else built.scenario.time.start
         print(f"results up to t = {last:.6g} s written to {out}", file=sys.stderr)
         return EXIT_RUN_FAILED
-    print(f"{built.scenario.name}: {result.steps} steps in {result.wall_time:.2f} s, results in {out}")
-    for name, value in indexes.items():
+    print(f"{built.scenario.name}: {recording.steps} steps in {recording.wall_time:.2f} s, results in {out}")
+    for name, value in outcome.metrics.items():
         print(f"  {name:5s} = {value:.6g}")
     return EXIT_OK
 
 
 def _info(args) -> int:
     """``cosim info``: an FMU's variables and its outputs' input dependencies."""
-    from .fmu import FmuComponent
+    from .engine.fmu import FmuComponent
     if not args.fmu.is_file():
         raise ScenarioError("", "no such file", str(args.fmu))
     try:
@@ -187,6 +180,6 @@ def _info(args) -> int:
 
 def _schema(args) -> int:
     """``cosim schema``: the scenario JSON Schema on stdout."""
-    from .scenario import json_schema
+    from .engine.scenario import json_schema
     print(json.dumps(json_schema(), indent=2))
     return EXIT_OK

@@ -15,7 +15,7 @@ components:
   reference:
     source: reference57
   controller:
-    python: cosim.controllers:AftcIsm
+    python: cosim.aftc.controllers:AftcIsm
     period: 0.001
     parameters:
       vartheta0: 0.01

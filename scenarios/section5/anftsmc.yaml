@@ -15,7 +15,7 @@ components:
   reference:
     source: reference57
   controller:
-    python: cosim.controllers:Anftsmc
+    python: cosim.aftc.controllers:Anftsmc
     period: 0.001
     parameters:
       a: 1.5                 # as printed: violates a > b of (63); the run records it

@@ -15,7 +15,7 @@ components:
   reference:
     source: reference57
   controller:
-    python: cosim.controllers:Fibc
+    python: cosim.aftc.controllers:Fibc
     period: 0.001
     parameters:
       K1: [3.0, 3.0]

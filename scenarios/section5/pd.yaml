@@ -15,7 +15,7 @@ components:
   reference:
     source: reference57
   controller:
-    python: cosim.controllers:ComputedTorquePd
+    python: cosim.aftc.controllers:ComputedTorquePd
     period: 0.001
     parameters:
       q_e: 10000.0           # LQR weights of the error dynamics: Kp = 100, Kd = 14.1

@@ -15,7 +15,7 @@ components:
   reference:
     source: reference57
   controller:
-    python: cosim.controllers:RftcIsm
+    python: cosim.aftc.controllers:RftcIsm
     period: 0.001
     parameters:
       k0: 10.0               # (30): not given in the paper

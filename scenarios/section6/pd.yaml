@@ -25,7 +25,7 @@ components:
     fmu: ../../fmus/dist/HarmonicDrive.fmu
     parameters: {tauMax: [51.2, 16.0], ratio: [80.0, 50.0], fv: [1.0, 0.5], fc: [2.0, 0.8], dqSmooth: 0.01}
   sensor:
-    python: cosim.sensors:EncoderSensor
+    python: cosim.aftc.sensors:EncoderSensor
     period: 0.002
     parameters: {counts_per_rev: 10000.0, ratio: [80.0, 50.0], quantizer: floor, cutoff_hz: 0.0}
   reference:
@@ -33,19 +33,13 @@ components:
     # gives -(pi/2) sin(0.5 t + pi/4) for joint 1; joint 2 by symmetry) is
     # parameters: {amplitude: [-1.5707963267948966, 1.5707963267948966], phase: 0.7853981633974483}
   controller:
-    python: cosim.controllers:ComputedTorquePd
+    python: cosim.aftc.controllers:ComputedTorquePd
     period: 0.002
     parameters:
       q_e: 10000.0           # LQR weights of the error dynamics: Kp = 100, Kd = 14.1
       q_de: 0.0
       r_u: 1.0
-      m1: 4.8                # nominal model: 0.8 x the link masses, g = 0
-      m2: 3.2
-      l1: 0.4
-      l2: 0.3
-      J1: 5.0
-      J2: 5.0
-      g: 0.0
+      nominal: {m1: 4.8, m2: 3.2, l1: 0.4, l2: 0.3, J1: 5.0, J2: 5.0, g: 0.0}   # nominal model: 0.8 x the link masses, g = 0
 connections:
   - reference.qRef -> controller.qRef
   - reference.dqRef -> controller.dqRef

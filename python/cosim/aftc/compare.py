@@ -1,0 +1,488 @@
+"""``cosim compare``: run several scenarios and lay their results out as the paper's tables.
+
+``cosim compare SCENARIO... [--out DIR] [--published table2|table4|none] [--set PATH=VALUE]``
+runs each scenario with the co-simulation master and writes into DIR:
+
+- ``<table>.csv`` and ``<table>.md``: one row per controller, the indexes (66)-(67) next to the
+  published values of Table 2 (Section 5) or Table 4 (Section 6) and their ratio;
+- ``fault.csv`` / ``fault.md``: peak and RMS of each joint's position error before the fault
+  (3 s < t <= onset) and after it (onset < t <= stop);
+- ``saturation.csv`` / ``saturation.md`` when a drive with torque limits is in the loop: how often
+  each controller's request exceeded the limit;
+- ``runs.json``: per run, the status, the indexes, the controller's readings (the tau1/tau2
+  coupling used, warnings such as ANFTSMC's a <= b) and the wall time;
+- figures in the style of the paper's Figs. 1-5 and 7-9 (PNG, units on every axis).
+
+The published table is chosen from the scenario names (``section5_*``: Table 2, ``section6_*``:
+Table 4) unless ``--published`` says otherwise.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import math
+import sys
+import warnings
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from cosim.engine.errors import RunError, ScenarioError, exit_code, output_folder
+from cosim.engine.tables import records_markdown, write_table
+
+from .indexes import TRANSIENT
+
+PUBLISHED = {
+    "table2": {
+        "AFTC-ISM": {"Ep": 1.7e-3, "Ev": 5.7e-3, "Es": 9.16e-4, "Etau": 19.78},
+        "ANFTSMC": {"Ep": 1.37e-2, "Ev": 2.12e-2, "Es": 1.39e-2, "Etau": 32.06},
+        "FIBC": {"Ep": 5.7e-3, "Ev": 10.5e-3, "Es": None, "Etau": 20.38},
+    },
+    "table4": {
+        "AFTC-ISM": {"Ep": 0.1599, "Etau": 1.0151},
+        "ANFTSMC": {"Ep": 0.489, "Etau": 2.4653},
+        "FIBC": {"Ep": 0.382, "Etau": 3.1915},
+    },
+}
+"""The paper's Table 2 (simulation) and Table 4 (experiment, units not stated)."""
+
+TABLE_INDEXES = {"table2": ("Ep", "Ev", "Es", "Etau"), "table4": ("Ep", "Etau", "Ev", "Es"),
+                 "indexes": ("Ep", "Ev", "Es", "Etau")}
+"""Index columns per table; Table 4 publishes Ep and Etau only, ours add Ev and Es."""
+
+LABELS = {"AftcIsm": "AFTC-ISM", "RftcIsm": "RFTC-ISM", "Anftsmc": "ANFTSMC", "Fibc": "FIBC",
+          "ComputedTorquePd": "PD (computed torque)"}
+"""Row labels by controller class, as the paper names them."""
+
+S_UNITS = {"AftcIsm": "rad/s", "RftcIsm": "rad/s", "Anftsmc": "rad"}
+"""Unit of each law's sliding variable: (21) for the ISM laws, (63) for ANFTSMC."""
+
+LOST_TRACKING = 0.5
+"""rad: a run whose |e_i| exceeds this after the transient (t > 3 s) has lost tracking."""
+
+
+@dataclass
+class Run:
+    """One scenario's run, reduced to the signals the tables and figures need.
+
+    Attributes
+    ----------
+    file : Path
+        The scenario file.
+    name, label : str
+        Scenario name and row label (the controller as the paper names it).
+    status : str
+        ``"ok"`` or ``"failed"``; ``error`` holds the reason.
+    t : ndarray
+        Sample times, s.
+    q, q_ref, e, de, tau : ndarray, shape (n, 2)
+        Joint positions and reference (rad), errors (rad, rad/s), requested torque (N.m).
+    S : ndarray or None
+        Sliding variable, when the controller has one.
+    saturated : ndarray or None
+        The drive's saturation flags, when a drive is in the loop.
+    tau_max : tuple or None
+        The drive's torque limits, N.m.
+    indexes : dict
+        Ep, Ev, Es, Etau over the scenario's metrics window.
+    info : dict
+        The controller's readings: class, coupling, warnings.
+    """
+
+    file: Path
+    name: str
+    label: str
+    status: str
+    t: np.ndarray
+    q: np.ndarray
+    q_ref: np.ndarray
+    e: np.ndarray
+    de: np.ndarray
+    tau: np.ndarray
+    S: np.ndarray | None
+    saturated: np.ndarray | None
+    tau_max: tuple | None
+    indexes: dict
+    info: dict
+    window: tuple
+    wall_time: float
+    error: str | None = None
+    extra: dict = field(default_factory=dict)
+
+    @property
+    def tracks(self) -> bool:
+        """Ran to the end, finite, and |e_i| < LOST_TRACKING after the transient."""
+        late = self.t > TRANSIENT
+        return (self.status == "ok" and bool(np.all(np.isfinite(self.e)))
+                and bool(np.all(np.isfinite(self.tau)))
+                and float(np.max(np.abs(self.e[late]), initial=0.0)) < LOST_TRACKING)
+
+
+def controller_info(function) -> dict:
+    """What a run's summary must say about the controller: class, readings, warnings."""
+    if hasattr(function, "summary"):
+        return function.summary()
+    return {"class": type(function).__name__, "warnings": list(getattr(function, "warnings", []))}
+
+
+def _find(master, predicate):
+    """The first component satisfying ``predicate``, or None."""
+    return next((c for c in master.components.values() if predicate(c)), None)
+
+
+def _columns(result, component, base):
+    """The recorded ``component.base[1]``, ``[2]`` as an (n, 2) array, or None."""
+    names = [f"{component}.{base}[{i}]" for i in (1, 2)]
+    if not all(n in result.names for n in names):
+        return None
+    return np.column_stack([result.column(n) for n in names])
+
+
+def _tau_max(built, drive):
+    """The drive's torque limits: the scenario's ``tauMax`` or the FMU's start values."""
+    value = built.scenario.components[drive.name].parameters.get("tauMax")
+    if value is None:
+        value = [float(drive.variables[f"tauMax[{i}]"].start) for i in (1, 2)]
+    return tuple(float(v) for v in (value if isinstance(value, list) else [value, value]))
+
+
+def _extras(result, controller):
+    """The ISM parts tau0, tau1, tau2 (n, 2) and the estimates k0_hat, k1_hat (n,) when recorded."""
+    extra = {name: _columns(result, controller, name) for name in ("tau0", "tau1", "tau2")}
+    for name in ("k0_hat", "k1_hat"):
+        full = f"{controller}.{name}"
+        extra[name] = result.column(full) if full in result.names else None
+    return extra
+
+
+def run_scenario(path, overrides=(), name=None) -> Run:
+    """Load, build and run one scenario with the master; reduce its result to a :class:`Run`.
+
+    Parameters
+    ----------
+    path : str or Path
+        Scenario file.
+    overrides : sequence of str
+        ``PATH=VALUE`` assignments, as ``cosim run --set``.
+    name : str, optional
+        Replaces the scenario's name in the tables (sweeps and ablations).
+
+    Raises
+    ------
+    ScenarioError
+        The scenario cannot run, or has no tracking controller with e, de and tau outputs.
+    """
+    from cosim.engine.run import execute, prepare
+
+    from .controllers.common import TrackingController
+
+    path = Path(path)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", UserWarning)   # kept in the controller's `warnings`
+        built = prepare(path, list(overrides))
+    master = built.master
+    ctrl = _find(master, lambda c: c.kind == "python" and isinstance(c.function, TrackingController))
+    if ctrl is None:
+        raise ScenarioError("components", "no controller from cosim.aftc.controllers to compare", str(path))
+    arm = _find(master, lambda c: c.kind == "fmu" and "Ekin" in c.outputs)
+    ref = _find(master, lambda c: "qRef[1]" in c.outputs)
+    drive = _find(master, lambda c: c.kind == "fmu" and "saturated[1]" in c.outputs)
+    outcome = execute(built)
+    result = outcome.recording
+    if not len(result.time):
+        raise result.error          # a RunError: the run failed before its first sample
+    indexes = outcome.metrics
+    window = outcome.fields.get("metrics_window") or (TRANSIENT, built.scenario.time.stop)
+    e = _columns(result, ctrl.name, "e")
+    de = _columns(result, ctrl.name, "de")
+    tau = _columns(result, ctrl.name, "tau")
+    if e is None or de is None or tau is None:
+        raise ScenarioError("record.variables", f"{ctrl.name}.e, .de and .tau must be recorded", str(path))
+    info = controller_info(ctrl.function)
+    return Run(
+        file=path, name=name or built.scenario.name, label=LABELS.get(info["class"], info["class"]),
+        status=result.status, t=np.asarray(result.time), q=_columns(result, arm.name, "q") if arm else None,
+        q_ref=_columns(result, ref.name, "qRef") if ref else None, e=e, de=de, tau=tau,
+        S=_columns(result, ctrl.name, "S"), saturated=_columns(result, drive.name, "saturated") if drive else None,
+        tau_max=_tau_max(built, drive) if drive else None, indexes=indexes, info=info,
+        window=tuple(window), wall_time=result.wall_time,
+        error=str(result.error) if result.error is not None else None,
+        extra=_extras(result, ctrl.name),
+    )
+
+
+# -- tables ----------------------------------------------------------------------------------
+
+def index_rows(runs, table: str) -> list[dict]:
+    """One row per run: our indexes, the published ones (when the table has the controller), ratios."""
+    published = PUBLISHED.get(table, {})
+    rows = []
+    for run in runs:
+        row = {"controller": run.label, "scenario": run.name, "tracks": "yes" if run.tracks else "no"}
+        keys_published = {k for values in published.values() for k in values}
+        for key in TABLE_INDEXES.get(table, TABLE_INDEXES["indexes"]):
+            ours = run.indexes.get(key)
+            paper = published.get(run.label, {}).get(key)
+            row[key] = ours
+            if key in keys_published:
+                row[f"{key} paper"] = paper
+                row[f"{key} ratio"] = ours / paper if ours is not None and paper else None
+        rows.append(row)
+    return rows
+
+
+def error_statistics(t, e, lo, hi) -> tuple[list[float], list[float]]:
+    """Peak |e_i| and RMS e_i per joint over lo < t <= hi."""
+    mask = (t > lo) & (t <= hi)
+    if not mask.any():
+        return [math.nan, math.nan], [math.nan, math.nan]
+    seg = e[mask]
+    return list(np.max(np.abs(seg), axis=0)), list(np.sqrt(np.mean(seg * seg, axis=0)))
+
+
+def fault_rows(runs, onset: float = 8.0) -> list[dict]:
+    """Position error before (3 s, onset] and after (onset, stop] the fault, per joint."""
+    rows = []
+    for run in runs:
+        stop = float(run.t[-1])
+        peak_b, rms_b = error_statistics(run.t, run.e, TRANSIENT, onset)
+        peak_a, rms_a = error_statistics(run.t, run.e, onset, stop)
+        for j in range(2):
+            rows.append({
+                "controller": run.label, "scenario": run.name, "joint": j + 1,
+                "peak before (rad)": peak_b[j], "RMS before (rad)": rms_b[j],
+                "peak after (rad)": peak_a[j], "RMS after (rad)": rms_a[j],
+                "RMS after / before": rms_a[j] / rms_b[j] if rms_b[j] else None,
+            })
+    return rows
+
+
+def _episodes(flags: np.ndarray) -> int:
+    """Number of rising edges (saturation episodes) in a 0/1 sequence."""
+    on = flags > 0.5
+    return int(on[0]) + int(np.count_nonzero(on[1:] & ~on[:-1]))
+
+
+def saturation_rows(runs) -> list[dict]:
+    """How often each run's torque request exceeded the drive limits, per joint."""
+    rows = []
+    for run in runs:
+        if run.tau_max is None:
+            continue
+        late = run.t > TRANSIENT
+        for j in range(2):
+            request = np.abs(run.tau[:, j]) > run.tau_max[j]
+            flags = run.saturated[:, j] if run.saturated is not None else request.astype(float)
+            rows.append({
+                "controller": run.label, "scenario": run.name, "joint": j + 1,
+                "limit (N.m)": run.tau_max[j],
+                "saturated, all samples (%)": 100.0 * float(np.mean(flags > 0.5)),
+                "saturated, t > 3 s (%)": 100.0 * float(np.mean(flags[late] > 0.5)) if late.any() else None,
+                "episodes": _episodes(flags),
+                "peak request (N.m)": float(np.max(np.abs(run.tau[:, j]))),
+            })
+    return rows
+
+
+def run_records(runs) -> list[dict]:
+    """``runs.json``: what each run used and gave."""
+    return [{"scenario": r.name, "file": str(r.file), "controller": r.label, "status": r.status,
+             "error": r.error, "tracks": r.tracks, "indexes": r.indexes, "window": list(r.window),
+             "controller_info": r.info, "wall_time": r.wall_time} for r in runs]
+
+
+def published_table(runs, choice: str = "auto") -> str:
+    """``table2``, ``table4`` or ``indexes`` (no published values) for these runs."""
+    if choice != "auto":
+        return "indexes" if choice == "none" else choice
+    names = {r.name.split("_")[0] for r in runs}
+    if names == {"section5"}:
+        return "table2"
+    if names == {"section6"}:
+        return "table4"
+    return "indexes"
+
+
+def write_study(runs, out: Path, table: str, prefix: str = "", onset: float = 8.0, figure_prefix=None) -> dict:
+    """Every table and figure of one study into ``out``; returns the rows by table name.
+
+    ``prefix`` starts the names of the fault, saturation and runs files; ``figure_prefix``
+    (default ``prefix``) those of the figures. The index table is ``<table>.csv`` / ``.md``.
+    """
+    out.mkdir(parents=True, exist_ok=True)
+    tables = {table: index_rows(runs, table), f"{prefix}fault": fault_rows(runs, onset)}
+    saturation = saturation_rows(runs)
+    if saturation:
+        tables[f"{prefix}saturation"] = saturation
+    for stem, rows in tables.items():
+        write_table(rows, out, stem)
+    with open(out / f"{prefix}runs.json", "w") as handle:
+        json.dump(run_records(runs), handle, indent=2, default=float)
+        handle.write("\n")
+    study_figures(runs, out, prefix if figure_prefix is None else figure_prefix, onset)
+    return tables
+
+
+# -- figures ---------------------------------------------------------------------------------
+
+STYLE = {"AFTC-ISM": ("C3", "-"), "RFTC-ISM": ("C1", "-."), "ANFTSMC": ("C0", "--"),
+         "FIBC": ("C2", ":"), "PD (computed torque)": ("C7", "-")}
+
+
+def _pyplot():
+    """matplotlib's pyplot on the Agg backend (files only, no display)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt
+
+
+def _legend_label(run, suffix=None) -> str:
+    """The run's label, with ``suffix(run)`` appended and a mark when it lost tracking."""
+    text = run.label + (f" [{suffix(run)}]" if suffix else "")
+    return text if run.tracks else f"{text} (lost tracking)"
+
+
+def _limits(runs, series, lo=None, hi=None, margin=1.15):
+    """Symmetric y-limits from the runs that track (all runs when none does)."""
+    chosen = [r for r in runs if r.tracks] or runs
+    peak = 0.0
+    for r in chosen:
+        y = series(r)
+        mask = np.ones(len(r.t), bool) if lo is None else (r.t >= lo) & (r.t <= hi)
+        if mask.any():
+            finite = y[mask][np.isfinite(y[mask])]
+            peak = max(peak, float(np.max(np.abs(finite), initial=0.0)))
+    peak = peak * margin or 1.0
+    return -peak, peak
+
+
+def _panel(ax, runs, series, ylabel, onset=None, zoom=None, scale_from=None, suffix=None):
+    """One joint's signal for every run, with a zoomed inset over ``zoom`` = (t0, t1); the
+    y-axis is scaled on t >= ``scale_from`` (all samples when None)."""
+    for r in runs:
+        color, style = STYLE.get(r.label, (None, "-"))
+        ax.plot(r.t, series(r), color=color, linestyle=style, linewidth=0.8, label=_legend_label(r, suffix))
+    stop = max(float(r.t[-1]) for r in runs)
+    ax.set_ylim(*(_limits(runs, series) if scale_from is None else _limits(runs, series, scale_from, stop)))
+    ax.set_ylabel(ylabel)
+    ax.grid(True, linewidth=0.3)
+    if onset is not None:
+        ax.axvline(onset, color="k", linewidth=0.6, linestyle="--")
+    if zoom is not None:
+        inset = ax.inset_axes([0.55, 0.55, 0.42, 0.4])
+        for r in runs:
+            color, style = STYLE.get(r.label, (None, "-"))
+            mask = (r.t >= zoom[0]) & (r.t <= zoom[1])
+            inset.plot(r.t[mask], series(r)[mask], color=color, linestyle=style, linewidth=0.7)
+        inset.set_xlim(*zoom)
+        inset.set_ylim(*_limits(runs, series, *zoom))
+        inset.tick_params(labelsize=6)
+        inset.grid(True, linewidth=0.3)
+        if onset is not None:
+            inset.axvline(onset, color="k", linewidth=0.6, linestyle="--")
+
+
+def _figure(runs, series_of, names, units, title, path, onset=None, zoom=None, limits=None, scale_from=None,
+            suffix=None):
+    """Two stacked panels (joints 1 and 2) of one signal for all runs."""
+    plt = _pyplot()
+    fig, axes = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    for j, ax in enumerate(axes):
+        _panel(ax, runs, lambda r, j=j: series_of(r)[:, j], f"{names}$_{j + 1}$ ({units})", onset, zoom,
+               scale_from, suffix)
+        if limits is not None:
+            for sign in (1, -1):
+                ax.axhline(sign * limits[j], color="k", linewidth=0.6, linestyle=":")
+    axes[0].set_title(title)
+    axes[-1].set_xlabel("time (s)")
+    axes[0].legend(loc="lower left", fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def _positions_figure(run, path):
+    """Fig. 1 / Fig. 7: the positions of one controller and the reference."""
+    plt = _pyplot()
+    fig, axes = plt.subplots(2, 1, figsize=(8, 5), sharex=True)
+    for j, ax in enumerate(axes):
+        ax.plot(run.t, run.q_ref[:, j], "k--", linewidth=0.9, label=f"q$_{{ref,{j + 1}}}$")
+        ax.plot(run.t, run.q[:, j], color="C3", linewidth=0.9, label=f"q$_{j + 1}$ ({run.label})")
+        ax.set_ylabel(f"q$_{j + 1}$ (rad)")
+        ax.grid(True, linewidth=0.3)
+        ax.legend(loc="lower right", fontsize=7)
+    axes[0].set_title(f"Joint positions, {run.label} ({run.name})")
+    axes[-1].set_xlabel("time (s)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def study_figures(runs, out: Path, prefix: str = "", onset: float = 8.0) -> list[Path]:
+    """The paper-style figures of one study; returns the files written."""
+    stop = max(float(r.t[-1]) for r in runs)
+    zoom = (max(onset - 1.0, 0.0), min(onset + 4.0, stop))
+    files = []
+    main = next((r for r in runs if r.label == "AFTC-ISM"), runs[0])
+    if main.q is not None and main.q_ref is not None:
+        files.append(out / f"{prefix}positions.png")
+        _positions_figure(main, files[-1])
+    sliding = [r for r in runs if r.S is not None]
+    if sliding:
+        files.append(out / f"{prefix}sliding.png")
+        units = sorted({S_UNITS.get(r.info.get("class"), "?") for r in sliding})
+        _figure(sliding, lambda r: r.S, "S", " or ".join(units) + ", see legend",
+                "Sliding variables (each law's own S)", files[-1], onset, zoom,
+                suffix=lambda r: S_UNITS.get(r.info.get("class"), "?"))
+    torque_zoom = (onset - 0.1, onset + 0.1)
+    specs = [("position_errors", lambda r: r.e, "e", "rad", "Position tracking errors", zoom, None),
+             ("velocity_errors", lambda r: r.de, r"$\dot e$", "rad/s", "Velocity tracking errors", zoom, None),
+             ("torques", lambda r: r.tau, r"$\tau$", "N.m",
+              "Requested joint torques (axes scaled on t > 1 s; inset: 0.2 s around the fault)", torque_zoom, 1.0)]
+    tau_max = next((r.tau_max for r in runs if r.tau_max), None)
+    for stem, series, name, unit, title, window, scale_from in specs:
+        files.append(out / f"{prefix}{stem}.png")
+        _figure(runs, series, name, unit, title, files[-1], onset, window,
+                tau_max if stem == "torques" else None, scale_from)
+    return files
+
+
+def parser() -> argparse.ArgumentParser:
+    """Arguments of ``cosim compare``."""
+    p = argparse.ArgumentParser(prog="cosim compare", description="Run several scenarios and write "
+                                "the paper's Table 2 / Table 4 layout and figures.")
+    p.add_argument("scenarios", nargs="+", type=Path, metavar="SCENARIO", help="scenario YAML files")
+    p.add_argument("--out", type=Path, default=Path("results/compare"), help="output folder (default results/compare)")
+    p.add_argument("--published", choices=("auto", "table2", "table4", "none"), default="auto",
+                   help="published values to compare with (default: from the scenario names)")
+    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="PATH=VALUE",
+                   help="override a field in every scenario, as `cosim run --set` (e.g. time.stop=10)")
+    p.add_argument("--onset", type=float, default=8.0, help="fault onset for the before/after statistics, s (default 8)")
+    return p
+
+
+def main_compare(argv=None) -> int:
+    """Entry point of ``cosim compare``; returns the exit code (0 ok, 1 a run failed, 2 bad input)."""
+    args = parser().parse_args(argv)
+    try:
+        output_folder(args.out)
+        runs = [run_scenario(path, args.overrides) for path in args.scenarios]
+    except (ScenarioError, RunError) as err:
+        return exit_code(err)
+    table = published_table(runs, args.published)
+    tables = write_study(runs, args.out, table, onset=args.onset)
+    print(records_markdown(tables[table]), end="")
+    print(f"tables and figures in {args.out}")
+    failed = [r.name for r in runs if r.status != "ok"]
+    for r in runs:
+        if r.status != "ok":
+            print(f"error: {r.name}: {r.error}", file=sys.stderr)
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main_compare())

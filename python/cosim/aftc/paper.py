@@ -1,0 +1,495 @@
+"""``make paper``: both of the AFTC-ISM paper's studies, end to end, into ``reports/paper/``.
+
+``python -m cosim.aftc.paper [--out reports/paper]`` runs every scenario of ``scenarios/section5/``
+and ``scenarios/section6/`` with the co-simulation master, then the measurements the
+comparison with the paper rests on (a torque decomposition, a sweep of the AFTC-ISM options the
+paper leaves open, and a Section 6 ablation), and writes:
+
+- ``table2.csv`` / ``table2.md`` and ``table4.csv`` / ``table4.md`` (our indexes next to the
+  published ones), ``section5_fault.*``, ``section6_fault.*``, ``section6_saturation.*``,
+  ``section5_torque_split.*``, ``section5_sweep.*``, ``section6_ablation.*``;
+- the figures ``section5_*.png`` (Figs. 1-5) and ``section6_*.png`` (Figs. 7-9);
+- ``README.md``: every reading and assumption the numbers rest on, and the comparison.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from cosim.engine.errors import RunError, ScenarioError, exit_code, output_folder
+from cosim.engine.tables import records_markdown, write_table
+
+from .compare import PUBLISHED, run_scenario, saturation_rows, write_study
+from .indexes import TRANSIENT
+
+PAPER_CONTROLLERS = ("AFTC-ISM", "ANFTSMC", "FIBC")
+DRAW_ORDER = ("PD (computed torque)", "RFTC-ISM", "ANFTSMC", "FIBC", "AFTC-ISM")
+"""Figures draw AFTC-ISM last, on top."""
+
+PAPER_ORDER = {
+    "table2": {"Ep": ("AFTC-ISM", "FIBC", "ANFTSMC"), "Ev": ("AFTC-ISM", "FIBC", "ANFTSMC"),
+               "Es": ("AFTC-ISM", "ANFTSMC"), "Etau": ("AFTC-ISM", "FIBC", "ANFTSMC")},
+    "table4": {"Ep": ("AFTC-ISM", "FIBC", "ANFTSMC"), "Etau": ("AFTC-ISM", "ANFTSMC", "FIBC")},
+}
+"""The rankings (best first) that Tables 2 and 4 publish."""
+
+SWEEP5 = (
+    ("coupling=delayed", ["components.controller.parameters.coupling=delayed"]),
+    ("vartheta=0.1", ["components.controller.parameters.vartheta=0.1"]),
+    ("vartheta=10", ["components.controller.parameters.vartheta=10"]),
+    ("gamma0=0.8", ["components.controller.parameters.gamma0=0.8"]),
+    ("gamma0=1 (no tau2)", ["components.controller.parameters.gamma0=1.0"]),
+    ("Coriolis (53) as printed", ["components.arm.parameters.coriolisAsPrinted=true",
+                                  "components.controller.parameters.nominal.coriolis_as_printed=true"]),
+    ("T=2 ms", ["time.step=0.002", "components.controller.period=0.002"]),
+    ("T=5 ms", ["time.step=0.005", "components.controller.period=0.005"]),
+)
+"""AFTC-ISM in Section 5 with one option the paper leaves open changed at a time (not a retune:
+the Table 1 gains stay)."""
+
+Q_REF0 = "[-0.7853981633974483, 0.7853981633974483]"
+NO_LIMITS = "components.drive.parameters.tauMax=[1.0e+6, 1.0e+6]"
+MS1 = ["time.step=0.001", "components.controller.period=0.001", "components.sensor.period=0.001"]
+FINE_ENCODER = "components.sensor.parameters.counts_per_rev=1.0e+12"
+ABLATION6 = (
+    ("as specified", []),
+    ("arm starts on the reference, e(0) = 0", [f"components.arm.start.q={Q_REF0}"]),
+    ("no torque limits", [NO_LIMITS]),
+    ("no torque limits, fine encoder (1e12 counts/rev)", [NO_LIMITS, FINE_ENCODER]),
+    ("no torque limits, no friction", [NO_LIMITS, "components.drive.parameters.fv=[0.0, 0.0]",
+                                       "components.drive.parameters.fc=[0.0, 0.0]"]),
+    ("1 ms sampling", MS1),
+    ("1 ms sampling, no torque limits", MS1 + [NO_LIMITS]),
+    ("1 ms sampling, e(0) = 0", MS1 + [f"components.arm.start.q={Q_REF0}"]),
+)
+"""Section 6 AFTC-ISM with one assumption of the simulated experiment changed at a time."""
+
+
+def scenario_files(folder: Path) -> list[Path]:
+    """The study's scenario files, sorted."""
+    files = sorted(folder.glob("*.yaml"))
+    if not files:
+        raise ScenarioError("", "no scenario files (*.yaml)", str(folder))
+    return files
+
+
+def ordered(runs):
+    """Runs in drawing order (AFTC-ISM last)."""
+    rank = {label: i for i, label in enumerate(DRAW_ORDER)}
+    return sorted(runs, key=lambda r: rank.get(r.label, -1))
+
+
+def variants(base: Path, table, label_of=lambda name: name):
+    """Runs of ``base`` with each ``(name, overrides)`` of ``table``."""
+    runs = []
+    for name, overrides in table:
+        run = run_scenario(base, overrides, name=f"{base.stem}: {label_of(name)}")
+        run.extra["variant"] = name
+        runs.append(run)
+    return runs
+
+
+def moving_average(x: np.ndarray, n: int) -> np.ndarray:
+    """Centred moving average over n samples (each column; fewer samples at the ends)."""
+    if n <= 1:
+        return x
+    kernel = np.ones(n)
+    count = np.convolve(np.ones(len(x)), kernel, mode="same")
+    return np.column_stack([np.convolve(x[:, j], kernel, mode="same") / count for j in range(x.shape[1])])
+
+
+def rms(t, x, lo=TRANSIENT) -> float:
+    """sqrt(mean ||x||^2) over t > lo, as (66)-(67)."""
+    m = t > lo
+    return float(np.sqrt(np.mean(np.sum(x[m] ** 2, axis=1)))) if m.any() else math.nan
+
+
+def torque_split_rows(runs, smoothing: float = 0.01) -> list[dict]:
+    """Etau, the Etau of the torque averaged over ``smoothing`` s (what remains without the
+    sample-rate switching), and for the ISM laws the RMS of tau0, tau1, tau2 (24)."""
+    rows = []
+    for run in runs:
+        dt = float(np.median(np.diff(run.t)))
+        n = max(1, int(round(smoothing / dt)))
+        etau = rms(run.t, run.tau)
+        smooth = rms(run.t, moving_average(run.tau, n))
+        row = {"controller": run.label, "Etau (N.m)": etau, f"Etau of {smoothing * 1e3:g} ms average (N.m)": smooth,
+               "switching share of Etau^2 (%)": 100.0 * (1.0 - (smooth / etau) ** 2) if etau else None}
+        for part in ("tau0", "tau1", "tau2"):
+            x = run.extra.get(part)
+            row[f"RMS {part} (N.m)"] = rms(run.t, x) if x is not None else None
+        rows.append(row)
+    return rows
+
+
+def sweep_rows(runs) -> list[dict]:
+    """One row per variant: the indexes, whether it tracks."""
+    return [{"variant": r.extra.get("variant", r.name), "tracks": "yes" if r.tracks else "no",
+             **{k: r.indexes.get(k) for k in ("Ep", "Ev", "Es", "Etau")}} for r in runs]
+
+
+def ism_gain_note(kappa=0.01, r=0.5, alpha=(30.0, 10.0), period=0.002) -> str:
+    """The velocity-loop gain that (25) imposes near e = 0 with Table 3's gains, against the
+    sampling period: alpha g(0) with g(0) = K1 = (2 - r) kappa^(r - 1) of (16)-(17)."""
+    k1 = (2.0 - r) * kappa ** (r - 1.0)
+    gains = [a * k1 for a in alpha]
+    return (f"For scale: near e = 0 the term alpha H(e) edot of (25) is a velocity feedback of gain "
+            f"alpha g(0) = alpha (2 - r) kappa^(r-1) = {gains[0]:.0f} / {gains[1]:.0f} 1/s (kappa = {kappa:g}, "
+            f"r = {r:g}), {gains[0] * period:.2f} / {gains[1] * period:.2f} per {period * 1e3:g} ms sample; "
+            "the ablation does not separate it from the switching terms tau1, tau2.")
+
+
+def ablation_rows(runs) -> list[dict]:
+    """Section 6 variants: tracking, late peak error, indexes, share of saturated samples."""
+    rows = []
+    for r in runs:
+        late = r.t > TRANSIENT
+        sat = saturation_rows([r])
+        rows.append({
+            "variant": r.extra.get("variant", r.name), "tracks": "yes" if r.tracks else "no",
+            "max abs(e_i), t > 3 s (rad)": float(np.max(np.abs(r.e[late]))) if late.any() else None,
+            "Ep": r.indexes.get("Ep"), "Etau": r.indexes.get("Etau"),
+            "saturated j1 (%)": sat[0]["saturated, all samples (%)"] if sat else None,
+            "saturated j2 (%)": sat[1]["saturated, all samples (%)"] if sat else None,
+            "k0_hat at stop (N.m)": float(r.extra["k0_hat"][-1]) if r.extra.get("k0_hat") is not None else None,
+        })
+    return rows
+
+
+def ranking(runs, table: str) -> list[dict]:
+    """For each published index: the paper's order and ours among the paper's controllers."""
+    by_label = {r.label: r for r in runs if r.label in PAPER_CONTROLLERS}
+    rows = []
+    for index, paper_order in PAPER_ORDER[table].items():
+        values = {label: by_label[label].indexes.get(index) for label in paper_order if label in by_label}
+        if any(v is None or not math.isfinite(v) for v in values.values()) or not values:
+            ours = "-"
+            holds = "no data"
+        else:
+            ours_order = sorted(values, key=values.get)
+            ours = " < ".join(ours_order)
+            holds = "yes" if ours_order[0] == "AFTC-ISM" else "no"
+        rows.append({"index": index, "paper (best first)": " < ".join(paper_order),
+                     "ours (best first)": ours, "AFTC-ISM best": holds})
+    return rows
+
+
+def index_sentences(runs, table: str) -> list[str]:
+    """Index by index, how ours compare with the published value."""
+    lines = []
+    for label in PAPER_CONTROLLERS:
+        run = next((r for r in runs if r.label == label), None)
+        if run is None:
+            continue
+        parts = []
+        for key, paper in PUBLISHED[table][label].items():
+            ours = run.indexes.get(key)
+            if paper is None or ours is None or not math.isfinite(ours):
+                continue
+            ratio = ours / paper
+            word = "lower" if ratio < 1 else "higher"
+            factor = 1 / ratio if ratio < 1 else ratio
+            parts.append(f"{key} {ours:.3g} vs {paper:.3g} ({factor:.3g}x {word})")
+        status = "" if run.tracks else " (lost tracking: the indexes measure a divergent run)"
+        lines.append(f"- **{label}**{status}: " + "; ".join(parts) + ".")
+    return lines
+
+
+def _section6_controller_verdicts(runs) -> list[str]:
+    """One line per Section 6 run: tracks or not, with the late peak error."""
+    lines = []
+    for r in runs:
+        late = r.t > TRANSIENT
+        peak = float(np.max(np.abs(r.e[late]))) if late.any() else math.nan
+        lines.append(f"- {r.label}: {'tracks' if r.tracks else 'loses tracking'} "
+                     f"(max |e_i| for t > 3 s = {peak:.3g} rad).")
+    return lines
+
+
+READINGS = """\
+## Readings and assumptions the numbers rest on
+
+Equation numbers are the paper's; `../shared/design/equations.md` restates them.
+
+Plant and study set-up
+- Coriolis matrix: the passivity-consistent form (equations.md's reading); (53) as printed is
+  the FMU option `coriolisAsPrinted` (and the controllers' `coriolis_as_printed`); the
+  Section 5 sweep measures it.
+- Section 5 runs 20 s (the paper gives no final time): 12 s of faulty operation after 8 s.
+- The disturbance (56) is evaluated inside the arm FMU's integrator (its 100 Hz term is not
+  sampled by the 1 kHz controller); the fault (58) is the ActuatorFault FMU, its health held
+  over each communication step.
+- Indexes (66)-(67) over the samples with 3 s < t <= 20 s, computed on the controller's own
+  e, de, S and requested tau. S is each law's own sliding variable ((21) for the ISM laws,
+  (63) for ANFTSMC), so Es is not the same quantity across rows.
+- AFTC-ISM's and RFTC-ISM's Ep (a few 1e-6 rad) move by about 10 % under rounding-level
+  changes (integrator tolerance, the order of floating-point operations), which the switching of
+  b(S) amplifies: read their first digit only. The smooth laws agree with an independent
+  Python/solve_ivp loop to 1e-5 (tests/test_compare.py).
+- Controller states (e_s, mu_I, estimates, varpi, chi_hat) are integrated by forward Euler at
+  the sampling period, as a digital controller does; outputs at t_k use the states at t_k.
+
+Control laws
+- AFTC-ISM / RFTC-ISM: vartheta of (25) is not given: 1.0; the coupled tau1/tau2 of (26)-(27)
+  are solved exactly (scalar fixed point, `coupling: solve`; `delayed` is the option, the sweep
+  measures it); k0_hat(0) = k1_hat(0) = 0 (not given); RFTC-ISM's known bound k0 = 10 N.m,
+  k1 = 1 (not given; Table 2 has no RFTC-ISM row).
+- ANFTSMC: the printed a = 1.5 (Table 1) and a = 1.1 (Table 3) violate a > b = 5/3 of (63);
+  they are run as printed and the violation is recorded in `runs.json` (`controller_info`
+  warnings) and as the output `ab_condition` = 0. c_i_hat(0) = 0 (not given).
+- FIBC: phi2 read as -K2 z - K5 Sig^a(z) - K3 varpi - K6 Sig^a(varpi) (the printed one is
+  scrambled); (62) switches on |x1i| and carries the factor a; Delta = varsigma = 0.05 (not given).
+- The nominal model (m1 = 0.4, m2 = 1.2 kg in Section 5) is each controller's own parameter set;
+  no controller reads the plant.
+- PD (not in the paper): computed torque on the nominal model, Kp = 100, Kd = 14.1 from
+  `control.lqr` on the double-integrator error dynamics (Q = diag(1e4, 0), R = 1).
+
+Section 6 (a simulated experiment: no robot is at hand)
+- Horizontal SCARA, g = 0; m1 = 6 kg, m2 = 4 kg, l1 = 0.4 m, l2 = 0.3 m; joint-side inertias
+  J1 = J2 = 5 kg.m2 so that the paper's own bound (12) with Table 3's gb1 = 0.09, gb2 = 0.2
+  holds (smallest eigenvalue of M(q) in [5.1, 5.4] kg.m2). A catalogue SCARA of this size has a
+  far smaller inertia; the paper's bounds, not a data sheet, fix this choice.
+- Harmonic drives 1:80 and 1:50, torque limits 51.2 / 16 N.m, viscous friction 1.0 / 0.5
+  N.m.s/rad, Coulomb friction 2.0 / 0.8 N.m (HarmonicDrive FMU, no lag). The fault (58) acts
+  on the request before the drive (ActuatorFault -> HarmonicDrive -> arm).
+- Encoders: 10000 counts per motor revolution (2500 lines x 4) through the drive; velocity by
+  backward difference at 2 ms (EncoderSensor, no filter).
+- Reference (68) read as q_ref = [-(pi/4) sin(0.5 t + pi/2), (pi/4) sin(0.5 t + pi/2)];
+  q(0) = [0, 0], so e(0) = [pi/4, -pi/4]. No external disturbance. 2 ms sampling, 20 s.
+- The nominal model of the model-based controllers (FIBC, ANFTSMC, PD, and eta of the ISM laws)
+  has 0.8 times the link masses, as in Section 5. RFTC-ISM uses the AFTC-ISM row of Table 3.
+- Table 4 states no units; ours are rad and N.m of the requested joint torque.
+"""
+
+
+def _by_label(runs, label):
+    return next((r for r in runs if r.label == label), None)
+
+
+def _row(rows, key, value):
+    return next((r for r in rows if r.get(key) == value), None)
+
+
+def findings(results: dict) -> list[str]:
+    """The report's conclusions, each sentence built from the measured numbers."""
+    return ["## Findings", ""] + findings_section5(results) + findings_section6(results) + [""]
+
+
+def findings_section5(results: dict) -> list[str]:
+    """Section 5: tracking, Table 2's ranking, where the torque goes, the fault."""
+    s5 = results["section5"]
+    lines = []
+    tracking5 = [r.label for r in s5 if r.tracks]
+    lines.append(f"- Section 5: {len(tracking5)} of {len(s5)} controllers track "
+                 f"({', '.join(tracking5)}); no divergence, torques finite." if len(tracking5) == len(s5) else
+                 f"- Section 5: only {', '.join(tracking5) or 'none'} track; "
+                 f"{', '.join(r.label for r in s5 if not r.tracks)} lose tracking.")
+    holds = {row["index"]: row["AFTC-ISM best"] for row in results["rank2"]}
+    lines.append("- Table 2's ranking (AFTC-ISM best among the paper's three): "
+                 + ", ".join(f"{k}: {'holds' if v == 'yes' else 'does not hold'}" for k, v in holds.items()) + ".")
+    aftc, split = _by_label(s5, "AFTC-ISM"), {r["controller"]: r for r in results["split5"]}
+    sweep = {r["variant"]: r for r in results["sweep5"]}
+    if aftc is not None and "AFTC-ISM" in split:
+        smooth_key = next(k for k in split["AFTC-ISM"] if k.startswith("Etau of"))
+        others = [lab for lab in ("FIBC", "ANFTSMC") if lab in split]
+        smooth = [split[lab][smooth_key] for lab in ["AFTC-ISM"] + others]
+        same = max(smooth) <= 1.05 * min(smooth)
+        lines.append(
+            f"- Torque: AFTC-ISM's Etau is {split['AFTC-ISM']['Etau (N.m)']:.3g} N.m against "
+            + ", ".join(f"{lab} {split[lab]['Etau (N.m)']:.3g}" for lab in others)
+            + f". Averaged over 10 ms the torques are {split['AFTC-ISM'][smooth_key]:.3g} (AFTC-ISM), "
+            + ", ".join(f"{split[lab][smooth_key]:.3g} ({lab})" for lab in others) + " N.m"
+            + (": within 5 % of each other, so the slow torque the task needs is the same and "
+               if same else ": they differ by more than 5 %; ")
+            + f"the sample-rate switching of b(S) is {split['AFTC-ISM']['switching share of Etau^2 (%)']:.0f} % "
+            f"of AFTC-ISM's Etau^2, carried by tau1 (RMS {split['AFTC-ISM']['RMS tau1 (N.m)']:.3g} N.m) and "
+            f"tau2 (RMS {split['AFTC-ISM']['RMS tau2 (N.m)']:.3g} N.m).")
+        g1 = sweep.get("gamma0=1 (no tau2)")
+        open_keys = ("Table 1 as specified", "coupling=delayed", "vartheta=0.1", "vartheta=10")
+        open_choices = [sweep[k]["Etau"] for k in open_keys if k in sweep]
+        lo, hi = min(open_choices), max(open_choices)
+        inside = lo <= PUBLISHED["table2"]["AFTC-ISM"]["Etau"] <= hi
+        if g1:
+            lines.append(
+                f"- The sweep measures where that torque comes from: without tau2 (gamma0 = 1, i.e. no "
+                f"fault margin, an ablation) Etau falls to {g1['Etau']:.3g} N.m. Over the choices the paper "
+                f"leaves open (vartheta in 0.1..10, solved or delayed coupling) Etau spans "
+                f"{lo:.3g}..{hi:.3g} N.m, so the published 19.78 N.m is "
+                + ("inside that range." if inside else "outside that range: no open choice alone explains it."))
+        ep_ratio = aftc.indexes["Ep"] / PUBLISHED["table2"]["AFTC-ISM"]["Ep"]
+        t5 = sweep.get("T=5 ms")
+        cor = sweep.get("Coriolis (53) as printed")
+        if cor:
+            lines.append(f"- With the Coriolis matrix (53) as printed (plant and nominal model) AFTC-ISM's Ep is "
+                         f"{cor['Ep']:.3g} rad against {aftc.indexes['Ep']:.3g} with the consistent form.")
+        lines.append(
+            f"- Position error: our AFTC-ISM Ep ({aftc.indexes['Ep']:.3g} rad) is "
+            + (f"{1 / ep_ratio:.3g} times smaller than" if ep_ratio < 1 else f"{ep_ratio:.3g} times")
+            + " the published 1.7e-3 rad"
+            + ((f"; sampling at 5 ms still gives only {t5['Ep']:.2g} rad, so the sampling period does not "
+                f"explain the published value" if t5["Ep"] < PUBLISHED["table2"]["AFTC-ISM"]["Ep"] else
+                f"; sampling at 5 ms gives {t5['Ep']:.2g} rad") if t5 else "")
+            + ". The paper's own text (steady-state errors of about 5e-3 and 10e-3 rad per joint) is "
+            "larger again than its Table 2 Ep; we do not reproduce either magnitude.")
+    if aftc is not None and aftc.S is not None:
+        late = aftc.t > TRANSIENT
+        peak = np.max(np.abs(aftc.S[late]), axis=0)
+        lines.append(f"- AFTC-ISM's sliding variable (21) starts at 0 and stays within {peak[0]:.2g} / {peak[1]:.2g} rad/s "
+                     "(joints 1 / 2, t > 3 s); the paper states about 1e-3 and 4e-3.")
+    fault = results["fault5"]
+    for label in ("AFTC-ISM",) + tuple(lab for lab in ("FIBC", "ANFTSMC", "RFTC-ISM", "PD (computed torque)")):
+        rows = [r for r in fault if r["controller"] == label]
+        if len(rows) == 2:
+            lines.append(f"- Fault at 8 s, {label}: RMS error after / before = "
+                         f"{rows[0]['RMS after / before']:.3g} (joint 1), {rows[1]['RMS after / before']:.3g} "
+                         f"(joint 2); peak after {rows[0]['peak after (rad)']:.2g} / {rows[1]['peak after (rad)']:.2g} rad.")
+    return lines
+
+
+def findings_section6(results: dict) -> list[str]:
+    """Section 6: tracking with the drive limits, the ablation, saturation, Table 4's units."""
+    s6 = results["section6"]
+    lines = []
+    tracking6 = [r.label for r in s6 if r.tracks]
+    lost6 = [r.label for r in s6 if not r.tracks]
+    lines.append(f"- Section 6 (drive limits active): {', '.join(tracking6) or 'none'} track"
+                 + (f"; {', '.join(lost6)} lose tracking." if lost6 else "."))
+    ab = {r["variant"]: r for r in results["ablation6"]}
+    if "as specified" in ab and ab["as specified"]["tracks"] == "no":
+        fixes = [k for k, r in ab.items() if r["tracks"] == "yes"]
+        spec = ab["as specified"]
+        lines.append(
+            "- The ablation locates AFTC-ISM's Section 6 failure. It tracks in these variants: "
+            + ("; ".join(fixes) if fixes else "none") + ". As specified (q(0) = 0, so e(0) = [pi/4, -pi/4]) "
+            f"its request is over the limits on {spec['saturated j1 (%)']:.3g} / {spec['saturated j2 (%)']:.3g} % "
+            "of the samples, S cannot be held at 0 and the adaptive law (47) winds up "
+            f"(k0_hat at 20 s: {spec['k0_hat at stop (N.m)']:.3g} N.m).")
+        nl2, nl1 = ab.get("no torque limits"), ab.get("1 ms sampling, no torque limits")
+        if nl2 and nl1:
+            verdict = {"yes": "track", "no": "do not track"}
+            lines.append(f"- Without torque limits the Table 3 gains {verdict[nl2['tracks']]} at 2 ms sampling "
+                         f"and {verdict[nl1['tracks']]} at 1 ms.")
+            fine = ab.get("no torque limits, fine encoder (1e12 counts/rev)")
+            smooth = ab.get("no torque limits, no friction")
+            if fine and smooth:
+                does = {"yes": "tracks", "no": "does not track"}
+                lines.append(
+                    f"- Without limits, with a 1e12-count encoder AFTC-ISM {does[fine['tracks']]} at 2 ms, "
+                    f"and with a drive without friction it {does[smooth['tracks']]}: at 2 ms the encoder and "
+                    "friction do not decide it, the sampling period does. " + ism_gain_note())
+    sat = results["saturation6"]
+    if sat:
+        lines.append("- Saturation (share of samples with the request over the limit, joint 1 / joint 2): "
+                     + "; ".join(f"{lab} {a['saturated, all samples (%)']:.3g} / {b['saturated, all samples (%)']:.3g} %"
+                                 for lab, a, b in ((r1["controller"], r1, r2) for r1, r2 in zip(sat[::2], sat[1::2]))) + ".")
+    an = _by_label(s6, "ANFTSMC")
+    if an is not None:
+        lines.append(
+            f"- Table 4's Etau of 1-3 (units not stated) is hard to reconcile with a joint torque: our "
+            f"ANFTSMC requests Etau = {an.indexes.get('Etau', math.nan):.3g} N.m, its switching gain "
+            "eta = 50 acting through M0(q), whose size the paper's own bounds gb1, gb2 fix at several "
+            "kg.m2.")
+    return lines
+
+
+def readme(results: dict, wall: float) -> str:
+    """The text of ``reports/paper/README.md``."""
+    s5, s6 = results["section5"], results["section6"]
+    lines = ["# The AFTC-ISM paper, rerun", "",
+             f"Produced by `python -m cosim.aftc.paper` (`make paper`) in {wall:.0f} s. Every number below is "
+             "computed by that run; the CSV files hold them at full precision.", ""]
+    lines += findings(results)
+    lines += [READINGS, "## Section 5: simulation study (Table 2)", "",
+             "Our indexes next to the published Table 2 (`table2.csv`, `table2.md`):", "",
+             records_markdown(results["table2"]), "Index by index:", ""]
+    lines += index_sentences(s5, "table2")
+    lines += ["", "The paper's ranking among its three controllers:", "", records_markdown(results["rank2"])]
+    lines += ["Why the torque index differs: Etau split into its slow part (the torque averaged over "
+              "10 ms) and the sample-rate switching of b(S), and the ISM parts (24) "
+              "(`section5_torque_split.*`):", "", records_markdown(results["split5"]),
+              "AFTC-ISM in Section 5 with one option the paper leaves open changed at a time, Table 1 "
+              "gains unchanged (`section5_sweep.*`):", "", records_markdown(results["sweep5"]),
+              "## Response to the fault at 8 s", "",
+              "Position error before (3 s < t <= 8 s) and after (8 s < t <= 20 s) the fault, per joint "
+              "(`section5_fault.*`):", "", records_markdown(results["fault5"]),
+              "## Section 6: simulated SCARA experiment (Table 4)", "",
+              "Our indexes next to the published Table 4 (`table4.csv`, `table4.md`):", "",
+              records_markdown(results["table4"])]
+    lines += _section6_controller_verdicts(s6)
+    lines += ["", "Index by index:", ""] + index_sentences(s6, "table4")
+    lines += ["", "The paper's ranking:", "", records_markdown(results["rank4"]),
+              "How often each controller's request exceeded the drive limits "
+              "(`section6_saturation.*`; the drive's `saturated` flag, i.e. the request after the "
+              "fault's gain over the limit; `peak request` is the controller's own):", "",
+              records_markdown(results["saturation6"]),
+              "AFTC-ISM in Section 6 with one assumption of the simulated experiment changed at a "
+              "time (`section6_ablation.*`):", "", records_markdown(results["ablation6"]),
+              "Position error before and after the fault (`section6_fault.*`):", "",
+              records_markdown(results["fault6"]),
+              "## Figures", "",
+              "- `section5_positions.png` (Fig. 1), `section5_sliding.png` (Fig. 2), "
+              "`section5_position_errors.png` (Fig. 3), `section5_velocity_errors.png` (Fig. 4), "
+              "`section5_torques.png` (Fig. 5): the paper's three controllers; the same with "
+              "RFTC-ISM and PD added: `section5_all_*.png`.",
+              "- `section6_positions.png` (Fig. 7), `section6_position_errors.png` (Fig. 8), "
+              "`section6_torques.png` (Fig. 9), with `section6_sliding.png` and "
+              "`section6_velocity_errors.png`; all controllers in `section6_all_*.png`.", ""]
+    return "\n".join(lines)
+
+
+def build_report(out: Path, scenarios: Path = Path("scenarios")) -> dict:
+    """Everything ``make paper`` produces from the studies in ``scenarios`` (``section5/``,
+    ``section6/``); returns the tables by name."""
+    from .compare import study_figures
+
+    out.mkdir(parents=True, exist_ok=True)
+    s5 = ordered([run_scenario(p) for p in scenario_files(scenarios / "section5")])
+    s6 = ordered([run_scenario(p) for p in scenario_files(scenarios / "section6")])
+    t5 = write_study(s5, out, "table2", prefix="section5_", figure_prefix="section5_all_")
+    t6 = write_study(s6, out, "table4", prefix="section6_", figure_prefix="section6_all_")
+    for runs, prefix in ((s5, "section5_"), (s6, "section6_")):
+        study_figures([r for r in runs if r.label in PAPER_CONTROLLERS], out, prefix)
+    sweep5 = variants(scenarios / "section5" / "aftc_ism.yaml", (("Table 1 as specified", []),) + SWEEP5)
+    ablation6 = variants(scenarios / "section6" / "aftc_ism.yaml", ABLATION6)
+    results = {
+        "section5": s5, "section6": s6, "table2": t5["table2"], "table4": t6["table4"],
+        "fault5": t5["section5_fault"], "fault6": t6["section6_fault"],
+        "saturation6": t6.get("section6_saturation", []),
+        "rank2": ranking(s5, "table2"), "rank4": ranking(s6, "table4"),
+        "split5": torque_split_rows(s5), "sweep5": sweep_rows(sweep5), "ablation6": ablation_rows(ablation6),
+    }
+    for stem, key in (("section5_torque_split", "split5"),
+                      ("section5_sweep", "sweep5"), ("section6_ablation", "ablation6"),
+                      ("section5_ranking", "rank2"), ("section6_ranking", "rank4")):
+        write_table(results[key], out, stem)
+    return results
+
+
+def main(argv=None) -> int:
+    """Entry point: ``python -m cosim.aftc.paper --out reports/paper``."""
+    p = argparse.ArgumentParser(prog="python -m cosim.aftc.paper", description="Rerun both studies of the "
+                                "AFTC-ISM paper and write the report.")
+    p.add_argument("--out", type=Path, default=Path("reports/paper"), help="output folder (default reports/paper)")
+    p.add_argument("--scenarios", type=Path, default=Path("scenarios"),
+                   help="folder holding section5/ and section6/ (default: scenarios)")
+    args = p.parse_args(argv)
+    start = time.perf_counter()
+    try:
+        output_folder(args.out)
+        results = build_report(args.out, args.scenarios)
+    except (ScenarioError, RunError) as err:
+        return exit_code(err)
+    wall = time.perf_counter() - start
+    (args.out / "README.md").write_text(readme(results, wall))
+    print(f"report in {args.out} ({wall:.0f} s)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,16 @@
+"""The co-simulation engine: FMUs and Python step functions stepped by one master.
+
+It knows FMI, time and signals, and nothing of robots, of the paper or of campaigns. What an
+application adds (named sources, scenario sections such as ``metrics:``) reaches it through
+entry points (:mod:`cosim.engine.plugins`). Its modules import nothing from ``cosim.aftc`` or
+``cosim.verify``; ``tests/test_layers.py`` checks it.
+
+- :mod:`~cosim.engine.run`: the one way to run a scenario (``prepare``, ``execute``, ``run``);
+- :mod:`~cosim.engine.scenario`, :mod:`~cosim.engine.documents`: the schema and the YAML reader;
+- :mod:`~cosim.engine.build`, :mod:`~cosim.engine.master`, :mod:`~cosim.engine.loop`,
+  :mod:`~cosim.engine.kernel`: from a scenario to a compiled schedule and its loop;
+- :mod:`~cosim.engine.fmu`, :mod:`~cosim.engine.python_component`,
+  :mod:`~cosim.engine.component`: the components;
+- :mod:`~cosim.engine.output`, :mod:`~cosim.engine.tables`, :mod:`~cosim.engine.signals`:
+  results, tables, windows.
+"""

@@ -1,0 +1,245 @@
+"""From a validated :class:`~cosim.engine.scenario.Scenario` to a ready
+:class:`~cosim.engine.master.Master`.
+
+Everything that needs the FMUs or the Python classes is checked here, before anything runs:
+files exist, entry points import, parameter names match the class's ``__init__`` or the FMU's
+variables, periods are multiples of the base step, connections name existing variables.
+Each problem is a :class:`~cosim.engine.errors.ScenarioError` with the field path. The
+plug-ins' sections (:mod:`cosim.engine.plugins`) are bound here, and the signals they read
+are recorded.
+"""
+
+from __future__ import annotations
+
+import importlib
+import importlib.util
+import inspect
+import re
+import sys
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from .component import StepFunction
+from .errors import ScenarioError
+from .fmu import FmuComponent, array_elements
+from .master import Master, split_name
+from . import plugins
+from .python_component import PythonComponent
+from .scenario import CONNECTION, Scenario
+
+
+@dataclass
+class Built:
+    """A scenario turned into components and a master.
+
+    Attributes
+    ----------
+    scenario : Scenario
+        The validated scenario.
+    file : Path
+        The scenario file.
+    master : Master
+        Ready to run.
+    bindings : dict of str to Binding
+        The plug-ins' sections bound to this scenario, by section name.
+    overrides : tuple of str
+        The ``--set PATH=VALUE`` assignments applied to the file.
+    """
+
+    scenario: Scenario
+    file: Path
+    master: Master
+    bindings: dict = field(default_factory=dict)
+    overrides: tuple = ()
+
+    @property
+    def fmus(self) -> dict[str, FmuComponent]:
+        """The FMU components by name."""
+        return {n: c for n, c in self.master.components.items() if c.kind == "fmu"}
+
+
+def multiple_of_step(field_name: str, value: float, step: float) -> int:
+    """``value / step`` as an integer >= 1, or a :class:`ScenarioError`."""
+    m = round(value / step)
+    if m < 1 or abs(m * step - value) > 1e-9 * max(value, step):
+        raise ScenarioError(field_name, f"{value} s is not a multiple of the base step {step} s")
+    return m
+
+
+def build(scenario: Scenario, file: str | Path) -> Built:
+    """Create the components and the master of ``scenario`` (read from ``file``).
+
+    Raises
+    ------
+    ScenarioError
+        With ``file`` and the field path of the first problem found.
+    """
+    file = Path(file)
+    try:
+        return _build(scenario, file)
+    except ScenarioError as err:
+        err.file = err.file or str(file)
+        raise
+
+
+def _build(scenario: Scenario, file: Path) -> Built:
+    """Components, scalar connections, recording and metrics, then the master."""
+    step = scenario.time.step
+    components = []
+    for name, spec in scenario.components.items():
+        where = f"components.{name}"
+        period = 1 if spec.period is None else multiple_of_step(f"{where}.period", spec.period, step)
+        if spec.kind == "fmu":
+            components.append(_fmu(where, name, spec, file.parent, period))
+        else:
+            components.append(_python(where, name, spec, file.parent, period))
+    by_name = {c.name: c for c in components}
+    connections = _connections(scenario.connections, by_name)
+    bindings = _bindings(scenario, by_name)
+    record = _record(scenario, by_name, bindings)
+    every = 1
+    if scenario.record.interval is not None:
+        every = multiple_of_step("record.interval", scenario.record.interval, step)
+    master = Master(components, connections, scenario.time.start, scenario.time.stop, step,
+                    scenario.algorithm, record, every)
+    return Built(scenario, file, master, bindings)
+
+
+def _fmu(where: str, name: str, spec, folder: Path, period: int) -> FmuComponent:
+    """An FMU component with its parameters and start values checked."""
+    path = (folder / spec.fmu).resolve()
+    if not path.is_file():
+        raise ScenarioError(f"{where}.fmu", f"no such file: {path}")
+    try:
+        component = FmuComponent(name, path, period)
+    except Exception as err:  # fmpy raises plain exceptions on a malformed FMU
+        raise ScenarioError(f"{where}.fmu", f"not a usable FMU: {err}") from None
+    for kind in ("parameters", "start"):
+        for variable, value in getattr(spec, kind).items():
+            component.add_setting(f"{where}.{kind}", variable, value, kind)
+    return component
+
+
+def load_entry_point(where: str, entry: str, folder: Path) -> type:
+    """The class named by ``module:Class`` or ``file.py:Class``."""
+    target, colon, class_name = entry.rpartition(":")
+    if not colon or not target or not class_name:
+        raise ScenarioError(where, f"'{entry}' must be 'package.module:Class' or 'file.py:Class'")
+    if target.endswith(".py"):
+        path = (folder / target).resolve()
+        if not path.is_file():
+            raise ScenarioError(where, f"no such file: {path}")
+        module_name = f"cosim_scenario_{path.stem}_{abs(hash(str(path)))}"
+        spec = importlib.util.spec_from_file_location(module_name, path)
+        module = importlib.util.module_from_spec(spec)
+        sys.modules[module_name] = module
+        try:
+            spec.loader.exec_module(module)
+        except Exception as err:
+            raise ScenarioError(where, f"cannot load {path.name}: {type(err).__name__}: {err}") from None
+    else:
+        try:
+            module = importlib.import_module(target)
+        except Exception as err:
+            raise ScenarioError(where, f"cannot import {target}: {type(err).__name__}: {err}") from None
+    cls = getattr(module, class_name, None)
+    if not (inspect.isclass(cls) and issubclass(cls, StepFunction)):
+        raise ScenarioError(where, f"{target} has no StepFunction subclass '{class_name}'")
+    return cls
+
+
+def check_keywords(where: str, cls: type, parameters: dict) -> None:
+    """Refuse parameter names that ``cls.__init__`` does not accept."""
+    signature = inspect.signature(cls.__init__)
+    accepted = [p.name for p in list(signature.parameters.values())[1:]
+                if p.kind in (p.POSITIONAL_OR_KEYWORD, p.KEYWORD_ONLY)]
+    if any(p.kind == p.VAR_KEYWORD for p in signature.parameters.values()):
+        return
+    for name in parameters:
+        if name not in accepted:
+            raise ScenarioError(f"{where}.{name}", f"unknown parameter of {cls.__name__} "
+                                                   f"(accepted: {', '.join(accepted) or 'none'})")
+
+
+def _python(where: str, name: str, spec, folder: Path, period: int) -> PythonComponent:
+    """A Python or source component, instantiated with its parameters."""
+    if spec.kind == "source":
+        cls, field_name = plugins.sources()[spec.source], f"{where}.source"
+    else:
+        cls, field_name = load_entry_point(f"{where}.python", spec.python, folder), f"{where}.python"
+    check_keywords(f"{where}.parameters", cls, spec.parameters)
+    try:
+        instance = cls(**spec.parameters)
+    except Exception as err:  # the class validates its own parameters
+        text = str(err) if str(err).startswith(cls.__name__) else f"{cls.__name__}: {err}"
+        named = re.search(r"parameter '(\w+)'", text)
+        field_name = f"{where}.parameters" + (f".{named.group(1)}" if named and
+                                               named.group(1) in spec.parameters else "")
+        raise ScenarioError(field_name, text) from None
+    try:
+        return PythonComponent(name, instance, period)
+    except ValueError as err:
+        raise ScenarioError(field_name, str(err)) from None
+
+
+def expand(text: str, components: dict, side: str, where: str) -> list[str]:
+    """``arm.q`` -> ``["arm.q[1]", "arm.q[2]"]`` when q is an array; scalars unchanged."""
+    try:
+        name, variable = split_name(text)
+    except ValueError as err:
+        raise ScenarioError(where, str(err)) from None
+    component = components.get(name)
+    if component is None:
+        raise ScenarioError(where, f"no component '{name}' (in {text})")
+    names = getattr(component, side)
+    if variable in names:
+        return [text]
+    elements = array_elements(variable, names)
+    if not elements:
+        raise ScenarioError(where, f"{name} has no {side[:-1]} '{variable}' "
+                                   f"(its {side}: {', '.join(names) or 'none'})")
+    return [f"{name}.{e}" for e in elements]
+
+
+def _connections(texts, components) -> list[tuple[str, str, str]]:
+    """Scalar (source, destination, field) links from the scenario's connection strings."""
+    pairs = []
+    for i, text in enumerate(texts):
+        where = f"connections[{i}]"
+        src, dst = CONNECTION.match(text).groups()
+        sources = expand(src, components, "outputs", where)
+        targets = expand(dst, components, "inputs", where)
+        if len(sources) != len(targets):
+            raise ScenarioError(where, f"{src} has {len(sources)} elements, {dst} has {len(targets)}")
+        pairs.extend((a, b, where) for a, b in zip(sources, targets))
+    return pairs
+
+
+def _signals(where: str, value, components) -> list[str]:
+    """A signal or list of signals, arrays expanded."""
+    items = [value] if isinstance(value, str) else list(value)
+    return [s for item in items for s in expand(item, components, "outputs", where)]
+
+
+def _bindings(scenario: Scenario, components) -> dict:
+    """Each parsed plug-in section bound to the components (None bindings left out)."""
+    def signals(where, value):
+        return _signals(where, value, components)
+    out = {}
+    for name, parsed in scenario.sections.items():
+        binding = plugins.sections()[name].bind(parsed, scenario, signals)
+        if binding is not None:
+            out[name] = binding
+    return out
+
+
+def _record(scenario: Scenario, components, bindings) -> list[str] | None:
+    """The recorded signals: the scenario's list (or None for all) plus the sections' signals."""
+    if scenario.record.variables is None:
+        return None
+    record = []
+    for i, text in enumerate(scenario.record.variables):
+        record.extend(expand(text, components, "outputs", f"record.variables[{i}]"))
+    for binding in bindings.values():
+        record.extend(s for s in binding.record if s not in record)
+    return record

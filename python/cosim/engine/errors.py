@@ -1,0 +1,87 @@
+"""The two kinds of failure a user sees: a wrong scenario, and a run that stops.
+
+Both carry enough to print one line: :class:`ScenarioError` names the file, the field path
+and what is wrong; :class:`RunError` names the component, the call and the simulation time.
+The command line prints ``str(error)`` and exits with 2 or 1, without a traceback.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+EXIT_OK, EXIT_RUN_FAILED, EXIT_BAD_INPUT = 0, 1, 2
+"""The exit codes of every ``cosim`` command: success, a failed run, a user's wrong input."""
+
+
+class ScenarioError(Exception):
+    """A scenario (or command line) that cannot be run, found before anything runs.
+
+    Parameters
+    ----------
+    field : str
+        Dotted path of the offending field, e.g. ``components.arm.parameters.m1``; empty
+        when the problem concerns the whole file.
+    message : str
+        What is wrong, e.g. ``must be > 0``.
+    file : str, optional
+        The scenario file; the loader fills it in when the error passes through it.
+    """
+
+    def __init__(self, field: str, message: str, file: str | None = None):
+        self.field = field
+        self.message = message
+        self.file = file
+        super().__init__(str(self))
+
+    def __str__(self) -> str:
+        parts = [p for p in (self.file, self.field) if p]
+        return ": ".join(parts + [self.message])
+
+
+class RunError(Exception):
+    """A run that failed part-way: an FMU error or discard, a non-finite signal, an exception.
+
+    Parameters
+    ----------
+    component : str
+        Instance name of the failing component.
+    call : str
+        The call that failed (``fmi2DoStep``, ``step``, ...).
+    time : float
+        Simulation time of the call, s.
+    message : str
+        The reason (the FMU's log message, the exception text, the non-finite variable).
+    """
+
+    def __init__(self, component: str, call: str, time: float, message: str):
+        self.component = component
+        self.call = call
+        self.time = time
+        self.message = message
+        super().__init__(str(self))
+
+    def __str__(self) -> str:
+        return f"{self.component}: {self.call} at t = {self.time:.6g} s: {self.message}"
+
+
+def output_folder(out) -> Path:
+    """Create the output folder ``out`` (a path) before anything runs, or raise a
+    :class:`ScenarioError` naming ``--out`` (an existing file, no permission, ...)."""
+    out = Path(out)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as err:
+        raise ScenarioError("--out", f"cannot create the folder {out}: {err.strerror or err}",
+                            "command line") from None
+    return out
+
+
+def exit_code(err: Exception) -> int:
+    """Print a user's error on one line and return the command's exit code: 2 for a wrong
+    scenario or command line (:class:`ScenarioError`), 1 for a failed run (:class:`RunError`)."""
+    if isinstance(err, RunError):
+        print(f"error: run failed: {err}", file=sys.stderr)
+        return EXIT_RUN_FAILED
+    print(f"error: {err}", file=sys.stderr)
+    return EXIT_BAD_INPUT

@@ -1,0 +1,372 @@
+"""The compiled schedule of one run and the stepping loop (see :mod:`cosim.engine.master`).
+
+Everything is resolved before the first step: one slot per signal in a single ctypes array,
+FMU value references and buffers, and one closure per component and phase. The per-step path
+then only calls closures: no dicts, no numpy on small vectors, no attribute lookups.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import math
+import sys
+import time as wallclock
+from dataclasses import dataclass, replace
+from operator import itemgetter
+
+import numpy as np
+
+from .errors import RunError
+from .kernel import OP_GET, OP_SET, OP_SNAPSHOT, OP_STEP, Op, Segment
+
+
+@dataclass
+class Recording:
+    """What a run produced, complete or up to a failure.
+
+    Attributes
+    ----------
+    time : ndarray
+        Sample times, s.
+    names : list of str
+        Recorded variables, ``component.variable``.
+    data : ndarray
+        One row per sample, one column per name.
+    error : RunError or None
+        The failure that stopped the run, if any.
+    wall_time : float
+        Wall-clock seconds of the stepping loop.
+    steps : int
+        Base steps completed.
+    """
+
+    time: np.ndarray
+    names: list[str]
+    data: np.ndarray
+    error: RunError | None = None
+    wall_time: float = 0.0
+    steps: int = 0
+
+    @property
+    def status(self) -> str:
+        """``"ok"`` or ``"failed"``."""
+        return "ok" if self.error is None else "failed"
+
+    def column(self, name: str) -> np.ndarray:
+        """The samples of one recorded variable."""
+        try:
+            return self.data[:, self.names.index(name)]
+        except ValueError:
+            raise KeyError(f"'{name}' is not recorded") from None
+
+
+def _gather(indices):
+    """A function returning the values at ``indices`` of a sequence, always as a tuple."""
+    if not indices:
+        return lambda values: ()
+    if len(indices) == 1:
+        i = indices[0]
+        return lambda values: (values[i],)
+    return itemgetter(*indices)
+
+
+class Schedule:
+    """The compiled schedule of one run: slots, buffers and closures.
+
+    Parameters
+    ----------
+    master : cosim.engine.master.Master
+        A master whose components are instantiated.
+    """
+
+    def __init__(self, master):
+        self.master = master
+        self.jacobi = master.algorithm == "jacobi"
+        self._assign_slots()
+        self.values = (ctypes.c_double * max(1, self.n_slots))()
+        self.snapshot = (ctypes.c_double * max(1, self.n_slots))() if self.jacobi else None
+        self._compile()
+
+    def _needed(self) -> set[tuple[str, str]]:
+        """Outputs that are connected or recorded: the only ones read from the FMUs."""
+        return set(self.master.links.values()) | set(self.master.record)
+
+    def _assign_slots(self) -> None:
+        """One slot per output read; an FMU's early and late outputs are each contiguous."""
+        master = self.master
+        needed = self._needed()
+        position = {name: i for i, name in enumerate(master.order)}
+        self.slot, self.early, self.late = {}, {}, {}
+        for component in master.components.values():
+            name = component.name
+            outputs = [o for o in component.outputs
+                       if component.kind == "python" or (name, o) in needed]
+            late = set(master.late_outputs(component))
+            if component.kind == "python" or self.jacobi:
+                early, rest = outputs, []
+            elif name not in position:
+                early, rest = outputs, []
+            elif self._read_before(name, [o for o in outputs if o not in late], position):
+                early = [o for o in outputs if o not in late]
+                rest = [o for o in outputs if o in late]
+            else:
+                early, rest = [], outputs
+            if component.kind == "fmu":  # connected first: one contiguous range to check
+                connected = set(master.links.values())
+                early.sort(key=lambda o: (name, o) not in connected)
+                rest.sort(key=lambda o: (name, o) not in connected)
+            self.early[name], self.late[name] = early, rest
+            for output in early + rest:
+                self.slot[(name, output)] = len(self.slot)
+        self.n_slots = len(self.slot)
+
+    def _read_before(self, name: str, outputs, position) -> bool:
+        """True when an output of ``name`` is consumed before ``name``'s phase-2 evaluation."""
+        for (dst, _), (src, output) in self.master.links.items():
+            if src == name and output in outputs and position.get(dst, -1) <= position[name]:
+                return True
+        return False
+
+    # -- closures ---------------------------------------------------------------------------
+
+    def _address(self, function) -> int:
+        """The C address of a ctypes function."""
+        return ctypes.cast(function, ctypes.c_void_p).value
+
+    def _connected_count(self, component, outputs) -> int:
+        """How many of ``outputs`` are connected; _assign_slots puts them first."""
+        connected = set(self.master.links.values())
+        return sum((component.name, o) in connected for o in outputs)
+
+    def _fmu_read(self, component, outputs) -> Op:
+        """fmi2GetReal of ``outputs`` straight into their slots; connected ones must be finite."""
+        vrs = (ctypes.c_uint * len(outputs))(*[component.vr(o) for o in outputs])
+        fields = dict(kind=OP_GET, component=component.comp, getReal=self._address(component.get_real),
+                      vr=ctypes.addressof(vrs), n=len(outputs),
+                      offset=self.slot[(component.name, outputs[0])],
+                      check=self._connected_count(component, outputs))
+        return Op(component, "fmi2GetReal", fields, [vrs])
+
+    def _finite_check(self, component, outputs):
+        """Gather of the connected ones among ``outputs`` (None when none is connected)."""
+        connected = set(self.master.links.values())
+        indices = [self.slot[(component.name, o)] for o in outputs if (component.name, o) in connected]
+        if not indices:
+            return None
+        if indices == list(range(indices[0], indices[0] + len(indices))):
+            return itemgetter(slice(indices[0], indices[-1] + 1))  # one C-level slice
+        return _gather(indices)
+
+    def _non_finite(self, component, call: str, t: float) -> RunError:
+        """The :class:`RunError` naming the first connected output that is not finite."""
+        connected = set(self.master.links.values())
+        for output in component.outputs:
+            key = (component.name, output)
+            if key in connected and not math.isfinite(self.values[self.slot[key]]):
+                value = self.values[self.slot[key]]
+                return RunError(component.name, call, t, f"output {output} is {value}")
+        return RunError(component.name, call, t, "an output is not finite")
+
+    def _sources(self, component):
+        """Slot indices of the connected inputs of a component, and the input names."""
+        names = [i for i in component.inputs if (component.name, i) in self.master.links]
+        return [self.slot[self.master.links[(component.name, i)]] for i in names], names
+
+    def _fmu_evaluate(self, component) -> list:
+        """Set the connected inputs, then read the late outputs (phase 2)."""
+        indices, names = self._sources(component)
+        late = self.late[component.name]
+        reads = [self._fmu_read(component, late)] if late else []
+        if not names:
+            return reads
+        vrs = (ctypes.c_uint * len(names))(*[component.vr(i) for i in names])
+        keep = [vrs]
+        fields = dict(kind=OP_SET, component=component.comp, setReal=self._address(component.set_real),
+                      vr=ctypes.addressof(vrs), n=len(names), fromSnapshot=int(self.jacobi))
+        if indices == list(range(indices[0], indices[0] + len(indices))):
+            fields["offset"] = indices[0]  # consecutive sources: fmi2SetReal reads them in place
+        else:
+            gather = (ctypes.c_long * len(indices))(*indices)
+            buffer = (ctypes.c_double * len(indices))()
+            keep += [gather, buffer]
+            fields.update(offset=-1, gather=ctypes.addressof(gather), buffer=ctypes.addressof(buffer))
+        return [Op(component, "fmi2SetReal", fields, keep)] + reads
+
+    def _python_step(self, component):
+        """Closure: ``outputs = step(t, inputs)`` written into the component's slots."""
+        indices, _ = self._sources(component)
+        jacobi_reader = self.jacobi and component.direct_feedthrough
+        source = self.snapshot if jacobi_reader else self.values
+        gather = _gather(indices)
+        values = self.values
+        n_out = len(component.outputs)
+        first = self.slot[(component.name, component.outputs[0])] if n_out else 0
+        last = first + n_out
+        step = component.function.step
+        name = component.name
+        checked = self._finite_check(component, component.outputs) or (lambda values: ())
+
+        def evaluate(t):
+            try:
+                values[first:last] = step(t, gather(source))
+            except Exception as err:  # a user's component may raise anything
+                raise _python_failure(name, t, err, n_out) from err
+            total = sum(checked(values))
+            if total - total != 0.0:
+                raise self._non_finite(component, "step", t)
+        return evaluate
+
+    def _fmu_advance(self, component) -> Op:
+        """fmi2DoStep(t, period)."""
+        fields = dict(kind=OP_STEP, component=component.comp, doStep=self._address(component.do_step),
+                      h=component.period * self.master.step)
+        return Op(component, "fmi2DoStep", fields)
+
+    def _compile(self) -> None:
+        """Per residue of k modulo the periods' least common multiple: the list of closures
+        for steps 1-2, and the list of fmi2DoStep closures for step 4."""
+        master = self.master
+        components = list(master.components.values())
+        phase1, phase2, advance = [], [], []
+        for c in components:
+            if c.kind == "fmu" and self.early[c.name]:
+                phase1.append((c, [self._fmu_read(c, self.early[c.name])]))
+        for c in components:
+            if c.kind == "python" and not c.direct_feedthrough:
+                phase1.append((c, [self._python_step(c)]))
+        if self.jacobi:
+            phase1.append((None, [self._take_snapshot()]))
+        for name in master.order:
+            c = master.components[name]
+            phase2.append((c, [self._python_step(c)] if c.kind == "python" else self._fmu_evaluate(c)))
+        for c in components:
+            if c.kind == "fmu":
+                advance.append((c, [self._fmu_advance(c)]))
+        self.cycle = math.lcm(*[c.period for c in components]) if components else 1
+        residues = range(self.cycle)
+        items = [self._due(phase1 + phase2, r) for r in residues]
+        lead = [self._leading_ops(group) for group in items]
+        # The FMU reads that open step k + 1 run in the same kernel call as step k's
+        # fmi2DoStep calls; their failures are reported at t_k + h.
+        self.first = self._fuse(lead[0])
+        self.evaluate = [self._fuse(group[len(lead[r]):]) for r, group in enumerate(items)]
+        self.advance = [self._fuse(self._due(advance, r) + [replace(op, time_offset=master.step)
+                                                           for op in lead[(r + 1) % self.cycle]])
+                        for r in residues]
+        self._compile_checks()
+
+    def _due(self, ops, r):
+        """The ops and closures of components due at residue ``r`` (None marks the snapshot)."""
+        return [op for c, group in ops if c is None or r % c.period == 0 for op in group]
+
+    @staticmethod
+    def _leading_ops(items) -> list:
+        """The FMU ops before the first Python closure."""
+        lead = []
+        for item in items:
+            if not isinstance(item, Op):
+                break
+            lead.append(item)
+        return lead
+
+    def _take_snapshot(self) -> Op:
+        """Copy the slot array (Jacobi: inputs read the start-of-step values)."""
+        return Op(None, "snapshot", dict(kind=OP_SNAPSHOT, offset=self.n_slots))
+
+    def _fuse(self, items) -> list:
+        """Closures for one residue: each run of consecutive FMU ops becomes one kernel call."""
+        closures, run = [], []
+        snapshot = self.snapshot if self.jacobi else self.values
+        for item in items + [None]:
+            if isinstance(item, Op):
+                run.append(item)
+                continue
+            if run:
+                closures.append(Segment(run, self.values, snapshot, self._non_finite).closure())
+                run = []
+            if item is not None:
+                closures.append(item)
+        return closures
+
+    def _compile_checks(self) -> None:
+        """The slot of each recorded variable."""
+        self.record_columns = [self.slot[key] for key in self.master.record]
+
+    # -- the loop ---------------------------------------------------------------------------
+
+    def execute(self, progress: bool) -> Recording:
+        """Run the loop; a :class:`RunError` ends it with the samples recorded so far."""
+        master = self.master
+        n, every = master.n_steps, master.record_every
+        rows = n // every + 1 + (1 if n % every else 0)
+        self.data = np.empty((rows, self.n_slots))
+        self.row = 0
+        self.k = 0
+        bar = _progress_bar(n, progress)
+        began = wallclock.perf_counter()
+        error = None
+        try:
+            chunk = max(1, n // 200) if bar is not None else n + 1
+            for first in range(0, n + 1, chunk):
+                self._steps(first, min(first + chunk, n + 1))
+                if bar is not None:
+                    bar.update(min(first + chunk, n + 1) - first)
+        except RunError as err:
+            error = err
+        except KeyboardInterrupt:
+            t = master.start + self.k * master.step
+            error = RunError("master", "run", t, "interrupted by the user")
+        finally:
+            if bar is not None:
+                bar.close()
+        wall = wallclock.perf_counter() - began
+        rec = self.data[: self.row][:, self.record_columns]
+        sample_k = np.append(np.arange(0, n + 1, every), [n] if n % every else [])
+        times = master.start + sample_k[: self.row] * master.step
+        return Recording(times, master.record_names, rec, error, wall, min(self.k, n))
+
+    def _steps(self, first: int, end: int) -> None:
+        """Base steps ``first`` .. ``end - 1`` (the last one, k = n, without fmi2DoStep)."""
+        master = self.master
+        t0, h, n, every = master.start, master.step, master.n_steps, master.record_every
+        evaluate, advance, cycle = self.evaluate, self.advance, self.cycle
+        row_bytes = 8 * self.n_slots
+        base, source = self.data.ctypes.data, ctypes.addressof(self.values)
+        memmove = ctypes.memmove
+        row = self.row
+        k = first
+        try:
+            for k in range(first, end):
+                t = t0 + k * h
+                if k == 0:
+                    for op in self.first:
+                        op(t)
+                for op in evaluate[k % cycle]:
+                    op(t)
+                if k % every == 0 or k == n:
+                    memmove(base + row * row_bytes, source, row_bytes)  # one sample into self.data
+                    row += 1
+                if k == n:
+                    break
+                for op in advance[k % cycle]:
+                    op(t)
+            else:
+                k = end
+        finally:
+            self.row = row
+            self.k = k
+
+
+def _python_failure(name, t, err, n_out) -> RunError:
+    """The :class:`RunError` of a Python component's failed step."""
+    if isinstance(err, (TypeError, ValueError)) and "same size" in str(err):
+        return RunError(name, "step", t, f"returned the wrong number of outputs (expected {n_out})")
+    return RunError(name, "step", t, f"{type(err).__name__}: {err}")
+
+
+def _progress_bar(n: int, enabled: bool):
+    """A tqdm bar on stderr, or None."""
+    if not enabled:
+        return None
+    from tqdm import tqdm
+    return tqdm(total=n + 1, unit="step", leave=False, file=sys.stderr)

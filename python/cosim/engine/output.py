@@ -1,0 +1,141 @@
+"""Writing a run's folder: ``timeseries.csv`` and ``summary.json``.
+
+Each file is written whole or not at all: into a temporary file of the same folder, flushed to
+disk, then renamed into place; ``summary.json`` is written last, so a folder whose summary is
+present holds the time series of the same run. ``summary.json`` is strict JSON: a non-finite
+figure is written as ``null``.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+import os
+import platform
+import tempfile
+from importlib import metadata
+from pathlib import Path
+
+import numpy as np
+
+from .fmu import sha256_of
+
+TOP_PACKAGE = __name__.split(".")[0]
+
+
+def distribution() -> dict:
+    """The installed distribution that holds this package: name and version."""
+    names = metadata.packages_distributions().get(TOP_PACKAGE, [])
+    if not names:
+        return {"name": TOP_PACKAGE, "version": None}
+    return {"name": names[0], "version": metadata.version(names[0])}
+
+
+def write_atomic(path: Path, data: bytes) -> None:
+    """Write ``data`` to ``path`` whole or not at all (temporary file, fsync, rename)."""
+    path = Path(path)
+    handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(handle, "wb") as stream:
+            stream.write(data)
+            stream.flush()
+            os.fsync(stream.fileno())
+        os.replace(temporary, path)
+    except BaseException:
+        with _quiet():
+            os.unlink(temporary)
+        raise
+
+
+class _quiet:
+    """Ignore an OSError while cleaning up."""
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, kind, value, traceback):
+        return kind is not None and issubclass(kind, OSError)
+
+
+def timeseries_bytes(recording) -> bytes:
+    """CSV: ``time`` then the recorded variables, named as in the scenario (quoted where a name
+    needs it), full double precision."""
+    header = io.StringIO()
+    csv.writer(header, lineterminator="\n").writerow(["time"] + list(recording.names))
+    table = np.hstack([np.asarray(recording.time).reshape(-1, 1), recording.data])
+    body = io.StringIO()
+    np.savetxt(body, table, delimiter=",", fmt="%.17g")
+    return (header.getvalue() + body.getvalue()).encode()
+
+
+def json_safe(value):
+    """A strict-JSON copy: numpy scalars to Python, non-finite floats to None, other objects
+    to their text."""
+    if isinstance(value, dict):
+        return {str(k): json_safe(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [json_safe(v) for v in value]
+    if isinstance(value, np.generic):
+        value = value.item()
+    if isinstance(value, float):
+        return value if math.isfinite(value) else None
+    if value is None or isinstance(value, (bool, int, str)):
+        return value
+    return str(value)
+
+
+def json_bytes(document) -> bytes:
+    """``document`` as indented strict JSON."""
+    return (json.dumps(json_safe(document), indent=2, allow_nan=False) + "\n").encode()
+
+
+def _python_summaries(built) -> dict:
+    """What each Python component reports of itself (a controller: the readings it used and
+    its warnings)."""
+    out = {}
+    for name, component in built.master.components.items():
+        report = getattr(getattr(component, "function", None), "summary", None)
+        if component.kind == "python" and callable(report):
+            out[name] = report()
+    return out
+
+
+def summary(outcome) -> dict:
+    """The content of ``summary.json``."""
+    built, recording = outcome.built, outcome.recording
+    scenario = built.scenario
+    document = {
+        "status": recording.status,
+        "scenario": {"name": scenario.name, "file": str(built.file), "sha256": sha256_of(built.file)
+                     if built.file.is_file() else None, "overrides": list(built.overrides)},
+        "fmus": {name: {"file": str(c.path), "sha256": c.sha256} for name, c in built.fmus.items()},
+        "package": distribution(),
+        "python": platform.python_version(),
+        "algorithm": scenario.algorithm,
+        "time": {"start": scenario.time.start, "stop": scenario.time.stop,
+                 "step": scenario.time.step, "steps_done": recording.steps},
+        "wall_time": recording.wall_time,
+        "metrics": {},
+        **outcome.fields,
+        "components": _python_summaries(built),
+    }
+    if recording.error is not None:
+        error = recording.error
+        document["reason"] = str(error)
+        document["failure"] = {"component": error.component, "call": error.call,
+                               "time": error.time, "message": error.message}
+    return document
+
+
+def write(out: Path, outcome) -> None:
+    """Write ``timeseries.csv`` then ``summary.json`` into the existing folder ``out``.
+
+    The summary is serialized before anything is written, so one that cannot be leaves the
+    folder as it was.
+    """
+    out = Path(out)
+    summary_data = json_bytes(summary(outcome))
+    write_atomic(out / "timeseries.csv", timeseries_bytes(outcome.recording))
+    write_atomic(out / "summary.json", summary_data)

@@ -1,0 +1,11 @@
+"""Verification: requirements on runs, campaigns on Dask, and their reports.
+
+- :mod:`~cosim.verify.requirements`: the ``requirements:`` section, its checks and pass rule;
+- :mod:`~cosim.verify.check`: ``cosim verify``;
+- :mod:`~cosim.verify.campaign` (the file), :mod:`~cosim.verify.plan`,
+  :mod:`~cosim.verify.shipping`, :mod:`~cosim.verify.runs`, :mod:`~cosim.verify.store`,
+  :mod:`~cosim.verify.sweep`: ``cosim sweep``;
+- :mod:`~cosim.verify.report`: ``cosim report``.
+
+It imports the engine, never the paper's application.
+"""

@@ -1,0 +1,147 @@
+"""``cosim verify SCENARIO...``: run each scenario and check its requirements.
+
+It prints a pass/fail table (measured value, limit, margin), and writes ``junit.xml`` and
+``report.md`` into ``--out``; it exits 1 when a check does not pass or a run fails, 2 on bad
+input.
+"""
+
+from __future__ import annotations
+
+import argparse
+from dataclasses import dataclass
+from pathlib import Path
+
+from cosim.engine.errors import RunError, ScenarioError, exit_code, output_folder
+from cosim.engine.scenario import load_document
+from cosim.engine.tables import cell, markdown_table, text_table
+
+from .junit import junit_xml
+from .requirements import Evaluation, evaluate_all, parse_requirements
+from .runs import run_scenario_document
+
+
+def figure(value) -> str:
+    """A number as the verification tables show it (blank for None)."""
+    return cell(value, missing="")
+
+
+@dataclass
+class Verified:
+    """One verified scenario: its file, run status and the evaluations."""
+
+    file: Path
+    name: str
+    status: str
+    reason: str
+    evaluations: list[Evaluation]
+    requirements: list
+
+
+def read_verified(path: Path, overrides=()) -> tuple[dict, list]:
+    """A scenario's document (overrides applied) and its requirements, before anything runs.
+
+    Raises
+    ------
+    ScenarioError
+        The scenario or an override is wrong, or it has no requirements.
+    """
+    document = load_document(path, overrides)
+    if not isinstance(document, dict):
+        raise ScenarioError("", "the file must be a YAML mapping", str(path))
+    requirements = parse_requirements(document.get("requirements"), file=str(path))
+    if not requirements:
+        raise ScenarioError("requirements", "none given: nothing to verify", str(path))
+    return document, requirements
+
+
+def verify_scenario(path: Path, overrides=(), run=None, read=None) -> Verified:
+    """Run one scenario and evaluate its requirements.
+
+    ``read`` is the scenario's :func:`read_verified` result when the caller has it already.
+
+    Raises
+    ------
+    ScenarioError
+        The scenario or an override is wrong, or it has no requirements.
+    """
+    document, requirements = read if read is not None else read_verified(path, overrides)
+    try:
+        outcome = (run or run_scenario_document)(document, path)
+    except RunError as err:  # failed before its first sample: a failed run, the others still run
+        return Verified(path, str(document.get("name", path.stem)), "failed", f"run failed: {err}",
+                        [], requirements)
+    evaluations = evaluate_all(requirements, outcome.signals, outcome.time, outcome.metrics, document)
+    return Verified(path, str(document.get("name", path.stem)), outcome.status, outcome.reason,
+                    evaluations, requirements)
+
+
+def verify_rows(results: list[Verified]) -> list[list[str]]:
+    """The rows of the verify table."""
+    rows = []
+    for result in results:
+        by_name = {r.name: r for r in result.requirements}
+        for e in result.evaluations:
+            rows.append([result.name, e.name, e.kind, by_name[e.name].window_label(), figure(e.value),
+                         figure(e.limit), figure(e.margin), e.verdict.upper(), e.note])
+        if result.status != "ok":
+            rows.append([result.name, "(run)", "", "", "", "", "", "FAIL", result.reason])
+    return rows
+
+
+VERIFY_HEADER = ["scenario", "requirement", "kind", "window", "value", "limit", "margin", "verdict", "note"]
+
+
+def write_verify_outputs(out: Path, results: list[Verified]) -> None:
+    """``junit.xml`` and ``report.md`` of a verify invocation."""
+    out.mkdir(parents=True, exist_ok=True)
+    suites = []
+    for r in results:
+        cases = [(e.name, e.verdict, f"value {figure(e.value)}, limit {figure(e.limit)}, "
+                                     f"margin {figure(e.margin)}" + (f": {e.note}" if e.note else ""))
+                 for e in r.evaluations]
+        cases.append(("run completed", "pass" if r.status == "ok" else "fail", r.reason))
+        suites.append((r.name, cases))
+    (out / "junit.xml").write_bytes(junit_xml(suites))
+    passed = sum(e.passed for r in results for e in r.evaluations)
+    total = sum(len(r.evaluations) for r in results)
+    lines = ["# Verification report", "",
+             f"{passed} of {total} checks pass over {len(results)} scenario(s).", "",
+             markdown_table(VERIFY_HEADER, verify_rows(results)), ""]
+    (out / "report.md").write_text("\n".join(lines))
+
+
+def verify_parser() -> argparse.ArgumentParser:
+    """Arguments of ``cosim verify``."""
+    p = argparse.ArgumentParser(prog="cosim verify", description="Run scenarios and check "
+                                "their requirements.")
+    p.add_argument("scenarios", type=Path, nargs="+", metavar="SCENARIO")
+    p.add_argument("--out", type=Path, default=Path("results") / "verify",
+                   help="folder for junit.xml and report.md (default: results/verify)")
+    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="PATH=VALUE",
+                   help="override a field of every scenario (VALUE is YAML)")
+    return p
+
+
+def main_verify(argv=None, run=None) -> int:
+    """``cosim verify``: 0 all checks pass, 1 a check or a run fails, 2 bad input."""
+    args = verify_parser().parse_args(argv)
+    results = []
+    try:
+        read = [read_verified(path, args.overrides) for path in args.scenarios]  # every file first
+        out = output_folder(args.out)  # then the folder, before anything runs
+        for path, known in zip(args.scenarios, read):
+            results.append(verify_scenario(path, args.overrides, run, read=known))
+    except ScenarioError as err:
+        if results:  # the scenarios verified before the wrong one are not lost
+            print(text_table(VERIFY_HEADER, verify_rows(results)))
+        return exit_code(err)
+    print(text_table(VERIFY_HEADER, verify_rows(results)))
+    try:
+        write_verify_outputs(out, results)
+    except OSError as err:  # the table above is printed: nothing computed is lost
+        return exit_code(ScenarioError("--out", f"cannot write {err.filename or out}: "
+                                                f"{err.strerror or err}", "command line"))
+    ok = all(r.status == "ok" and all(e.passed for e in r.evaluations) for r in results)
+    failing = sum(not e.passed for r in results for e in r.evaluations)
+    print(f"{'PASS' if ok else 'FAIL'}: {failing} check(s) not passing; junit.xml and report.md in {args.out}")
+    return 0 if ok else 1

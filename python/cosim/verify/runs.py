@@ -1,0 +1,97 @@
+"""One run of a campaign, where Dask schedules it: the scenario run and its requirements
+evaluated, reduced to one table row."""
+
+from __future__ import annotations
+
+import copy
+import os
+import socket
+import time as wallclock
+import warnings
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+
+from cosim.engine.output import json_safe
+from cosim.engine.paths import set_path
+
+from .plan import RunSpec
+from .requirements import evaluate_all
+from .shipping import unpack_fmus
+
+
+@dataclass
+class RunDigest:
+    """What a run function returns.
+
+    Attributes
+    ----------
+    time : ndarray
+        Sample times, s.
+    signals : dict of str to ndarray
+        Recorded signals by name (``controller.e[1]``).
+    metrics : dict of str to float
+        The run's metrics (the indexes (66)-(67) when the scenario asks for them).
+    status : str
+        ``"ok"`` or ``"failed"``.
+    reason : str
+        Why it failed, else empty.
+    """
+
+    time: np.ndarray
+    signals: dict
+    metrics: dict
+    status: str = "ok"
+    reason: str = ""
+
+
+RunFunction = Callable[[dict, Path], RunDigest]
+"""``run(document, file) -> RunDigest``: runs a scenario document read from ``file``."""
+
+
+def execute_run(spec: RunSpec, document: dict, file: str, requirements: list, run: RunFunction) -> dict:
+    """Run one campaign run where it is scheduled and return its table row.
+
+    Every exception of the run function becomes a failed row with the reason, and its warnings
+    (e.g. a controller's gain condition not met) are kept in the row; the recorded signals
+    stay on the worker, only the metrics and the requirements' outcomes travel back.
+    """
+    started, cpu_started = wallclock.perf_counter(), wallclock.process_time()
+    row = {"run_id": spec.run_id, "variant": spec.variant, "index": spec.index,
+           "grid_index": spec.grid_index, "sample": spec.sample, "seed": spec.seed,
+           "values": json_safe(spec.values), "metrics": {}, "requirements": [],
+           "status": "failed", "reason": "", "warnings": []}
+    try:
+        scenario = copy.deepcopy(document)
+        for path, value in spec.values.items():
+            set_path(scenario, path, value)
+        scenario = unpack_fmus(scenario)
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            outcome = run(scenario, Path(file))
+        row["warnings"] = sorted({str(w.message) for w in caught})
+        evaluations = evaluate_all(requirements, outcome.signals, outcome.time, outcome.metrics, scenario)
+        row.update(metrics=json_safe(outcome.metrics), status=outcome.status, reason=outcome.reason,
+                   requirements=[e.as_dict() for e in evaluations])
+    except Exception as err:  # a run's failure is data: recorded with its reason, not raised
+        row["reason"] = f"{type(err).__name__}: {err}".splitlines()[0]
+    row["wall_time"] = wallclock.perf_counter() - started
+    row["cpu_time"] = wallclock.process_time() - cpu_started
+    row["worker"] = f"{socket.gethostname()}:{os.getpid()}"
+    return row
+
+
+def run_scenario_document(document: dict, file: Path) -> RunDigest:
+    """The project's run function: validate, build and run a scenario document with the master.
+
+    The scenario's ``requirements`` are left to the campaign (they are evaluated where the run
+    ran); the metrics are those the scenario's ``metrics:`` section names, (66)-(67).
+    """
+    from cosim.engine.run import run
+
+    document = {k: v for k, v in document.items() if k != "requirements"}
+    outcome = run(document, file=file)
+    reason = "" if outcome.error is None else str(outcome.error)
+    return RunDigest(outcome.recording.time, outcome.signals(), outcome.metrics, outcome.status, reason)
