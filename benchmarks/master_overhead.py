@@ -3,7 +3,7 @@
 Three measurements on the same machine, same FMU files, 20 000 steps of 1 ms each:
 
 1. ``fmpy.simulate_fmu`` on the TwoLinkArm FMU alone (Co-Simulation, output_interval = 1 ms,
-   which is its communication step; see shared/design/fmi-tools.md), recording all outputs
+   which is its communication step; see docs/fmi-tools.md), recording all outputs
    (its default) and recording q and dq only;
 2. the master on the same FMU alone (same start values and parameters, same outputs);
 3. the master on the full Section 5 loop (scenarios/section5.yaml: reference, Python

@@ -85,7 +85,7 @@ def test_solved_tau1_tau2_satisfy_26_27(aftc_run):
 
 
 def test_fixed_point_solves_the_scalar_equation_for_random_data():
-    """solve_coupling returns the root of the scalar equation of equations.md."""
+    """solve_coupling returns the root of the scalar equation w = F(w) of docs/equations.md, R5."""
     rng = random.Random(7)
     for _ in range(200):
         tau0 = (rng.uniform(-50, 50), rng.uniform(-50, 50))

@@ -1,4 +1,6 @@
-"""The three layers and their one direction: engine <- aftc, engine <- verify, cli over all.
+"""The three layers and their direction: the engine imports neither of the others, the
+verification layer imports the engine only, the paper's application may use both (its study
+runs campaigns), and only the command line knows all three.
 
 Every import statement of every module is read (``ast``), including imports inside functions,
 so a lazy import cannot hide an edge.
@@ -15,7 +17,7 @@ PACKAGE = Path(__file__).resolve().parents[1] / "python" / "cosim"
 
 FORBIDDEN = {
     "engine": ("cosim.aftc", "cosim.verify", "cosim.cli"),
-    "aftc": ("cosim.verify", "cosim.cli"),
+    "aftc": ("cosim.cli",),
     "verify": ("cosim.aftc", "cosim.cli"),
 }
 """What each layer must not import."""

@@ -25,7 +25,7 @@ def central_difference(source, name, t, h=1e-5):
 
 
 def test_reference57_initial_values_are_the_papers():
-    """equations.md (57): q_ref(0) = [0.2, 2.0], dq_ref(0) = 0, so e(0) = [0.8, -1.0] from q(0) = [1, 1]."""
+    """(57): q_ref(0) = [0.2, 2.0], dq_ref(0) = 0, so e(0) = [0.8, -1.0] from q(0) = [1, 1]."""
     y = outputs_at(Reference57(), 0.0)
     assert y["qRef[1]"] == pytest.approx(0.2, abs=1e-15)
     assert y["qRef[2]"] == pytest.approx(2.0, abs=1e-15)
@@ -41,7 +41,7 @@ def test_reference57_tends_to_1_25():
 
 
 def reference57_closed_form(t):
-    """(57) and its first two derivatives, written out from equations.md."""
+    """(57) and its first two derivatives, written out from the paper's (57)."""
     a, b = math.exp(-t), math.exp(-4.0 * t)
     return {
         "qRef[1]": 1.25 - 7.0 / 5.0 * a + 7.0 / 20.0 * b,

@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-OUTSIDE = re.compile(r"\.\./shared|shared/design|shared/paper|(?<!docs/)\b(?:equations|fmi-tools)\.md")
+OUTSIDE = re.compile(r"\.\./shared|shared/design|shared/paper|(?<![\w/])(?:equations|fmi-tools)\.md")
 
 
 def tracked_files() -> list[Path]:

@@ -29,8 +29,8 @@ components:
     period: 0.002
     parameters: {counts_per_rev: 10000.0, ratio: [80.0, 50.0], quantizer: floor, cutoff_hz: 0.0}
   reference:
-    source: reference68      # (68), equations.md's reading. The other reading (equations.md
-    # gives -(pi/2) sin(0.5 t + pi/4) for joint 1; joint 2 by symmetry) is
+    source: reference68      # (68) as read in docs/equations.md, R18. The other reading,
+    # -(pi/2) sin(0.5 t + pi/4) for joint 1 and its mirror for joint 2, is
     # parameters: {amplitude: [-1.5707963267948966, 1.5707963267948966], phase: 0.7853981633974483}
   controller:
     python: cosim.aftc.controllers:ComputedTorquePd

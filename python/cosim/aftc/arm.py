@@ -43,7 +43,7 @@ class ArmModel:
     g : float
         Gravity, m/s^2 (0 for a horizontal SCARA).
     coriolis_as_printed : bool
-        False: the passivity-consistent C (equations.md's reading). True: (53) as printed.
+        False: the passivity-consistent C (docs/equations.md, R1). True: (53) as printed.
 
     Attributes
     ----------

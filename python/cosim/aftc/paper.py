@@ -215,10 +215,11 @@ def _section6_controller_verdicts(runs) -> list[str]:
 READINGS = """\
 ## Readings and assumptions the numbers rest on
 
-Equation numbers are the paper's; `../shared/design/equations.md` restates them.
+Equation numbers are the paper's; `docs/equations.md` restates them, with every reading
+below under its anchor (R1-R24).
 
 Plant and study set-up
-- Coriolis matrix: the passivity-consistent form (equations.md's reading); (53) as printed is
+- Coriolis matrix: the passivity-consistent form (docs/equations.md, R1); (53) as printed is
   the FMU option `coriolisAsPrinted` (and the controllers' `coriolis_as_printed`); the
   Section 5 sweep measures it.
 - Section 5 runs 20 s (the paper gives no final time): 12 s of faulty operation after 8 s.

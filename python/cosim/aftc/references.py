@@ -56,7 +56,7 @@ class Reference68(StepFunction):
     """Desired trajectory (68) of Section 6: q_ref_i = A_i sin(omega t + phase).
 
     With the defaults, q_ref = [-(pi/4) sin(0.5 t + pi/2), (pi/4) sin(0.5 t + pi/2)]  (68),
-    equations.md's reading; the other reading is a matter of ``amplitude`` and ``phase``.
+    the reading of docs/equations.md, R18; the other reading is a matter of ``amplitude`` and ``phase``.
 
     Parameters
     ----------

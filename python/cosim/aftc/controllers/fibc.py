@@ -12,7 +12,7 @@
     phi1'_i  = -k1i x2i - a k4i |x1i|^(a-1) x2i      if |x1i| >= varsigma
                -k1i x2i - a k4i Delta_i^(a-1) x2i     if |x1i| <  varsigma         (62) [reading]
 
-Readings (``equations.md``): phi2 is the usual integral-backstepping form (the printed one is
+Readings (docs/equations.md, R11 and R12): phi2 is the usual integral-backstepping form (the printed one is
 scrambled); (62) switches on |x1i| and carries the factor a (``dphi1_form="reading"``, the
 default; ``"printed"`` switches on |x2i| and drops the factor a, as the extraction shows, and
 falls back to Delta where |x1i| = 0 to avoid the division by zero); ``Delta`` is a named
@@ -55,7 +55,7 @@ class Fibc(TrackingController):
     Delta : float or list of 2 or None
         The constant of (62) [not given]; None means ``varsigma``.
     dphi1_form : {"reading", "printed"}
-        Form of (62): equations.md's reading (default) or the extraction as printed.
+        Form of (62): the reading of docs/equations.md, R12 (default) or the extraction as printed.
     nominal : mapping, optional
         The controller's nominal model (:func:`~cosim.aftc.controllers.common.nominal_model`):
         any of m1, m2, l1, l2, J1, J2, g, coriolis_as_printed; the rest as NOMINAL.

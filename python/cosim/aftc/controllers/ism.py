@@ -15,7 +15,7 @@ them diagonal matrices), so (18), (21) and (25) act joint by joint.
 Integration rule: e_s and mu_I (and the adaptive estimates of AFTC-ISM) are integrated by
 forward Euler at the controller's sampling period, as a digital controller does.
 
-Readings (see ``equations.md``), each a named parameter of :class:`IsmController`:
+Readings (docs/equations.md, R4 and R5), each a named parameter of :class:`IsmController`:
 
 - ``vartheta``: the positive constant of (25), not given in Table 1 (default 1.0).
 - ``coupling``: ``"solve"`` (default) solves the coupled tau1/tau2 of (26)-(27) exactly as a
