@@ -484,3 +484,13 @@ def test_robustness_campaign_plans_the_issue_ranges():
         assert len(first) == 200 and len(set(first.values())) == 200, path
         assert all(samples == first for samples in by_variant.values()), path
     assert {r.kind for s in setups for r in s.requirements} >= {"bound", "metric", "settling", "torque_limit"}
+
+
+def test_a_base_scenario_that_is_not_text_is_one_line(tmp_path, capsys):
+    """The campaign reads its base scenario with the scenario reader: a non-UTF-8 file is
+    exit 2 and one line naming the file, as `cosim validate` says it."""
+    (tmp_path / "base.yaml").write_bytes(b"name: \xff\xfe broken\n")
+    (tmp_path / "c.yaml").write_text("name: c\nbase: base.yaml\n")
+    assert main_sweep([str(tmp_path / "c.yaml"), "--out", str(tmp_path / "out"), "--no-progress"]) == 2
+    err = capsys.readouterr().err
+    assert err == f"error: {tmp_path / 'base.yaml'}: cannot read: not UTF-8 text (byte 6)\n"

@@ -208,3 +208,20 @@ def test_duplicate_names_are_refused():
     spec = {"name": "a", "kind": "bound", "signal": "x", "max": 1}
     with pytest.raises(ScenarioError, match="'a' is used twice"):
         parse_requirements([spec, dict(spec, kind="rms")])
+
+
+def test_a_requirement_and_an_index_agree_on_the_same_window():
+    """One window rule (from < t <= to) and one RMS: the rms requirement over [3, 4] equals the
+    index (66) over the same window, including when a sample sits on the window's start."""
+    from cosim.aftc.indexes import compute
+    from cosim.engine.loop import Recording
+
+    t = np.array([0.0, 3.0, 3.5, 4.0, 4.5])
+    e1 = np.array([10.0, 7.0, 3.0, 4.0, 100.0])
+    e2 = np.array([10.0, 7.0, 4.0, 3.0, 100.0])
+    recording = Recording(t, ["c.e[1]", "c.e[2]"], np.column_stack([e1, e2]))
+    index = compute(recording, {"e": ["c.e[1]", "c.e[2]"]}, (3.0, 4.0))["Ep"]
+    [req] = parse_requirements([{"name": "r", "kind": "rms", "signals": ["c.e[1]", "c.e[2]"],
+                                 "max": 10.0, "t_from": 3.0, "t_to": 4.0}])
+    value = req.evaluate({"c.e[1]": e1, "c.e[2]": e2}, t, {}).value
+    assert value == index == 5.0  # samples at 3.5 and 4.0: |(3, 4)| = |(4, 3)| = 5

@@ -273,10 +273,6 @@ def _by_label(runs, label):
     return next((r for r in runs if r.label == label), None)
 
 
-def _row(rows, key, value):
-    return next((r for r in rows if r.get(key) == value), None)
-
-
 def findings(results: dict) -> list[str]:
     """The report's conclusions, each sentence built from the measured numbers."""
     return ["## Findings", ""] + findings_section5(results) + findings_section6(results) + [""]

@@ -244,7 +244,7 @@ class FmuComponent:
 
         A second handle on the already loaded library gives function objects of its own, so
         fmpy's (with argtypes) stay untouched. Every argument must then be passed as a ctypes
-        object: ``comp_arg`` (c_void_p), counts as c_size_t, times as c_double.
+        object: the instance as c_void_p, counts as c_size_t, times as c_double.
         """
         dll = self.slave.dll
         raw = ctypes.CDLL(dll._name, handle=dll._handle)
@@ -253,7 +253,6 @@ class FmuComponent:
         self.do_step = raw.fmi2DoStep
         for function in (self.get_real, self.set_real, self.do_step):
             function.restype = ctypes.c_int
-        self.comp_arg = ctypes.c_void_p(self.comp)
 
     def _make_callbacks(self) -> fmi2CallbackFunctions:
         """Callbacks whose logger keeps the FMU's messages in ``self.log``."""

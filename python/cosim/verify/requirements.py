@@ -216,34 +216,42 @@ class _SignalCheck(_Check):
         return f"{self.signals[row]} is NaN at t = {np.asarray(time)[mask][col]:.6g} s"
 
 
-class BoundCheck(_SignalCheck):
+class _MaxCheck(_SignalCheck):
+    """A measure of the window's samples that must not exceed ``max``."""
+
+    max: float = Field(ge=0.0)
+
+    def measure(self, x: np.ndarray) -> float:
+        """The measured value of the samples (signals x window)."""
+        raise NotImplementedError
+
+    def evaluate(self, recorded: dict, time: np.ndarray, metrics: dict) -> Evaluation:
+        """The measure over the window against ``max``."""
+        x, mask, verdict = self.judged_samples(recorded, time, self.max)
+        if verdict is not None:
+            return verdict
+        value = self.measure(x)
+        return self._result(value, self.max, self.max - value)
+
+
+class BoundCheck(_MaxCheck):
     """``|x_i(t)| <= max`` for every signal and every sample of the window."""
 
     kind: Literal["bound"] = "bound"
-    max: float = Field(ge=0.0)
 
-    def evaluate(self, recorded: dict, time: np.ndarray, metrics: dict) -> Evaluation:
-        """Peak of ``|x|`` over the window against ``max``."""
-        x, mask, verdict = self.judged_samples(recorded, time, self.max)
-        if verdict is not None:
-            return verdict
-        peak = float(np.max(np.abs(x)))
-        return self._result(peak, self.max, self.max - peak)
+    def measure(self, x: np.ndarray) -> float:
+        """Peak of ``|x|``."""
+        return float(np.max(np.abs(x)))
 
 
-class RmsCheck(_SignalCheck):
+class RmsCheck(_MaxCheck):
     """``sqrt(1/N sum_n ||x(n)||^2) <= max``: the root mean square of (66)-(67) over the window."""
 
     kind: Literal["rms"] = "rms"
-    max: float = Field(ge=0.0)
 
-    def evaluate(self, recorded: dict, time: np.ndarray, metrics: dict) -> Evaluation:
-        """RMS of the Euclidean norm of the signals over the window against ``max``."""
-        x, mask, verdict = self.judged_samples(recorded, time, self.max)
-        if verdict is not None:
-            return verdict
-        rms = rms_of_norms(x.T)
-        return self._result(rms, self.max, self.max - rms)
+    def measure(self, x: np.ndarray) -> float:
+        """RMS of the Euclidean norm of the signals, :func:`cosim.engine.signals.rms_of_norms`."""
+        return rms_of_norms(x.T)
 
 
 class SettlingCheck(_SignalCheck):
