@@ -5,6 +5,7 @@ PYTHON  ?= python3.11
 VENV    := .venv
 PY      := $(VENV)/bin/python
 STAMP   := $(VENV)/.installed
+# Every FMU: one folder fmus/<Model>/ with model.toml and model.c (fmus/README.md).
 MODELS  := TwoLinkArm HarmonicDrive ActuatorFault
 
 CC      ?= gcc
@@ -15,14 +16,16 @@ BUILD   := fmus/build
 DIST    := fmus/dist
 FMUS    := $(MODELS:%=$(DIST)/%.fmu)
 FUZZERS := $(MODELS:%=$(BUILD)/asan/fuzz_%)
-COMMON  := fmus/common/fmi2_glue.c fmus/common/model.h
+COMMON  := fmus/common/fmi2_glue.c fmus/common/dp54.c fmus/common/model.h
+GLUE    := fmus/common/fmi2_glue.c fmus/common/dp54.c
+GEN      = $(BUILD)/$*/gen
 KERNEL  := python/cosim/_kernel.so
 
-.PHONY: all venv fmus kernel asan run test paper benchmarks clean
+.PHONY: all venv fmus docs kernel asan run test paper benchmarks clean
 
 all: fmus kernel
 
-.SECONDARY: $(MODELS:%=$(BUILD)/lib/%.so)
+.SECONDARY:
 
 venv: $(STAMP)
 
@@ -37,7 +40,11 @@ $(STAMP): requirements.lock pyproject.toml
 # The FMI 2.0 headers come from fmpy's c-code folder (see fmus/README.md).
 FMI_INC = $(shell $(PY) -c "import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), 'c-code'))")
 
-fmus: $(FMUS)
+fmus: $(FMUS) docs
+
+# The variable tables of docs/models.md, rewritten from fmus/*/model.toml.
+docs: $(STAMP)
+	$(PY) fmus/generate.py docs docs/models.md $(MODELS:%=fmus/%)
 
 # The master's compiled inner loop of FMU calls (python/cosim/kernel.py).
 kernel: $(KERNEL)
@@ -45,16 +52,21 @@ kernel: $(KERNEL)
 $(KERNEL): python/cosim/kernel.c $(STAMP)
 	$(CC) $(CFLAGS) -shared -I$(FMI_INC) -o $@ $< -lm
 
-$(BUILD)/lib/%.so: fmus/%/model.c fmus/%/config.h $(COMMON) $(STAMP)
-	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) -shared -DFMI2_FUNCTION_PREFIX= -I$(FMI_INC) -Ifmus/common -Ifmus/$* \
-	    -o $@ fmus/common/fmi2_glue.c fmus/$*/model.c -lm
+# config.h, variables.c and modelDescription.xml, written from the model's table.
+$(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(BUILD)/%/gen/modelDescription.xml: \
+    fmus/%/model.toml fmus/generate.py $(STAMP)
+	$(PY) fmus/generate.py build fmus/$* $(GEN)
 
-$(DIST)/%.fmu: $(BUILD)/lib/%.so fmus/%/modelDescription.xml
+$(BUILD)/lib/%.so: fmus/%/model.c $(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(COMMON)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) -shared -DFMI2_FUNCTION_PREFIX= -I$(FMI_INC) -Ifmus/common -I$(GEN) \
+	    -o $@ $(GLUE) fmus/$*/model.c $(GEN)/variables.c -lm
+
+$(DIST)/%.fmu: $(BUILD)/lib/%.so $(BUILD)/%/gen/modelDescription.xml
 	@mkdir -p $(DIST) $(BUILD)/$*/sources $(BUILD)/$*/binaries/linux64
 	cp $< $(BUILD)/$*/binaries/linux64/$*.so
-	cp fmus/$*/modelDescription.xml $(BUILD)/$*/modelDescription.xml
-	cp fmus/common/fmi2_glue.c fmus/common/model.h fmus/$*/model.c fmus/$*/config.h \
+	cp $(GEN)/modelDescription.xml $(BUILD)/$*/modelDescription.xml
+	cp $(GLUE) fmus/common/model.h fmus/$*/model.c $(GEN)/config.h $(GEN)/variables.c \
 	   $(FMI_INC)/fmi2Functions.h $(FMI_INC)/fmi2FunctionTypes.h $(FMI_INC)/fmi2TypesPlatform.h \
 	   $(BUILD)/$*/sources/
 	rm -f $@
@@ -63,10 +75,10 @@ $(DIST)/%.fmu: $(BUILD)/lib/%.so fmus/%/modelDescription.xml
 # Sanitizer builds: a randomized FMI call-sequence driver linked with each model.
 asan: $(FUZZERS)
 
-$(BUILD)/asan/fuzz_%: tests/fuzz/fmi_fuzz.c fmus/%/model.c fmus/%/config.h $(COMMON) $(STAMP)
+$(BUILD)/asan/fuzz_%: tests/fuzz/fmi_fuzz.c fmus/%/model.c $(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(COMMON)
 	@mkdir -p $(dir $@)
-	$(CC) $(ASFLAGS) -I$(FMI_INC) -Ifmus/common -Ifmus/$* -o $@ \
-	    tests/fuzz/fmi_fuzz.c fmus/common/fmi2_glue.c fmus/$*/model.c -lm
+	$(CC) $(ASFLAGS) -I$(FMI_INC) -Ifmus/common -I$(GEN) -o $@ \
+	    tests/fuzz/fmi_fuzz.c $(GLUE) fmus/$*/model.c $(GEN)/variables.c -lm
 
 run: $(STAMP) fmus kernel
 	$(VENV)/bin/cosim run scenarios/section5.yaml --out results/section5

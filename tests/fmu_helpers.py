@@ -18,7 +18,9 @@ from __future__ import annotations
 
 import atexit
 import ctypes
+import importlib.util
 import shutil
+import sys
 import tempfile
 from pathlib import Path
 from typing import Callable, Mapping, Sequence
@@ -38,9 +40,9 @@ from fmpy.fmi2 import (
 )
 from fmpy.logging import addLoggerProxy
 
-from conftest import fmu_file
+from conftest import ROOT, fmu_file
 
-__all__ = ["FMICallException", "FmuDriver", "model_description", "run_cs", "unzipped"]
+__all__ = ["FMICallException", "FmuDriver", "model_description", "model_table", "run_cs", "unzipped"]
 
 _UNZIPPED: dict[str, Path] = {}
 _WORK = Path(tempfile.mkdtemp(prefix="aftc-fmu-tests-"))
@@ -55,6 +57,15 @@ def unzipped(name: str) -> Path:
             shutil.rmtree(target)
         _UNZIPPED[name] = Path(extract(str(fmu_file(name)), unzipdir=str(target)))
     return _UNZIPPED[name]
+
+
+def model_table(name: str):
+    """The table fmus/<name>/model.toml as fmus/generate.py reads it (generate.Model)."""
+    spec = importlib.util.spec_from_file_location("fmus_generate", ROOT / "fmus" / "generate.py")
+    module = importlib.util.module_from_spec(spec)
+    sys.modules.setdefault("fmus_generate", module)
+    spec.loader.exec_module(module)
+    return module.load(ROOT / "fmus" / name)
 
 
 def model_description(name: str):

@@ -1,72 +1,25 @@
 """`fmpy validate` finds no problem in the three FMUs, and each declares what the spec requires.
 
-The checks beyond fmpy's validator are read from docs/models.md and the glue's promised
-capabilities: both FMI interfaces, get/set and serialization of the FMU state, a variable
-communication step, and every variable of the model table with its value reference,
-causality and unit.
+Beyond fmpy's validator: the glue's promised capabilities (both FMI interfaces, get/set and
+serialization of the FMU state, a variable communication step); every variable of the model's
+table fmus/<Model>/model.toml, attribute by attribute, in the built FMU's modelDescription.xml
+(read by fmpy) and in the compiled C table (start values read back from the binary, the bounds
+probed with fmi2SetReal); docs/models.md's tables up to date; and the paper's defaults.
 """
 
 from __future__ import annotations
 
+import subprocess
+import sys
+
 import pytest
 from fmpy.validation import validate_fmu
 
-from conftest import MODELS, fmu_file
-from fmu_helpers import model_description
+from conftest import MODELS, ROOT, fmu_file
+from fmu_helpers import FMICallException, FmuDriver, model_description, model_table
 
-# (name, value reference, causality, unit) of docs/models.md; unit None: dimensionless "1"
-# or Boolean.
-TABLE = {
-    "TwoLinkArm": [
-        ("m1", 0, "parameter", "kg"), ("m2", 1, "parameter", "kg"),
-        ("l1", 2, "parameter", "m"), ("l2", 3, "parameter", "m"),
-        ("J1", 4, "parameter", "kg.m2"), ("J2", 5, "parameter", "kg.m2"),
-        ("g", 6, "parameter", "m/s2"),
-        ("dAmp[1]", 7, "parameter", "N.m"), ("dAmp[2]", 8, "parameter", "N.m"),
-        ("dOmega[1]", 9, "parameter", "rad/s"), ("dOmega[2]", 10, "parameter", "rad/s"),
-        ("dAmpHF", 11, "parameter", "N.m"), ("dOmegaHF", 12, "parameter", "rad/s"),
-        ("rtol", 13, "parameter", None), ("atol", 14, "parameter", None),
-        ("tau[1]", 20, "input", "N.m"), ("tau[2]", 21, "input", "N.m"),
-        ("d[1]", 22, "input", "N.m"), ("d[2]", 23, "input", "N.m"),
-        ("q[1]", 30, "output", "rad"), ("q[2]", 31, "output", "rad"),
-        ("dq[1]", 32, "output", "rad/s"), ("dq[2]", 33, "output", "rad/s"),
-        ("ddq[1]", 34, "output", "rad/s2"), ("ddq[2]", 35, "output", "rad/s2"),
-        ("Ekin", 36, "output", "J"),
-        ("dGen[1]", 37, "output", "N.m"), ("dGen[2]", 38, "output", "N.m"),
-    ],
-    "HarmonicDrive": [
-        ("tauMax[1]", 0, "parameter", "N.m"), ("tauMax[2]", 1, "parameter", "N.m"),
-        ("ratio[1]", 2, "parameter", None), ("ratio[2]", 3, "parameter", None),
-        ("Tlag[1]", 4, "parameter", "s"), ("Tlag[2]", 5, "parameter", "s"),
-        ("fv[1]", 6, "parameter", "N.m.s/rad"), ("fv[2]", 7, "parameter", "N.m.s/rad"),
-        ("fc[1]", 8, "parameter", "N.m"), ("fc[2]", 9, "parameter", "N.m"),
-        ("dqSmooth", 10, "parameter", "rad/s"),
-        ("tauRef[1]", 20, "input", "N.m"), ("tauRef[2]", 21, "input", "N.m"),
-        ("dq[1]", 22, "input", "rad/s"), ("dq[2]", 23, "input", "rad/s"),
-        ("tau[1]", 30, "output", "N.m"), ("tau[2]", 31, "output", "N.m"),
-        ("tauMotor[1]", 32, "output", "N.m"), ("tauMotor[2]", 33, "output", "N.m"),
-        ("saturated[1]", 34, "output", None), ("saturated[2]", 35, "output", None),
-        ("tauLag[1]", 40, "local", "N.m"), ("tauLag[2]", 41, "local", "N.m"),
-    ],
-    "ActuatorFault": [
-        ("effectiveness[1]", 0, "parameter", None), ("effectiveness[2]", 1, "parameter", None),
-        ("rippleAmplitude[1]", 2, "parameter", None), ("rippleAmplitude[2]", 3, "parameter", None),
-        ("rippleOmega[1]", 4, "parameter", "rad/s"), ("rippleOmega[2]", 5, "parameter", "rad/s"),
-        ("bias[1]", 6, "parameter", "N.m"), ("bias[2]", 7, "parameter", "N.m"),
-        ("tOnset[1]", 8, "parameter", "s"), ("tOnset[2]", 9, "parameter", "s"),
-        ("tauIn[1]", 20, "input", "N.m"), ("tauIn[2]", 21, "input", "N.m"),
-        ("tauOut[1]", 30, "output", "N.m"), ("tauOut[2]", 31, "output", "N.m"),
-        ("gamma[1]", 32, "output", None), ("gamma[2]", 33, "output", None),
-        ("tauStuck[1]", 40, "local", "N.m"), ("tauStuck[2]", 41, "local", "N.m"),
-    ],
-}
-BOOLEANS = {
-    "TwoLinkArm": [("coriolisAsPrinted", 0), ("disturbance", 1)],
-    "HarmonicDrive": [],
-    "ActuatorFault": [("stuck[1]", 0), ("stuck[2]", 1)],
-}
-
-# Booleans whose default the spec states (disturbance's default is not stated).
+# Defaults the paper states: Section 5 for the arm, (56), (58), Section 6's drives. Booleans
+# whose default the spec states (disturbance's default is not stated).
 BOOLEAN_DEFAULT_FALSE = ("coriolisAsPrinted", "stuck[1]", "stuck[2]")
 DEFAULTS = {
     "TwoLinkArm": {
@@ -112,24 +65,61 @@ def test_capabilities(name):
 
 
 @pytest.mark.parametrize("name", MODELS)
-def test_variables_match_the_model_table(name):
-    """Every variable of docs/models.md is declared with its vr, causality and unit."""
+def test_model_description_declares_the_model_table(name):
+    """Every variable of model.toml, and no other, with each of its attributes."""
+    table = model_table(name)
     md = model_description(name)
-    by_name = {v.name: v for v in md.modelVariables}
-    for var, vr, causality, unit in TABLE[name]:
-        assert var in by_name, f"{name}: {var} is missing"
-        v = by_name[var]
-        assert (v.type, v.valueReference, v.causality) == ("Real", vr, causality), var
-        if unit is not None:
-            assert v.unit == unit, f"{name}: {var} has unit {v.unit!r}, the table says {unit!r}"
+    assert [v.name for v in md.modelVariables] == [s.name for s in table.scalars]
+    index = {s.name: s.index for s in table.scalars}
+    for s, v in zip(table.scalars, md.modelVariables):
+        # an input has no initial attribute (fmpy reports the default)
+        assert (v.type, v.valueReference, v.causality, v.variability) == (
+            s.type, s.vr, s.causality, s.variability), s.name
+        assert s.initial in (None, v.initial), s.name
+        assert v.description == s.description, s.name
+        if s.type == "Real":
+            assert v.unit == s.unit, s.name
+            assert v.derivative == (None if s.der is None else md.modelVariables[index[s.der] - 1]), s.name
+            declared = (s.min if s.min is not None else s.above, s.max if s.max is not None else s.below)
+            assert (v.min, v.max) == tuple(None if b is None else repr(b) for b in declared), s.name
+            assert v.start == (None if s.start is None else repr(s.start)), s.name
         else:
-            assert v.unit in (None, "1"), f"{name}: {var} has unit {v.unit!r}"
-    for var, vr in BOOLEANS[name]:
-        v = by_name.get(var)
-        assert v is not None, f"{name}: Boolean {var} is missing"
-        assert (v.type, v.valueReference, v.causality) == ("Boolean", vr, "parameter"), var
-        if var in BOOLEAN_DEFAULT_FALSE:
-            assert v.start in ("false", "0"), f"{name}: {var} defaults to {v.start!r}"
+            assert v.start == (None if s.start is None else str(s.start).lower()), s.name
+    assert md.coSimulation.modelIdentifier == md.modelExchange.modelIdentifier == table.identifier
+    assert (md.modelName, md.guid, md.description) == (table.model_name, table.guid, table.description)
+
+
+@pytest.mark.parametrize("name", MODELS)
+def test_compiled_table_holds_the_model_table(name):
+    """The binary's start values are the table's, and it accepts and refuses at the table's bounds."""
+    table = model_table(name)
+    with FmuDriver(name) as fmu:
+        fmu.fmu.setupExperiment(startTime=0.0)
+        fmu.fmu.enterInitializationMode()
+        reals = [s for s in table.scalars if s.type == "Real" and s.start is not None]
+        assert fmu.get([s.name for s in reals]) == [s.start for s in reals]
+        booleans = [s for s in table.scalars if s.type == "Boolean"]
+        assert fmu.get_bool([s.name for s in booleans]) == [s.start for s in booleans]
+        for s in reals:
+            if s.causality != "parameter":
+                continue
+            for bound, refused in ((s.min, False), (s.max, False), (s.above, True), (s.below, True)):
+                if bound is None:
+                    continue
+                if refused:
+                    with pytest.raises(FMICallException):
+                        fmu.set({s.name: bound})
+                else:
+                    fmu.set({s.name: bound})
+                    fmu.set({s.name: s.start})
+
+
+def test_docs_tables_are_generated_from_the_model_tables():
+    """docs/models.md holds exactly what fmus/generate.py writes from the model tables."""
+    run = subprocess.run([sys.executable, str(ROOT / "fmus" / "generate.py"), "docs", "--check",
+                          str(ROOT / "docs" / "models.md"), *(str(ROOT / "fmus" / m) for m in MODELS)],
+                         capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
 
 
 @pytest.mark.parametrize("name", MODELS)

@@ -8,38 +8,6 @@
 
 #include "model.h"
 
-#define PAR(name, start) {name, VAR_PARAMETER, start, -INFINITY, INFINITY, false, false}
-#define VAR(name, kind) {name, kind, 0.0, -INFINITY, INFINITY, false, false}
-
-const RealVar REAL_VARS[N_REALS] = {
-    [VR_effectiveness1] = {"effectiveness[1]", VAR_PARAMETER, 0.7, 0.0, 1.0, false, false},
-    [VR_effectiveness2] = {"effectiveness[2]", VAR_PARAMETER, 0.65, 0.0, 1.0, false, false},
-    [VR_rippleAmplitude1] = PAR("rippleAmplitude[1]", 0.01),
-    [VR_rippleAmplitude2] = PAR("rippleAmplitude[2]", 0.0),
-    [VR_rippleOmega1] = PAR("rippleOmega[1]", 10.0),
-    [VR_rippleOmega2] = PAR("rippleOmega[2]", 0.0),
-    [VR_bias1] = PAR("bias[1]", 0.0),
-    [VR_bias2] = PAR("bias[2]", 0.0),
-    [VR_tOnset1] = PAR("tOnset[1]", 8.0),
-    [VR_tOnset2] = PAR("tOnset[2]", 8.0),
-    [VR_tauIn1] = VAR("tauIn[1]", VAR_INPUT),
-    [VR_tauIn2] = VAR("tauIn[2]", VAR_INPUT),
-    [VR_tauOut1] = VAR("tauOut[1]", VAR_OUTPUT),
-    [VR_tauOut2] = VAR("tauOut[2]", VAR_OUTPUT),
-    [VR_gamma1] = VAR("gamma[1]", VAR_OUTPUT),
-    [VR_gamma2] = VAR("gamma[2]", VAR_OUTPUT),
-    [VR_tauStuck1] = VAR("tauStuck[1]", VAR_LOCAL),
-    [VR_tauStuck2] = VAR("tauStuck[2]", VAR_LOCAL),
-};
-
-const BoolVar BOOL_VARS[N_BOOLEANS] = {
-    [VB_stuck1] = {"stuck[1]", VAR_PARAMETER, false},
-    [VB_stuck2] = {"stuck[2]", VAR_PARAMETER, false},
-};
-
-const fmi2ValueReference STATE_VRS[1] = {0};
-const fmi2ValueReference DERIVATIVE_VRS[1] = {0};
-
 #define J(vr, i) ((vr) + (i))
 
 /* aux[i]: the fault state of joint i */

@@ -6,41 +6,6 @@
 
 #include "model.h"
 
-#define PAR(name, start, lo, open) {name, VAR_PARAMETER, start, lo, INFINITY, open, false}
-#define ANY(name, kind) {name, kind, 0.0, -INFINITY, INFINITY, false, false}
-
-const RealVar REAL_VARS[N_REALS] = {
-    [VR_tauMax1] = PAR("tauMax[1]", 51.2, 0.0, true),
-    [VR_tauMax2] = PAR("tauMax[2]", 16.0, 0.0, true),
-    [VR_ratio1] = PAR("ratio[1]", 80.0, 0.0, true),
-    [VR_ratio2] = PAR("ratio[2]", 50.0, 0.0, true),
-    [VR_Tlag1] = PAR("Tlag[1]", 0.0, 0.0, false),
-    [VR_Tlag2] = PAR("Tlag[2]", 0.0, 0.0, false),
-    [VR_fv1] = PAR("fv[1]", 0.0, 0.0, false),
-    [VR_fv2] = PAR("fv[2]", 0.0, 0.0, false),
-    [VR_fc1] = PAR("fc[1]", 0.0, 0.0, false),
-    [VR_fc2] = PAR("fc[2]", 0.0, 0.0, false),
-    [VR_dqSmooth] = PAR("dqSmooth", 0.01, 0.0, true),
-    [VR_tauRef1] = ANY("tauRef[1]", VAR_INPUT),
-    [VR_tauRef2] = ANY("tauRef[2]", VAR_INPUT),
-    [VR_dq1] = ANY("dq[1]", VAR_INPUT),
-    [VR_dq2] = ANY("dq[2]", VAR_INPUT),
-    [VR_tau1] = ANY("tau[1]", VAR_OUTPUT),
-    [VR_tau2] = ANY("tau[2]", VAR_OUTPUT),
-    [VR_tauMotor1] = ANY("tauMotor[1]", VAR_OUTPUT),
-    [VR_tauMotor2] = ANY("tauMotor[2]", VAR_OUTPUT),
-    [VR_saturated1] = ANY("saturated[1]", VAR_OUTPUT),
-    [VR_saturated2] = ANY("saturated[2]", VAR_OUTPUT),
-    [VR_tauLag1] = ANY("tauLag[1]", VAR_LOCAL),
-    [VR_tauLag2] = ANY("tauLag[2]", VAR_LOCAL),
-    [VR_derTauLag1] = ANY("der(tauLag[1])", VAR_LOCAL),
-    [VR_derTauLag2] = ANY("der(tauLag[2])", VAR_LOCAL),
-};
-
-const BoolVar BOOL_VARS[1] = {{0, VAR_UNUSED, false}};
-const fmi2ValueReference STATE_VRS[N_STATES] = {VR_tauLag1, VR_tauLag2};
-const fmi2ValueReference DERIVATIVE_VRS[N_STATES] = {VR_derTauLag1, VR_derTauLag2};
-
 /* Value references of joint i's variables: joint 2's follow joint 1's. */
 #define J(vr, i) ((vr) + (i))
 

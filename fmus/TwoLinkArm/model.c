@@ -5,49 +5,6 @@
 
 #include "model.h"
 
-#define POS(name, start) {name, VAR_PARAMETER, start, 0.0, INFINITY, true, false}
-#define ANY(name, kind, start) {name, kind, start, -INFINITY, INFINITY, false, false}
-#define OUT(name) ANY(name, VAR_OUTPUT, 0.0)
-
-const RealVar REAL_VARS[N_REALS] = {
-    [VR_m1] = POS("m1", 0.5),
-    [VR_m2] = POS("m2", 1.5),
-    [VR_l1] = POS("l1", 1.0),
-    [VR_l2] = POS("l2", 0.8),
-    [VR_J1] = POS("J1", 5.0),
-    [VR_J2] = POS("J2", 5.0),
-    [VR_g] = ANY("g", VAR_PARAMETER, 9.8),
-    [VR_dAmp1] = ANY("dAmp[1]", VAR_PARAMETER, 2.0),
-    [VR_dAmp2] = ANY("dAmp[2]", VAR_PARAMETER, 1.0),
-    [VR_dOmega1] = ANY("dOmega[1]", VAR_PARAMETER, 1.0),
-    [VR_dOmega2] = ANY("dOmega[2]", VAR_PARAMETER, 2.0),
-    [VR_dAmpHF] = ANY("dAmpHF", VAR_PARAMETER, 0.5),
-    [VR_dOmegaHF] = ANY("dOmegaHF", VAR_PARAMETER, 628.3185307179586),
-    [VR_rtol] = {"rtol", VAR_PARAMETER, 1e-10, 0.0, 1.0, true, true},
-    [VR_atol] = POS("atol", 1e-12),
-    [VR_tau1] = ANY("tau[1]", VAR_INPUT, 0.0),
-    [VR_tau2] = ANY("tau[2]", VAR_INPUT, 0.0),
-    [VR_d1] = ANY("d[1]", VAR_INPUT, 0.0),
-    [VR_d2] = ANY("d[2]", VAR_INPUT, 0.0),
-    [VR_q1] = ANY("q[1]", VAR_STATE, 0.0),
-    [VR_q2] = ANY("q[2]", VAR_STATE, 0.0),
-    [VR_dq1] = ANY("dq[1]", VAR_STATE, 0.0),
-    [VR_dq2] = ANY("dq[2]", VAR_STATE, 0.0),
-    [VR_ddq1] = OUT("ddq[1]"),
-    [VR_ddq2] = OUT("ddq[2]"),
-    [VR_Ekin] = OUT("Ekin"),
-    [VR_dGen1] = OUT("dGen[1]"),
-    [VR_dGen2] = OUT("dGen[2]"),
-};
-
-const BoolVar BOOL_VARS[N_BOOLEANS] = {
-    [VB_coriolisAsPrinted] = {"coriolisAsPrinted", VAR_PARAMETER, false},
-    [VB_disturbance] = {"disturbance", VAR_PARAMETER, false},
-};
-
-const fmi2ValueReference STATE_VRS[N_STATES] = {VR_q1, VR_q2, VR_dq1, VR_dq2};
-const fmi2ValueReference DERIVATIVE_VRS[N_STATES] = {VR_dq1, VR_dq2, VR_ddq1, VR_ddq2};
-
 typedef struct { double W1, W2, W3, W4, W5, W6; } Coefficients;
 
 /* (55) */

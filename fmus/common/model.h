@@ -1,9 +1,12 @@
 /* The interface between the shared FMI 2.0 glue (fmi2_glue.c) and one model (model.c).
  *
- * Each model folder holds config.h (identifier, GUID, sizes), model.c (the variable table and
- * the physics) and modelDescription.xml. The glue owns the FMI state machine, argument checks,
- * logging, FMU state save/restore and the embedded Runge-Kutta integrator; model.c owns only
- * equations. Variables live in one array per type, indexed by value reference. */
+ * Each model folder holds model.toml (the variable table) and model.c (the equations).
+ * fmus/generate.py writes from model.toml the config.h that this header includes (GUID, sizes,
+ * the value references VR_<name> and VB_<name>), the variable table variables.c (REAL_VARS,
+ * BOOL_VARS, STATE_VRS, DERIVATIVE_VRS) and modelDescription.xml. The glue owns the FMI state
+ * machine, argument checks, logging and FMU state save/restore; dp54.c the embedded Runge-Kutta
+ * integrator; model.c only equations. Variables live in one array per type, indexed by value
+ * reference. fmus/README.md says how to add a model. */
 #ifndef AFTC_MODEL_H
 #define AFTC_MODEL_H
 
@@ -68,12 +71,14 @@ typedef struct {
     Mode mode;
 } ModelData;
 
-/* Provided by model.c ------------------------------------------------------------------- */
+/* Provided by the generated variables.c ------------------------------------------------ */
 
 extern const RealVar REAL_VARS[N_REALS];
 extern const BoolVar BOOL_VARS[DIM(N_BOOLEANS)];
 extern const fmi2ValueReference STATE_VRS[DIM(N_STATES)];      /* continuous states */
 extern const fmi2ValueReference DERIVATIVE_VRS[DIM(N_STATES)]; /* their derivatives */
+
+/* Provided by model.c ------------------------------------------------------------------- */
 
 /* Checks that involve several variables, at the end of initialization; on failure writes a
  * message naming the variables and returns false. */
@@ -95,11 +100,13 @@ void model_event(ModelData *d);
  * d->time); returns false with a message in msg on failure. */
 bool model_do_step(ModelData *d, double h, char *msg, size_t n);
 
-/* Provided by the glue ------------------------------------------------------------------ */
+/* Provided by dp54.c -------------------------------------------------------------------- */
 
 /* Integrates the continuous states in d->r from d->time to d->time + h with the embedded
  * Dormand-Prince 5(4) pair under error control; returns false with a message on failure. */
 bool integrate_dp54(ModelData *d, double h, double rtol, double atol, char *msg, size_t n);
+
+/* Provided by the glue ------------------------------------------------------------------ */
 
 /* True once t has reached the event time te (to within the rounding of a communication grid). */
 bool time_reached(double t, double te);
