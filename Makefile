@@ -16,9 +16,12 @@ BUILD   := fmus/build
 DIST    := fmus/dist
 FMUS    := $(MODELS:%=$(DIST)/%.fmu)
 FUZZERS := $(MODELS:%=$(BUILD)/asan/fuzz_%)
-COMMON  := fmus/common/fmi2_glue.c fmus/common/dp54.c fmus/common/model.h
-GLUE    := fmus/common/fmi2_glue.c fmus/common/dp54.c
+# An FMU is one translation unit, fmus/common/fmu2.c, which includes the rest (fmus/README.md).
+COMMON  := fmus/common/fmu2.c fmus/common/fmi2_glue.c fmus/common/dp54.c fmus/common/model.h \
+           fmus/common/fmi2Functions.h
 GEN      = $(BUILD)/$*/gen
+FMU_INC  = -Ifmus/common -I$(GEN) -Ifmus/$* -I$(FMI_INC)
+FMU_CFLAGS := $(CFLAGS) -fvisibility=hidden
 KERNEL  := python/cosim/_kernel.so
 
 .PHONY: all venv fmus docs kernel asan run test paper benchmarks clean
@@ -59,16 +62,14 @@ $(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(BUILD)/%/gen/modelDescripti
 
 $(BUILD)/lib/%.so: fmus/%/model.c $(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(COMMON)
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) -shared -DFMI2_FUNCTION_PREFIX= -I$(FMI_INC) -Ifmus/common -I$(GEN) \
-	    -o $@ $(GLUE) fmus/$*/model.c $(GEN)/variables.c -lm
+	$(CC) $(FMU_CFLAGS) -shared $(FMU_INC) -o $@ fmus/common/fmu2.c -lm
 
 $(DIST)/%.fmu: $(BUILD)/lib/%.so $(BUILD)/%/gen/modelDescription.xml
 	@mkdir -p $(DIST) $(BUILD)/$*/sources $(BUILD)/$*/binaries/linux64
 	cp $< $(BUILD)/$*/binaries/linux64/$*.so
 	cp $(GEN)/modelDescription.xml $(BUILD)/$*/modelDescription.xml
-	cp $(GLUE) fmus/common/model.h fmus/$*/model.c $(GEN)/config.h $(GEN)/variables.c \
-	   $(FMI_INC)/fmi2Functions.h $(FMI_INC)/fmi2FunctionTypes.h $(FMI_INC)/fmi2TypesPlatform.h \
-	   $(BUILD)/$*/sources/
+	cp $(COMMON) fmus/$*/model.c $(GEN)/config.h $(GEN)/variables.c \
+	   $(FMI_INC)/fmi2FunctionTypes.h $(FMI_INC)/fmi2TypesPlatform.h $(BUILD)/$*/sources/
 	rm -f $@
 	cd $(BUILD)/$* && ../../../$(PY) -m zipfile -c ../../../$@ modelDescription.xml binaries sources
 
@@ -77,8 +78,7 @@ asan: $(FUZZERS)
 
 $(BUILD)/asan/fuzz_%: tests/fuzz/fmi_fuzz.c fmus/%/model.c $(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(COMMON)
 	@mkdir -p $(dir $@)
-	$(CC) $(ASFLAGS) -I$(FMI_INC) -Ifmus/common -I$(GEN) -o $@ \
-	    tests/fuzz/fmi_fuzz.c $(GLUE) fmus/$*/model.c $(GEN)/variables.c -lm
+	$(CC) $(ASFLAGS) $(FMU_INC) -o $@ tests/fuzz/fmi_fuzz.c fmus/common/fmu2.c -lm
 
 run: $(STAMP) fmus kernel
 	$(VENV)/bin/cosim run scenarios/section5.yaml --out results/section5

@@ -46,7 +46,7 @@ static double dp54_step(const ModelData *d, double t, const double *x, double h,
     return N_STATES > 0 ? sqrt(err / N_STATES) : 0.0;
 }
 
-bool integrate_dp54(ModelData *d, double h, double rtol, double atol, char *msg, size_t msgLen)
+static inline bool integrate_dp54(ModelData *d, double h, double rtol, double atol, char *msg, size_t msgLen)
 {
     double x[NX], xn[NX], k[7][NX];
     double t = d->time;

@@ -630,10 +630,3 @@ fmi2Status fmi2GetNominalsOfContinuousStates(fmi2Component c, fmi2Real x_nominal
     for (size_t i = 0; i < nx; i++) x_nominal[i] = 1.0;
     return fmi2OK;
 }
-
-/* ---- shared numerics ---------------------------------------------------------------- */
-
-/* Communication points may differ from the FMU's own clock by rounding. */
-bool same_instant(double a, double b) { return fabs(a - b) <= 1e-9 * fmax(1.0, fabs(b)); }
-
-bool time_reached(double t, double te) { return t >= te || same_instant(t, te); }

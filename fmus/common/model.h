@@ -6,10 +6,17 @@
  * BOOL_VARS, STATE_VRS, DERIVATIVE_VRS) and modelDescription.xml. The glue owns the FMI state
  * machine, argument checks, logging and FMU state save/restore; dp54.c the embedded Runge-Kutta
  * integrator; model.c only equations. Variables live in one array per type, indexed by value
- * reference. fmus/README.md says how to add a model. */
+ * reference. fmus/README.md says how to add a model.
+ *
+ * An FMU is one translation unit (fmu2.c includes variables.c, model.c, dp54.c and the glue), and
+ * everything declared here is static: only the FMI functions have external linkage, so several
+ * FMUs link into one program and none exports its internals. model.c defines the functions below
+ * without a storage class (they stay static: C gives a later declaration the linkage of the
+ * first) and keeps its own helpers static. */
 #ifndef AFTC_MODEL_H
 #define AFTC_MODEL_H
 
+#include <math.h>
 #include <stdbool.h>
 #include <stddef.h>
 
@@ -73,45 +80,46 @@ typedef struct {
 
 /* Provided by the generated variables.c ------------------------------------------------ */
 
-extern const RealVar REAL_VARS[N_REALS];
-extern const BoolVar BOOL_VARS[DIM(N_BOOLEANS)];
-extern const fmi2ValueReference STATE_VRS[DIM(N_STATES)];      /* continuous states */
-extern const fmi2ValueReference DERIVATIVE_VRS[DIM(N_STATES)]; /* their derivatives */
+static const RealVar REAL_VARS[N_REALS];
+static const BoolVar BOOL_VARS[DIM(N_BOOLEANS)];
+static const fmi2ValueReference STATE_VRS[DIM(N_STATES)];      /* continuous states */
+static const fmi2ValueReference DERIVATIVE_VRS[DIM(N_STATES)]; /* their derivatives */
 
 /* Provided by model.c ------------------------------------------------------------------- */
 
 /* Checks that involve several variables, at the end of initialization; on failure writes a
  * message naming the variables and returns false. */
-bool model_check(const ModelData *d, char *msg, size_t n);
+static bool model_check(const ModelData *d, char *msg, size_t n);
 
 /* Completes initialization: initial values of states that are computed, first time event. */
-void model_initialize(ModelData *d);
+static void model_initialize(ModelData *d);
 
 /* Computes every calculated variable at d->time from parameters, inputs and states. */
-void model_outputs(ModelData *d);
+static void model_outputs(ModelData *d);
 
 /* dx = f(t, x) with the inputs held at their current values. */
-void model_derivatives(const ModelData *d, double t, const double *x, double *dx);
+static void model_derivatives(const ModelData *d, double t, const double *x, double *dx);
 
 /* Handles the time events due at d->time and sets d->nextEventTime. */
-void model_event(ModelData *d);
+static void model_event(ModelData *d);
 
 /* Co-Simulation: advances the model from d->time by h with inputs held (the glue then sets
  * d->time); returns false with a message in msg on failure. */
-bool model_do_step(ModelData *d, double h, char *msg, size_t n);
+static bool model_do_step(ModelData *d, double h, char *msg, size_t n);
 
 /* Provided by dp54.c -------------------------------------------------------------------- */
 
 /* Integrates the continuous states in d->r from d->time to d->time + h with the embedded
- * Dormand-Prince 5(4) pair under error control; returns false with a message on failure. */
-bool integrate_dp54(ModelData *d, double h, double rtol, double atol, char *msg, size_t n);
+ * Dormand-Prince 5(4) pair under error control; returns false with a message on failure.
+ * (inline: a model without states does not call it, and is compiled without a warning) */
+static inline bool integrate_dp54(ModelData *d, double h, double rtol, double atol, char *msg, size_t n);
 
-/* Provided by the glue ------------------------------------------------------------------ */
-
-/* True once t has reached the event time te (to within the rounding of a communication grid). */
-bool time_reached(double t, double te);
+/* Shared numerics --------------------------------------------------------------------- */
 
 /* True when a and b are the same instant to within the rounding of a communication grid. */
-bool same_instant(double a, double b);
+static inline bool same_instant(double a, double b) { return fabs(a - b) <= 1e-9 * fmax(1.0, fabs(b)); }
+
+/* True once t has reached the event time te (to within the rounding of a communication grid). */
+static inline bool time_reached(double t, double te) { return t >= te || same_instant(t, te); }
 
 #endif

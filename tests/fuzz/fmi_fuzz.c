@@ -1,7 +1,7 @@
 /* Randomized FMI 2.0 call sequences against one model, for the address and undefined-behaviour
  * sanitizers.
  *
- * Built by `make asan` with fmus/common/fmi2_glue.c and fmus/<Model>/model.c into
+ * Built by `make asan` with one model's FMU, fmus/common/fmu2.c, into
  * fmus/build/asan/fuzz_<Model>. Usage:
  *
  *     fuzz_<Model> SEED ITERATIONS [-v]
