@@ -20,11 +20,14 @@ FUZZERS := $(MODELS:%=$(BUILD)/asan/fuzz_%)
 COMMON  := fmus/common/fmu2.c fmus/common/fmi2_glue.c fmus/common/dp54.c fmus/common/model.h \
            fmus/common/fmi2Functions.h
 GEN      = $(BUILD)/$*/gen
+# generationDateAndTime: the last commit's date, so that a rebuild of a commit is reproducible.
+GEN_DATE := $(shell TZ=UTC git log -1 --format=%cd --date=format-local:%Y-%m-%dT%H:%M:%SZ 2>/dev/null)
+DATE_STAMP := $(BUILD)/generation-date
 FMU_INC  = -Ifmus/common -I$(GEN) -Ifmus/$* -I$(FMI_INC)
 FMU_CFLAGS := $(CFLAGS) -fvisibility=hidden
 KERNEL  := python/cosim/_kernel.so
 
-.PHONY: all venv fmus docs kernel asan run test paper benchmarks clean
+.PHONY: all venv fmus docs kernel asan run test paper benchmarks clean FORCE
 
 all: fmus kernel
 
@@ -57,8 +60,13 @@ $(KERNEL): python/cosim/kernel.c $(STAMP)
 
 # config.h, variables.c and modelDescription.xml, written from the model's table.
 $(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(BUILD)/%/gen/modelDescription.xml: \
-    fmus/%/model.toml fmus/generate.py $(STAMP)
-	$(PY) fmus/generate.py build fmus/$* $(GEN)
+    fmus/%/model.toml fmus/fmus.toml pyproject.toml fmus/generate.py $(DATE_STAMP) $(STAMP)
+	$(PY) fmus/generate.py build fmus/$* $(GEN) $(GEN_DATE)
+
+# Rewritten only when the last commit's date changes.
+$(DATE_STAMP): FORCE
+	@mkdir -p $(dir $@)
+	@echo '$(GEN_DATE)' | cmp -s - $@ || echo '$(GEN_DATE)' > $@
 
 $(BUILD)/lib/%.so: fmus/%/model.c $(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(COMMON)
 	@mkdir -p $(dir $@)

@@ -10,11 +10,13 @@ writes, into a build folder:
 
 and the variable tables of docs/models.md (between the markers it finds there).
 
-    python fmus/generate.py build fmus/TwoLinkArm fmus/build/TwoLinkArm/gen
+    python fmus/generate.py build fmus/TwoLinkArm fmus/build/TwoLinkArm/gen 2026-12-15T02:57:13Z
     python fmus/generate.py docs docs/models.md fmus/TwoLinkArm fmus/HarmonicDrive ...
     python fmus/generate.py docs --check docs/models.md fmus/TwoLinkArm ...
 
-The format of model.toml is described in fmus/README.md. A malformed table stops with one
+GENERATION_DATE (generationDateAndTime) is the last commit's date, so that a rebuild of the same
+commit writes the same files; fmus/fmus.toml gives author, copyright and license, pyproject.toml
+the version. The format of model.toml is described in fmus/README.md. A malformed table stops with one
 line naming the file, the variable and the field, and exit code 2.
 """
 
@@ -42,7 +44,12 @@ DERIVED_UNITS = {
 GENERATION_TOOL = "AFTC co-simulation fmus/generate.py"
 MODEL_KEYS = {"identifier", "modelName", "guid", "description", "aux", "eventIndicators"}
 VARIABLE_KEYS = {"name", "size", "vr", "type", "causality", "variability", "initial", "unit",
-                 "start", "min", "max", "above", "below", "state", "der", "depends", "description"}
+                 "displayUnit", "start", "min", "max", "above", "below", "state", "der", "depends",
+                 "description"}
+# Display units: (unit, displayUnit) -> factor, value in displayUnit = factor * value in unit.
+DEG_PER_RAD = 57.29577951308232
+DISPLAY_UNITS = {("rad", "deg"): DEG_PER_RAD, ("rad/s", "deg/s"): DEG_PER_RAD,
+                 ("rad/s2", "deg/s2"): DEG_PER_RAD}
 
 
 class TableError(Exception):
@@ -63,6 +70,7 @@ class Scalar:
     variability: str
     initial: str | None
     unit: str | None
+    display_unit: str | None
     start: float | bool | None
     min: float | None
     max: float | None
@@ -105,6 +113,7 @@ class Model:
     experiment: dict
     entries: list[Entry]
     scalars: list[Scalar]
+    metadata: dict = field(default_factory=dict)  # author, copyright, license, version
 
     def by_type(self, type_: str) -> list[Scalar]:
         return [s for s in self.scalars if s.type == type_]
@@ -150,7 +159,21 @@ def load(folder: Path) -> Model:
                   _count(head, "aux", where), _count(head, "eventIndicators", where),
                   _experiment(data.get("experiment", {}), where), entries, scalars)
     _check_model(model, where)
+    model.metadata = project_metadata(folder.parent)
     return model
+
+
+def project_metadata(fmus: Path) -> dict:
+    """author, copyright and license of fmus/fmus.toml; version of pyproject.toml."""
+    try:
+        metadata = tomllib.loads((fmus / "fmus.toml").read_text(encoding="utf-8"))
+        project = tomllib.loads((fmus.parent / "pyproject.toml").read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError) as exc:
+        raise TableError(f"{exc}") from None
+    for key in ("author", "copyright", "license"):
+        if not isinstance(metadata.get(key), str):
+            raise TableError(f"{fmus / 'fmus.toml'}: {key}: a string is required")
+    return {**metadata, "version": project["project"]["version"]}
 
 
 def _count(head: dict, key: str, where: str) -> int:
@@ -252,10 +275,15 @@ def _scalar(raw, name, vr, element, start, type_, causality, entry, where) -> Sc
         raise TableError(f"{where}: unit: required for a Real (\"1\" if dimensionless)")
     if unit is not None:
         base_units(unit, f"{where}: unit")
+    display_unit = raw.get("displayUnit")
+    if display_unit is not None and (unit, display_unit) not in DISPLAY_UNITS:
+        known = ", ".join(f"{d} for {u}" for u, d in DISPLAY_UNITS)
+        raise TableError(f"{where}: displayUnit: {display_unit!r} for {unit!r}: known are {known}")
     description = entry.description.replace("{i}", str(element)) if element else entry.description
     return Scalar(
         name=name, vr=vr, type=type_, causality=causality,
         variability=raw.get("variability", default_variability), initial=initial, unit=unit,
+        display_unit=display_unit,
         start=start, min=_number(raw, "min", where), max=_number(raw, "max", where),
         above=_number(raw, "above", where), below=_number(raw, "below", where),
         state=bool(state), der=(f"{der}[{element}]" if element else der) if der else None,
@@ -402,7 +430,10 @@ def unit_definitions(model: Model) -> list[str]:
     lines = ["  <UnitDefinitions>"]
     for unit in units:
         exps = base_units(unit)
-        lines.append(f"    <Unit name={quoteattr(unit)}><BaseUnit{attrs(**exps)}/></Unit>")
+        displays = sorted({s.display_unit for s in model.scalars if s.unit == unit and s.display_unit})
+        shown = "".join(f"<DisplayUnit{attrs(name=d, factor=number(DISPLAY_UNITS[unit, d]))}/>"
+                        for d in displays)
+        lines.append(f"    <Unit name={quoteattr(unit)}><BaseUnit{attrs(**exps)}/>{shown}</Unit>")
     lines.append("  </UnitDefinitions>")
     return lines
 
@@ -417,17 +448,24 @@ def dependencies(model: Model, s: Scalar) -> str | None:
     return " ".join(map(str, indexes))
 
 
+def described(s: Scalar) -> str:
+    """The description, with an excluded bound, which FMI's min and max (inclusive) cannot say."""
+    if s.above is None and s.below is None:
+        return s.description
+    return f"{s.description} (valid: {valid_interval(s)})"
+
+
 def scalar_variable_2(model: Model, s: Scalar) -> list[str]:
-    head = attrs(name=s.name, valueReference=s.vr, description=s.description,
+    head = attrs(name=s.name, valueReference=s.vr, description=described(s),
                  causality=s.causality, variability=s.variability, initial=s.initial)
     if s.type == "Boolean":
         body = f"<Boolean{attrs(start=None if s.start is None else str(s.start).lower())}/>"
     else:
-        lo = s.min if s.min is not None else s.above
-        hi = s.max if s.max is not None else s.below
         body = "<Real" + attrs(
-            unit=s.unit, derivative=model.scalar(s.der).index if s.der else None,
-            min=None if lo is None else number(lo), max=None if hi is None else number(hi),
+            unit=s.unit, displayUnit=s.display_unit,
+            derivative=model.scalar(s.der).index if s.der else None,
+            min=None if s.min is None else number(s.min),
+            max=None if s.max is None else number(s.max),
             start=None if s.start is None else number(s.start)) + "/>"
     return [f"    <!-- {s.index} --><ScalarVariable{head}>", f"      {body}", "    </ScalarVariable>"]
 
@@ -455,7 +493,7 @@ def model_structure_2(model: Model) -> list[str]:
 SOURCE_FILES = ("fmu2.c",)  # includes variables.c, model.c, dp54.c, fmi2_glue.c
 
 
-def model_description_2(model: Model) -> str:
+def model_description_2(model: Model, date: str | None) -> str:
     capabilities = attrs(canNotUseMemoryManagementFunctions="false", canGetAndSetFMUstate="true",
                          canSerializeFMUstate="true", providesDirectionalDerivative="false")
     sources = "<SourceFiles>" + "".join(f"<File name=\"{f}\"/>" for f in SOURCE_FILES) + "</SourceFiles>"
@@ -464,8 +502,10 @@ def model_description_2(model: Model) -> str:
         '<?xml version="1.0" encoding="UTF-8"?>',
         "<fmiModelDescription" + attrs(
             fmiVersion="2.0", modelName=model.model_name, guid=model.guid,
-            description=model.description, generationTool=GENERATION_TOOL,
-            variableNamingConvention="structured",
+            description=model.description, author=model.metadata["author"],
+            version=model.metadata["version"], copyright=model.metadata["copyright"],
+            license=model.metadata["license"], generationTool=GENERATION_TOOL,
+            generationDateAndTime=date, variableNamingConvention="structured",
             numberOfEventIndicators=model.event_indicators) + ">",
         f"  <ModelExchange{attrs(modelIdentifier=model.identifier, completedIntegratorStepNotNeeded='true')}"
         f"{capabilities}>",
@@ -567,12 +607,14 @@ def write_if_changed(path: Path, text: str) -> None:
         path.write_text(text, encoding="utf-8")
 
 
-def build(folder: Path, out: Path) -> None:
+def build(folder: Path, out: Path, date: str | None) -> None:
+    if date is not None and not re.fullmatch(r"\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ", date):
+        raise TableError(f"generation date {date!r}: expected YYYY-MM-DDThh:mm:ssZ")
     model = load(folder)
     out.mkdir(parents=True, exist_ok=True)
     write_if_changed(out / "config.h", config_h(model))
     write_if_changed(out / "variables.c", variables_c(model))
-    write_if_changed(out / "modelDescription.xml", model_description_2(model))
+    write_if_changed(out / "modelDescription.xml", model_description_2(model, date))
 
 
 def docs(path: Path, folders: list[Path], check: bool) -> int:
@@ -589,14 +631,14 @@ def docs(path: Path, folders: list[Path], check: bool) -> int:
     return 0
 
 
-USAGE = ("usage: generate.py build MODEL_FOLDER OUT_FOLDER\n"
+USAGE = ("usage: generate.py build MODEL_FOLDER OUT_FOLDER [GENERATION_DATE]\n"
          "       generate.py docs [--check] DOCS_FILE MODEL_FOLDER...")
 
 
 def main(argv: list[str]) -> int:
     try:
-        if len(argv) == 3 and argv[0] == "build":
-            build(Path(argv[1]), Path(argv[2]))
+        if len(argv) in (3, 4) and argv[0] == "build":
+            build(Path(argv[1]), Path(argv[2]), argv[3] if len(argv) == 4 else None)
             return 0
         if len(argv) >= 3 and argv[0] == "docs":
             check = argv[1] == "--check"

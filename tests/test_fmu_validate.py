@@ -9,6 +9,7 @@ probed with fmi2SetReal); docs/models.md's tables up to date; and the paper's de
 
 from __future__ import annotations
 
+import math
 import subprocess
 import sys
 
@@ -76,12 +77,13 @@ def test_model_description_declares_the_model_table(name):
         assert (v.type, v.valueReference, v.causality, v.variability) == (
             s.type, s.vr, s.causality, s.variability), s.name
         assert s.initial in (None, v.initial), s.name
-        assert v.description == s.description, s.name
+        # an excluded bound, which min/max cannot declare, is stated in the description
+        assert v.description.startswith(s.description), s.name
+        assert ("(valid: " in v.description) == (s.above is not None or s.below is not None), s.name
         if s.type == "Real":
             assert v.unit == s.unit, s.name
             assert v.derivative == (None if s.der is None else md.modelVariables[index[s.der] - 1]), s.name
-            declared = (s.min if s.min is not None else s.above, s.max if s.max is not None else s.below)
-            assert (v.min, v.max) == tuple(None if b is None else repr(b) for b in declared), s.name
+            assert (v.min, v.max) == tuple(None if b is None else repr(b) for b in (s.min, s.max)), s.name
             assert v.start == (None if s.start is None else repr(s.start)), s.name
         else:
             assert v.start == (None if s.start is None else str(s.start).lower()), s.name
@@ -91,7 +93,8 @@ def test_model_description_declares_the_model_table(name):
 
 @pytest.mark.parametrize("name", MODELS)
 def test_compiled_table_holds_the_model_table(name):
-    """The binary's start values are the table's, and it accepts and refuses at the table's bounds."""
+    """The binary's start values are the table's; it accepts a declared (inclusive) bound and
+    refuses the next double beyond it, and refuses an excluded bound itself."""
     table = model_table(name)
     with FmuDriver(name) as fmu:
         fmu.fmu.setupExperiment(startTime=0.0)
@@ -103,15 +106,17 @@ def test_compiled_table_holds_the_model_table(name):
         for s in reals:
             if s.causality != "parameter":
                 continue
-            for bound, refused in ((s.min, False), (s.max, False), (s.above, True), (s.below, True)):
-                if bound is None:
-                    continue
-                if refused:
-                    with pytest.raises(FMICallException):
-                        fmu.set({s.name: bound})
-                else:
+            refused = [s.above, s.below,
+                       None if s.min is None else math.nextafter(s.min, -math.inf),
+                       None if s.max is None else math.nextafter(s.max, math.inf)]
+            for bound in (s.min, s.max):
+                if bound is not None:
                     fmu.set({s.name: bound})
                     fmu.set({s.name: s.start})
+            for value in refused:
+                if value is not None:
+                    with pytest.raises(FMICallException):
+                        fmu.set({s.name: value})
 
 
 def test_docs_tables_are_generated_from_the_model_tables():

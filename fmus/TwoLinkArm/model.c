@@ -89,7 +89,10 @@ void model_outputs(ModelData *d)
 
 void model_event(ModelData *d) { d->nextEventTime = INFINITY; }
 
+/* The relative tolerance is the one the importer passed to fmi2SetupExperiment, if it defined
+ * one, else the parameter rtol; the absolute tolerance is always atol. */
 bool model_do_step(ModelData *d, double h, char *msg, size_t n)
 {
-    return integrate_dp54(d, h, d->r[VR_rtol], d->r[VR_atol], msg, n);
+    const double rtol = d->tolerance > 0 ? d->tolerance : d->r[VR_rtol];
+    return integrate_dp54(d, h, rtol, d->r[VR_atol], msg, n);
 }

@@ -65,7 +65,7 @@ static inline bool integrate_dp54(ModelData *d, double h, double rtol, double at
             return false;
         }
         err = dp54_step(d, t, x, hs, k, xn, rtol, atol);
-        if (!isfinite(err)) {
+        if (!is_finite(err)) {
             if (hs < 1e-14 * fmax(1.0, fabs(t))) {
                 snprintf(msg, msgLen, "the state became non-finite at t = %.17g", t);
                 return false;

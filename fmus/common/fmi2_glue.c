@@ -76,7 +76,7 @@ static bool args_ok(ModelInstance *m, const char *fn, const void *vr, size_t nvr
 
 static bool in_interval(const RealVar *v, double x)
 {
-    if (!isfinite(x)) return false;
+    if (!is_finite(x)) return false;
     if (v->minOpen ? !(x > v->min) : !(x >= v->min)) return false;
     if (v->maxOpen ? !(x < v->max) : !(x <= v->max)) return false;
     return true;
@@ -84,9 +84,9 @@ static bool in_interval(const RealVar *v, double x)
 
 static void describe_interval(const RealVar *v, char *buf, size_t n)
 {
-    if (isinf(v->min) && isinf(v->max)) snprintf(buf, n, "must be finite");
-    else if (isinf(v->max)) snprintf(buf, n, "must be %s %g", v->minOpen ? ">" : ">=", v->min);
-    else if (isinf(v->min)) snprintf(buf, n, "must be %s %g", v->maxOpen ? "<" : "<=", v->max);
+    if (!is_finite(v->min) && !is_finite(v->max)) snprintf(buf, n, "must be finite");
+    else if (!is_finite(v->max)) snprintf(buf, n, "must be %s %g", v->minOpen ? ">" : ">=", v->min);
+    else if (!is_finite(v->min)) snprintf(buf, n, "must be %s %g", v->maxOpen ? "<" : "<=", v->max);
     else snprintf(buf, n, "must be in %c%g, %g%c", v->minOpen ? '(' : '[', v->min, v->max, v->maxOpen ? ')' : ']');
 }
 
@@ -180,15 +180,16 @@ fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fm
                                fmi2Real startTime, fmi2Boolean stopTimeDefined, fmi2Real stopTime)
 {
     ModelInstance *m = c;
-    (void)toleranceDefined;
-    (void)tolerance;
     if (!allowed(m, "fmi2SetupExperiment", MODE_INSTANTIATED)) return fmi2Error;
-    if (!isfinite(startTime)) return FAIL(m, "fmi2SetupExperiment: startTime = %g: must be finite", startTime);
-    if (stopTimeDefined && !(isfinite(stopTime) && stopTime >= startTime))
+    if (toleranceDefined && !(is_finite(tolerance) && tolerance > 0 && tolerance < 1))
+        return FAIL(m, "fmi2SetupExperiment: tolerance = %g: must be in (0, 1)", tolerance);
+    if (!is_finite(startTime)) return FAIL(m, "fmi2SetupExperiment: startTime = %g: must be finite", startTime);
+    if (stopTimeDefined && !(is_finite(stopTime) && stopTime >= startTime))
         return FAIL(m, "fmi2SetupExperiment: stopTime = %g: must be finite and >= startTime = %g", stopTime, startTime);
     m->d.startTime = m->d.time = startTime;
     m->d.stopTimeDefined = stopTimeDefined;
     m->d.stopTime = stopTime;
+    m->d.tolerance = toleranceDefined ? tolerance : 0.0;
     return fmi2OK;
 }
 
@@ -451,9 +452,9 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2R
     if (!m) return fmi2Error;
     if (m->type != fmi2CoSimulation) return FAIL(m, "fmi2DoStep: this instance is Model Exchange");
     if (!allowed(m, "fmi2DoStep", MODE_STEP_COMPLETE)) return fmi2Error;
-    if (!(isfinite(communicationStepSize) && communicationStepSize > 0))
+    if (!(is_finite(communicationStepSize) && communicationStepSize > 0))
         return FAIL(m, "fmi2DoStep: communicationStepSize = %g: must be > 0", communicationStepSize);
-    if (!isfinite(currentCommunicationPoint) || !same_instant(currentCommunicationPoint, m->d.time))
+    if (!is_finite(currentCommunicationPoint) || !same_instant(currentCommunicationPoint, m->d.time))
         return FAIL(m, "fmi2DoStep: currentCommunicationPoint = %.17g: the FMU is at time %.17g",
                     currentCommunicationPoint, m->d.time);
     if (m->d.stopTimeDefined && currentCommunicationPoint + communicationStepSize > m->d.stopTime * (1 + 1e-12) + 1e-12)
@@ -533,8 +534,8 @@ fmi2Status fmi2NewDiscreteStates(fmi2Component c, fmi2EventInfo *info)
     info->terminateSimulation = fmi2False;
     info->nominalsOfContinuousStatesChanged = fmi2False;
     info->valuesOfContinuousStatesChanged = fmi2False;
-    info->nextEventTimeDefined = isfinite(m->d.nextEventTime) ? fmi2True : fmi2False;
-    info->nextEventTime = isfinite(m->d.nextEventTime) ? m->d.nextEventTime : 0.0;
+    info->nextEventTimeDefined = is_finite(m->d.nextEventTime) ? fmi2True : fmi2False;
+    info->nextEventTime = is_finite(m->d.nextEventTime) ? m->d.nextEventTime : 0.0;
     return fmi2OK;
 }
 
@@ -562,7 +563,7 @@ fmi2Status fmi2SetTime(fmi2Component c, fmi2Real time)
 {
     ModelInstance *m = c;
     if (!is_me(m, "fmi2SetTime") || !allowed(m, "fmi2SetTime", MODE_EVENT | MODE_CONTINUOUS)) return fmi2Error;
-    if (!isfinite(time)) return FAIL(m, "fmi2SetTime: time = %g: must be finite", time);
+    if (!is_finite(time)) return FAIL(m, "fmi2SetTime: time = %g: must be finite", time);
     m->d.time = time;
     m->d.outputsValid = false;
     return fmi2OK;
@@ -575,7 +576,7 @@ fmi2Status fmi2SetContinuousStates(fmi2Component c, const fmi2Real x[], size_t n
     if (nx != N_STATES) return FAIL(m, "fmi2SetContinuousStates: nx = %zu: the model has %d states", nx, N_STATES);
     if (nx > 0 && !x) return FAIL(m, "fmi2SetContinuousStates: x is NULL");
     for (size_t i = 0; i < nx; i++)
-        if (!isfinite(x[i])) return FAIL(m, "fmi2SetContinuousStates: %s = %g: must be finite", REAL_VARS[STATE_VRS[i]].name, x[i]);
+        if (!is_finite(x[i])) return FAIL(m, "fmi2SetContinuousStates: %s = %g: must be finite", REAL_VARS[STATE_VRS[i]].name, x[i]);
     for (size_t i = 0; i < nx; i++) m->d.r[STATE_VRS[i]] = x[i];
     m->d.outputsValid = false;
     return fmi2OK;
@@ -597,7 +598,7 @@ fmi2Status fmi2GetDerivatives(fmi2Component c, fmi2Real derivatives[], size_t nx
     current_states(&m->d, x);
     model_derivatives(&m->d, m->d.time, x, derivatives);
     for (size_t i = 0; i < nx; i++)
-        if (!isfinite(derivatives[i]))
+        if (!is_finite(derivatives[i]))
             return FAIL(m, "fmi2GetDerivatives: %s = %g at t = %g", REAL_VARS[DERIVATIVE_VRS[i]].name, derivatives[i], m->d.time);
     return fmi2OK;
 }

@@ -19,6 +19,8 @@
 #include <math.h>
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdint.h>
+#include <string.h>
 
 #include "fmi2Functions.h"
 #include "config.h"
@@ -71,6 +73,7 @@ typedef struct {
     double startTime;
     double stopTime;
     bool stopTimeDefined;
+    double tolerance;             /* fmi2SetupExperiment's tolerance; 0: none was defined */
     double hNext;                 /* the integrator's next step-size proposal */
     double nextEventTime;         /* +INFINITY: none */
     bool outputsValid;
@@ -115,6 +118,16 @@ static bool model_do_step(ModelData *d, double h, char *msg, size_t n);
 static inline bool integrate_dp54(ModelData *d, double h, double rtol, double atol, char *msg, size_t n);
 
 /* Shared numerics --------------------------------------------------------------------- */
+
+/* True unless x is NaN or an infinity. It tests the exponent bits rather than calling
+ * isfinite, so that the check survives -ffast-math, which lets the compiler assume that no
+ * value is NaN or infinite and drop isfinite and isnan. */
+static inline bool is_finite(double x)
+{
+    uint64_t bits;
+    memcpy(&bits, &x, sizeof bits);
+    return ((bits >> 52) & 0x7FF) != 0x7FF;
+}
 
 /* True when a and b are the same instant to within the rounding of a communication grid. */
 static inline bool same_instant(double a, double b) { return fabs(a - b) <= 1e-9 * fmax(1.0, fabs(b)); }
