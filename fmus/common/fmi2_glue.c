@@ -1,5 +1,6 @@
 /* FMI 2.0 glue shared by every model: the state machine, argument checks, logging, FMU state
- * handling, Co-Simulation stepping and Model Exchange calls. The physics is in model.c.
+ * handling, Co-Simulation stepping and Model Exchange calls. The physics is in model.c, the
+ * variable table in the generated variables.c, the Co-Simulation integrator in dp54.c.
  *
  * Errors: a call in the wrong mode, an unknown value reference, a value outside a variable's
  * valid interval, a NaN or an infinity returns fmi2Error and logs one message naming the
@@ -75,7 +76,7 @@ static bool args_ok(ModelInstance *m, const char *fn, const void *vr, size_t nvr
 
 static bool in_interval(const RealVar *v, double x)
 {
-    if (!isfinite(x)) return false;
+    if (!is_finite(x)) return false;
     if (v->minOpen ? !(x > v->min) : !(x >= v->min)) return false;
     if (v->maxOpen ? !(x < v->max) : !(x <= v->max)) return false;
     return true;
@@ -83,9 +84,9 @@ static bool in_interval(const RealVar *v, double x)
 
 static void describe_interval(const RealVar *v, char *buf, size_t n)
 {
-    if (isinf(v->min) && isinf(v->max)) snprintf(buf, n, "must be finite");
-    else if (isinf(v->max)) snprintf(buf, n, "must be %s %g", v->minOpen ? ">" : ">=", v->min);
-    else if (isinf(v->min)) snprintf(buf, n, "must be %s %g", v->maxOpen ? "<" : "<=", v->max);
+    if (!is_finite(v->min) && !is_finite(v->max)) snprintf(buf, n, "must be finite");
+    else if (!is_finite(v->max)) snprintf(buf, n, "must be %s %g", v->minOpen ? ">" : ">=", v->min);
+    else if (!is_finite(v->min)) snprintf(buf, n, "must be %s %g", v->maxOpen ? "<" : "<=", v->max);
     else snprintf(buf, n, "must be in %c%g, %g%c", v->minOpen ? '(' : '[', v->min, v->max, v->maxOpen ? ')' : ']');
 }
 
@@ -179,15 +180,16 @@ fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fm
                                fmi2Real startTime, fmi2Boolean stopTimeDefined, fmi2Real stopTime)
 {
     ModelInstance *m = c;
-    (void)toleranceDefined;
-    (void)tolerance;
     if (!allowed(m, "fmi2SetupExperiment", MODE_INSTANTIATED)) return fmi2Error;
-    if (!isfinite(startTime)) return FAIL(m, "fmi2SetupExperiment: startTime = %g: must be finite", startTime);
-    if (stopTimeDefined && !(isfinite(stopTime) && stopTime >= startTime))
+    if (toleranceDefined && !(is_finite(tolerance) && tolerance > 0 && tolerance < 1))
+        return FAIL(m, "fmi2SetupExperiment: tolerance = %g: must be in (0, 1)", tolerance);
+    if (!is_finite(startTime)) return FAIL(m, "fmi2SetupExperiment: startTime = %g: must be finite", startTime);
+    if (stopTimeDefined && !(is_finite(stopTime) && stopTime >= startTime))
         return FAIL(m, "fmi2SetupExperiment: stopTime = %g: must be finite and >= startTime = %g", stopTime, startTime);
     m->d.startTime = m->d.time = startTime;
     m->d.stopTimeDefined = stopTimeDefined;
     m->d.stopTime = stopTime;
+    m->d.tolerance = toleranceDefined ? tolerance : 0.0;
     return fmi2OK;
 }
 
@@ -450,9 +452,9 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2R
     if (!m) return fmi2Error;
     if (m->type != fmi2CoSimulation) return FAIL(m, "fmi2DoStep: this instance is Model Exchange");
     if (!allowed(m, "fmi2DoStep", MODE_STEP_COMPLETE)) return fmi2Error;
-    if (!(isfinite(communicationStepSize) && communicationStepSize > 0))
+    if (!(is_finite(communicationStepSize) && communicationStepSize > 0))
         return FAIL(m, "fmi2DoStep: communicationStepSize = %g: must be > 0", communicationStepSize);
-    if (!isfinite(currentCommunicationPoint) || !same_instant(currentCommunicationPoint, m->d.time))
+    if (!is_finite(currentCommunicationPoint) || !same_instant(currentCommunicationPoint, m->d.time))
         return FAIL(m, "fmi2DoStep: currentCommunicationPoint = %.17g: the FMU is at time %.17g",
                     currentCommunicationPoint, m->d.time);
     if (m->d.stopTimeDefined && currentCommunicationPoint + communicationStepSize > m->d.stopTime * (1 + 1e-12) + 1e-12)
@@ -532,8 +534,8 @@ fmi2Status fmi2NewDiscreteStates(fmi2Component c, fmi2EventInfo *info)
     info->terminateSimulation = fmi2False;
     info->nominalsOfContinuousStatesChanged = fmi2False;
     info->valuesOfContinuousStatesChanged = fmi2False;
-    info->nextEventTimeDefined = isfinite(m->d.nextEventTime) ? fmi2True : fmi2False;
-    info->nextEventTime = isfinite(m->d.nextEventTime) ? m->d.nextEventTime : 0.0;
+    info->nextEventTimeDefined = is_finite(m->d.nextEventTime) ? fmi2True : fmi2False;
+    info->nextEventTime = is_finite(m->d.nextEventTime) ? m->d.nextEventTime : 0.0;
     return fmi2OK;
 }
 
@@ -561,7 +563,7 @@ fmi2Status fmi2SetTime(fmi2Component c, fmi2Real time)
 {
     ModelInstance *m = c;
     if (!is_me(m, "fmi2SetTime") || !allowed(m, "fmi2SetTime", MODE_EVENT | MODE_CONTINUOUS)) return fmi2Error;
-    if (!isfinite(time)) return FAIL(m, "fmi2SetTime: time = %g: must be finite", time);
+    if (!is_finite(time)) return FAIL(m, "fmi2SetTime: time = %g: must be finite", time);
     m->d.time = time;
     m->d.outputsValid = false;
     return fmi2OK;
@@ -574,7 +576,7 @@ fmi2Status fmi2SetContinuousStates(fmi2Component c, const fmi2Real x[], size_t n
     if (nx != N_STATES) return FAIL(m, "fmi2SetContinuousStates: nx = %zu: the model has %d states", nx, N_STATES);
     if (nx > 0 && !x) return FAIL(m, "fmi2SetContinuousStates: x is NULL");
     for (size_t i = 0; i < nx; i++)
-        if (!isfinite(x[i])) return FAIL(m, "fmi2SetContinuousStates: %s = %g: must be finite", REAL_VARS[STATE_VRS[i]].name, x[i]);
+        if (!is_finite(x[i])) return FAIL(m, "fmi2SetContinuousStates: %s = %g: must be finite", REAL_VARS[STATE_VRS[i]].name, x[i]);
     for (size_t i = 0; i < nx; i++) m->d.r[STATE_VRS[i]] = x[i];
     m->d.outputsValid = false;
     return fmi2OK;
@@ -596,7 +598,7 @@ fmi2Status fmi2GetDerivatives(fmi2Component c, fmi2Real derivatives[], size_t nx
     current_states(&m->d, x);
     model_derivatives(&m->d, m->d.time, x, derivatives);
     for (size_t i = 0; i < nx; i++)
-        if (!isfinite(derivatives[i]))
+        if (!is_finite(derivatives[i]))
             return FAIL(m, "fmi2GetDerivatives: %s = %g at t = %g", REAL_VARS[DERIVATIVE_VRS[i]].name, derivatives[i], m->d.time);
     return fmi2OK;
 }
@@ -628,93 +630,4 @@ fmi2Status fmi2GetNominalsOfContinuousStates(fmi2Component c, fmi2Real x_nominal
     if (nx > 0 && !x_nominal) return FAIL(m, "fmi2GetNominalsOfContinuousStates: x_nominal is NULL");
     for (size_t i = 0; i < nx; i++) x_nominal[i] = 1.0;
     return fmi2OK;
-}
-
-/* ---- shared numerics ---------------------------------------------------------------- */
-
-/* Communication points may differ from the FMU's own clock by rounding. */
-bool same_instant(double a, double b) { return fabs(a - b) <= 1e-9 * fmax(1.0, fabs(b)); }
-
-bool time_reached(double t, double te) { return t >= te || same_instant(t, te); }
-
-/* Dormand-Prince 5(4) coefficients (Hairer, Norsett, Wanner, Solving ODEs I, table 5.2). */
-static const double A[7][6] = {
-    {0},
-    {1.0 / 5},
-    {3.0 / 40, 9.0 / 40},
-    {44.0 / 45, -56.0 / 15, 32.0 / 9},
-    {19372.0 / 6561, -25360.0 / 2187, 64448.0 / 6561, -212.0 / 729},
-    {9017.0 / 3168, -355.0 / 33, 46732.0 / 5247, 49.0 / 176, -5103.0 / 18656},
-    {35.0 / 384, 0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84},
-};
-static const double CN[7] = {0, 1.0 / 5, 3.0 / 10, 4.0 / 5, 8.0 / 9, 1, 1};
-/* fifth-order weights minus embedded fourth-order weights */
-static const double E[7] = {71.0 / 57600, 0, -71.0 / 16695, 71.0 / 1920, -17253.0 / 339200, 22.0 / 525, -1.0 / 40};
-
-enum { NX = DIM(N_STATES), MAX_SUBSTEPS = 100000 };
-
-/* One Dormand-Prince step of size h from (t, x) with k[0] = f(t, x) given; writes the
- * fifth-order solution to xn, k[6] = f(t + h, xn), and returns the scaled error norm. */
-static double dp54_step(const ModelData *d, double t, const double *x, double h, double k[7][NX],
-                        double *xn, double rtol, double atol)
-{
-    double xs[NX], err = 0.0;
-    for (int s = 1; s < 7; s++) {
-        for (int i = 0; i < N_STATES; i++) {
-            double acc = x[i];
-            for (int j = 0; j < s; j++) acc += h * A[s][j] * k[j][i];
-            xs[i] = acc;
-        }
-        model_derivatives(d, t + CN[s] * h, xs, k[s]);
-    }
-    for (int i = 0; i < N_STATES; i++) {
-        double e = 0.0, sc;
-        xn[i] = xs[i];  /* stage 7 is evaluated at the fifth-order solution (FSAL) */
-        for (int j = 0; j < 7; j++) e += E[j] * k[j][i];
-        sc = atol + rtol * fmax(fabs(x[i]), fabs(xn[i]));
-        err += (h * e / sc) * (h * e / sc);
-    }
-    return N_STATES > 0 ? sqrt(err / N_STATES) : 0.0;
-}
-
-bool integrate_dp54(ModelData *d, double h, double rtol, double atol, char *msg, size_t msgLen)
-{
-    double x[NX], xn[NX], k[7][NX];
-    double t = d->time;
-    const double tEnd = d->time + h;
-    double step = d->hNext > 0 ? fmin(d->hNext, h) : h;
-    int n = 0;
-    if (N_STATES == 0) return true;
-    current_states(d, x);
-    model_derivatives(d, t, x, k[0]);
-    while (t < tEnd) {
-        double err, factor;
-        const bool last = t + step >= tEnd - 1e-12 * fmax(1.0, fabs(tEnd));
-        const double hs = last ? tEnd - t : step;
-        if (++n > MAX_SUBSTEPS || !(hs > 0)) {
-            snprintf(msg, msgLen, "integrator needs more than %d steps (last step %g s at t = %g)", MAX_SUBSTEPS, hs, t);
-            return false;
-        }
-        err = dp54_step(d, t, x, hs, k, xn, rtol, atol);
-        if (!isfinite(err)) {
-            if (hs < 1e-14 * fmax(1.0, fabs(t))) {
-                snprintf(msg, msgLen, "the state became non-finite at t = %.17g", t);
-                return false;
-            }
-            step = hs * 0.1;
-            continue;
-        }
-        factor = err > 0 ? fmin(5.0, fmax(0.2, 0.9 * pow(err, -0.2))) : 5.0;
-        if (err <= 1.0) {
-            t = last ? tEnd : t + hs;
-            memcpy(x, xn, sizeof x);
-            memcpy(k[0], k[6], sizeof k[0]);
-            if (!last || hs >= step) step = hs * factor;
-        } else {
-            step = hs * fmax(0.2, factor);
-        }
-    }
-    for (int i = 0; i < N_STATES; i++) d->r[STATE_VRS[i]] = x[i];
-    d->hNext = step;
-    return true;
 }
