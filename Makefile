@@ -25,9 +25,16 @@ GEN_DATE := $(shell TZ=UTC git log -1 --format=%cd --date=format-local:%Y-%m-%dT
 DATE_STAMP := $(BUILD)/generation-date
 FMU_INC  = -Ifmus/common -I$(GEN) -Ifmus/$* -I$(FMI_INC)
 FMU_CFLAGS := $(CFLAGS) -fvisibility=hidden
+
+# Windows binaries, cross-compiled when the compiler is present (Debian: gcc-mingw-w64-x86-64).
+MINGW   ?= x86_64-w64-mingw32-gcc
+HAVE_MINGW := $(shell command -v $(MINGW) 2>/dev/null)
+WIN_CFLAGS := -std=c99 -O2 -Wall -Wextra -Werror -pedantic
+BINARIES = $(BUILD)/lib/%.so $(if $(HAVE_MINGW),$(BUILD)/win64/%.dll)
+DRIVERS := $(BUILD)/driver/fmi2_driver $(if $(HAVE_MINGW),$(BUILD)/driver/fmi2_driver.exe)
 KERNEL  := python/cosim/_kernel.so
 
-.PHONY: all venv fmus docs kernel asan run test paper benchmarks clean FORCE
+.PHONY: all venv fmus docs drivers kernel asan run test paper benchmarks clean FORCE
 
 all: fmus kernel
 
@@ -47,6 +54,7 @@ $(STAMP): requirements.lock pyproject.toml
 FMI_INC = $(shell $(PY) -c "import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), 'c-code'))")
 
 fmus: $(FMUS) docs
+	@echo "fmus: built linux64$(if $(HAVE_MINGW), and win64,; skipped win64: $(MINGW) not found (Debian package gcc-mingw-w64-x86-64))"
 
 # The variable tables of docs/models.md, rewritten from fmus/*/model.toml.
 docs: $(STAMP)
@@ -72,14 +80,31 @@ $(BUILD)/lib/%.so: fmus/%/model.c $(BUILD)/%/gen/config.h $(BUILD)/%/gen/variabl
 	@mkdir -p $(dir $@)
 	$(CC) $(FMU_CFLAGS) -shared $(FMU_INC) -o $@ fmus/common/fmu2.c -lm
 
-$(DIST)/%.fmu: $(BUILD)/lib/%.so $(BUILD)/%/gen/modelDescription.xml
+$(BUILD)/win64/%.dll: fmus/%/model.c $(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(COMMON)
+	@mkdir -p $(dir $@)
+	$(MINGW) $(WIN_CFLAGS) -shared -s -static-libgcc $(FMU_INC) -o $@ fmus/common/fmu2.c -lm
+
+$(DIST)/%.fmu: $(BINARIES) $(BUILD)/%/gen/modelDescription.xml
+	@rm -rf $(BUILD)/$*/binaries
 	@mkdir -p $(DIST) $(BUILD)/$*/sources $(BUILD)/$*/binaries/linux64
-	cp $< $(BUILD)/$*/binaries/linux64/$*.so
+	cp $(BUILD)/lib/$*.so $(BUILD)/$*/binaries/linux64/$*.so
+	$(if $(HAVE_MINGW),mkdir -p $(BUILD)/$*/binaries/win64 && cp $(BUILD)/win64/$*.dll $(BUILD)/$*/binaries/win64/$*.dll)
 	cp $(GEN)/modelDescription.xml $(BUILD)/$*/modelDescription.xml
 	cp $(COMMON) fmus/$*/model.c $(GEN)/config.h $(GEN)/variables.c \
 	   $(FMI_INC)/fmi2FunctionTypes.h $(FMI_INC)/fmi2TypesPlatform.h $(BUILD)/$*/sources/
 	rm -f $@
 	cd $(BUILD)/$* && ../../../$(PY) -m zipfile -c ../../../$@ modelDescription.xml binaries sources
+
+# tests/driver/fmi2_driver.c: loads an FMU binary itself; the .exe runs the win64 DLLs under Wine.
+drivers: $(DRIVERS)
+
+$(BUILD)/driver/fmi2_driver: tests/driver/fmi2_driver.c $(STAMP)
+	@mkdir -p $(dir $@)
+	$(CC) $(WIN_CFLAGS) -I$(FMI_INC) -o $@ $< -ldl
+
+$(BUILD)/driver/fmi2_driver.exe: tests/driver/fmi2_driver.c $(STAMP)
+	@mkdir -p $(dir $@)
+	$(MINGW) $(WIN_CFLAGS) -D__USE_MINGW_ANSI_STDIO=1 -I$(FMI_INC) -o $@ $<
 
 # Sanitizer builds: a randomized FMI call-sequence driver linked with each model.
 asan: $(FUZZERS)
@@ -91,7 +116,7 @@ $(BUILD)/asan/fuzz_%: tests/fuzz/fmi_fuzz.c fmus/%/model.c $(BUILD)/%/gen/config
 run: $(STAMP) fmus kernel
 	$(VENV)/bin/cosim run scenarios/section5.yaml --out results/section5
 
-test: $(STAMP) fmus kernel asan
+test: $(STAMP) fmus kernel asan drivers
 	$(VENV)/bin/pytest -q
 
 paper: $(STAMP) fmus kernel
