@@ -17,7 +17,7 @@ DIST    := fmus/dist
 FMUS    := $(MODELS:%=$(DIST)/%.fmu)
 FUZZERS := $(MODELS:%=$(BUILD)/asan/fuzz_%)
 # An FMU is one translation unit, fmus/common/fmu2.c, which includes the rest (fmus/README.md).
-COMMON  := fmus/common/fmu2.c fmus/common/fmi2_glue.c fmus/common/dp54.c fmus/common/model.h \
+COMMON  := fmus/common/fmu2.c fmus/common/fmi2_glue.c fmus/common/instance.c fmus/common/dp54.c fmus/common/model.h \
            fmus/common/fmi2Functions.h
 GEN      = $(BUILD)/$*/gen
 # generationDateAndTime: the last commit's date, so that a rebuild of a commit is reproducible.

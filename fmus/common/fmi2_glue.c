@@ -1,6 +1,7 @@
 /* FMI 2.0 glue shared by every model: the state machine, argument checks, logging, FMU state
- * handling, Co-Simulation stepping and Model Exchange calls. The physics is in model.c, the
- * variable table in the generated variables.c, the Co-Simulation integrator in dp54.c.
+ * handling, Co-Simulation stepping and Model Exchange calls, in FMI 2.0's types over the
+ * version-independent checks of instance.c. The physics is in model.c, the variable table in
+ * the generated variables.c, the Co-Simulation integrator in dp54.c.
  *
  * Errors: a call in the wrong mode, an unknown value reference, a value outside a variable's
  * valid interval, a NaN or an infinity returns fmi2Error and logs one message naming the
@@ -12,12 +13,6 @@
 #include <string.h>
 
 #include "model.h"
-
-#define STATE_MAGIC 0xAF7C2002UL
-#define MSG_LEN 512
-
-/* As variables, so that a model without Booleans compiles without "always false" warnings. */
-static const size_t nReals = N_REALS, nBooleans = N_BOOLEANS;
 
 typedef struct {
     ModelData d;
@@ -43,25 +38,19 @@ static void logf_(ModelInstance *m, fmi2Status status, const char *category, con
 
 #define FAIL(m, ...) (logf_((m), fmi2Error, "logStatusError", __VA_ARGS__), fmi2Error)
 
-static const char *mode_name(Mode mode)
+/* The result of a check of instance.c: fmi2OK, or the refusal logged as fmi2Error. */
+static fmi2Status result(ModelInstance *m, bool ok, const char *msg)
 {
-    switch (mode) {
-    case MODE_INSTANTIATED: return "instantiated";
-    case MODE_INITIALIZATION: return "initialization mode";
-    case MODE_STEP_COMPLETE: return "step complete";
-    case MODE_EVENT: return "event mode";
-    case MODE_CONTINUOUS: return "continuous-time mode";
-    case MODE_TERMINATED: return "terminated";
-    }
-    return "unknown mode";
+    return ok ? fmi2OK : FAIL(m, "%s", msg);
 }
 
 /* Returns true when the instance may take this call now; logs the refusal otherwise. */
 static bool allowed(ModelInstance *m, const char *fn, int modes)
 {
+    char msg[MSG_LEN];
     if (!m) return false;
-    if (m->d.mode & modes) return true;
-    logf_(m, fmi2Error, "logStatusError", "%s: not allowed in %s", fn, mode_name(m->d.mode));
+    if (in_mode(&m->d, fn, modes, msg, sizeof msg)) return true;
+    logf_(m, fmi2Error, "logStatusError", "%s", msg);
     return false;
 }
 
@@ -74,47 +63,7 @@ static bool args_ok(ModelInstance *m, const char *fn, const void *vr, size_t nvr
     return true;
 }
 
-static bool in_interval(const RealVar *v, double x)
-{
-    if (!is_finite(x)) return false;
-    if (v->minOpen ? !(x > v->min) : !(x >= v->min)) return false;
-    if (v->maxOpen ? !(x < v->max) : !(x <= v->max)) return false;
-    return true;
-}
-
-static void describe_interval(const RealVar *v, char *buf, size_t n)
-{
-    if (!is_finite(v->min) && !is_finite(v->max)) snprintf(buf, n, "must be finite");
-    else if (!is_finite(v->max)) snprintf(buf, n, "must be %s %g", v->minOpen ? ">" : ">=", v->min);
-    else if (!is_finite(v->min)) snprintf(buf, n, "must be %s %g", v->maxOpen ? "<" : "<=", v->max);
-    else snprintf(buf, n, "must be in %c%g, %g%c", v->minOpen ? '(' : '[', v->min, v->max, v->maxOpen ? ')' : ']');
-}
-
-/* Whether a variable of this kind may be set in the instance's current mode. */
-static bool settable(const ModelInstance *m, VarKind kind)
-{
-    const bool beforeEnd = m->d.mode & (MODE_INSTANTIATED | MODE_INITIALIZATION);
-    switch (kind) {
-    case VAR_PARAMETER:
-    case VAR_STATE: return beforeEnd;
-    case VAR_INPUT: return m->d.mode != MODE_TERMINATED;
-    default: return false;
-    }
-}
-
-/* ---- start values, creation -------------------------------------------------------- */
-
-static void set_start_values(ModelData *d, fmi2Type type)
-{
-    memset(d, 0, sizeof *d);
-    d->coSimulation = type == fmi2CoSimulation;
-    d->magic = STATE_MAGIC;
-    for (size_t i = 0; i < N_REALS; i++) d->r[i] = REAL_VARS[i].start;
-    for (int i = 0; i < N_BOOLEANS; i++) d->b[i] = BOOL_VARS[i].start;
-    d->nextEventTime = INFINITY;
-    d->hNext = 0.0;
-    d->mode = MODE_INSTANTIATED;
-}
+/* ---- creation ----------------------------------------------------------------------- */
 
 fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2String fmuGUID,
                               fmi2String fmuResourceLocation, const fmi2CallbackFunctions *functions,
@@ -150,7 +99,7 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     m->cb = *functions;
     m->loggingOn = loggingOn;
     snprintf(m->name, sizeof m->name, "%s", instanceName);
-    set_start_values(&m->d, fmuType);
+    set_start_values(&m->d, fmuType == fmi2CoSimulation);
     return m;
 }
 
@@ -180,17 +129,10 @@ fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fm
                                fmi2Real startTime, fmi2Boolean stopTimeDefined, fmi2Real stopTime)
 {
     ModelInstance *m = c;
+    char msg[MSG_LEN];
     if (!allowed(m, "fmi2SetupExperiment", MODE_INSTANTIATED)) return fmi2Error;
-    if (toleranceDefined && !(is_finite(tolerance) && tolerance > 0 && tolerance < 1))
-        return FAIL(m, "fmi2SetupExperiment: tolerance = %g: must be in (0, 1)", tolerance);
-    if (!is_finite(startTime)) return FAIL(m, "fmi2SetupExperiment: startTime = %g: must be finite", startTime);
-    if (stopTimeDefined && !(is_finite(stopTime) && stopTime >= startTime))
-        return FAIL(m, "fmi2SetupExperiment: stopTime = %g: must be finite and >= startTime = %g", stopTime, startTime);
-    m->d.startTime = m->d.time = startTime;
-    m->d.stopTimeDefined = stopTimeDefined;
-    m->d.stopTime = stopTime;
-    m->d.tolerance = toleranceDefined ? tolerance : 0.0;
-    return fmi2OK;
+    return result(m, setup_experiment(&m->d, "fmi2SetupExperiment", toleranceDefined, tolerance, startTime,
+                                      stopTimeDefined, stopTime, msg, sizeof msg), msg);
 }
 
 fmi2Status fmi2EnterInitializationMode(fmi2Component c)
@@ -206,14 +148,10 @@ fmi2Status fmi2ExitInitializationMode(fmi2Component c)
 {
     ModelInstance *m = c;
     char msg[MSG_LEN];
-    if (!allowed(m, "fmi2ExitInitializationMode", MODE_INITIALIZATION)) return fmi2Error;
-    if (!model_check(&m->d, msg, sizeof msg)) return FAIL(m, "fmi2ExitInitializationMode: %s", msg);
-    model_initialize(&m->d);
-    model_event(&m->d);
-    model_outputs(&m->d);
-    m->d.outputsValid = true;
-    m->d.mode = m->type == fmi2CoSimulation ? MODE_STEP_COMPLETE : MODE_EVENT;
-    return fmi2OK;
+    if (!m) return fmi2Error;
+    return result(m, exit_initialization(&m->d, "fmi2ExitInitializationMode",
+                                         m->type == fmi2CoSimulation ? MODE_STEP_COMPLETE : MODE_EVENT,
+                                         msg, sizeof msg), msg);
 }
 
 fmi2Status fmi2Terminate(fmi2Component c)
@@ -228,68 +166,34 @@ fmi2Status fmi2Reset(fmi2Component c)
 {
     ModelInstance *m = c;
     if (!m) return fmi2Error;
-    set_start_values(&m->d, m->type);
+    set_start_values(&m->d, m->type == fmi2CoSimulation);
     return fmi2OK;
 }
 
 /* ---- get and set -------------------------------------------------------------------- */
 
-#define READ_MODES (MODE_INITIALIZATION | MODE_STEP_COMPLETE | MODE_EVENT | MODE_CONTINUOUS | MODE_TERMINATED)
-#define ALL_MODES (MODE_INSTANTIATED | READ_MODES)
-
-static void refresh_outputs(ModelInstance *m)
-{
-    if (!m->d.outputsValid) {
-        model_outputs(&m->d);
-        m->d.outputsValid = true;
-    }
-}
-
 fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Real value[])
 {
     ModelInstance *m = c;
+    char msg[MSG_LEN];
     if (!allowed(m, "fmi2GetReal", READ_MODES) || !args_ok(m, "fmi2GetReal", vr, nvr, value)) return fmi2Error;
-    for (size_t i = 0; i < nvr; i++)
-        if (vr[i] >= nReals || REAL_VARS[vr[i]].kind == VAR_UNUSED)
-            return FAIL(m, "fmi2GetReal: no Real variable has value reference %u", (unsigned)vr[i]);
-    refresh_outputs(m);
-    for (size_t i = 0; i < nvr; i++) value[i] = m->d.r[vr[i]];
-    return fmi2OK;
+    return result(m, get_reals(&m->d, "fmi2GetReal", vr, nvr, value, msg, sizeof msg), msg);
 }
 
 fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2Real value[])
 {
     ModelInstance *m = c;
-    char why[96];
+    char msg[MSG_LEN];
     if (!allowed(m, "fmi2SetReal", ALL_MODES) || !args_ok(m, "fmi2SetReal", vr, nvr, value)) return fmi2Error;
-    for (size_t i = 0; i < nvr; i++) {  /* check all first: a refused call changes nothing */
-        const RealVar *v;
-        if (vr[i] >= nReals || REAL_VARS[vr[i]].kind == VAR_UNUSED)
-            return FAIL(m, "fmi2SetReal: no Real variable has value reference %u", (unsigned)vr[i]);
-        v = &REAL_VARS[vr[i]];
-        if (!settable(m, v->kind))
-            return FAIL(m, "fmi2SetReal: %s (%s) cannot be set in %s", v->name,
-                        v->kind == VAR_PARAMETER ? "fixed parameter" : v->kind == VAR_STATE ? "start value of a state" :
-                        v->kind == VAR_INPUT ? "input" : "calculated variable",
-                        mode_name(m->d.mode));
-        if (!in_interval(v, value[i])) {
-            describe_interval(v, why, sizeof why);
-            return FAIL(m, "fmi2SetReal: %s = %g: %s", v->name, value[i], why);
-        }
-    }
-    for (size_t i = 0; i < nvr; i++) m->d.r[vr[i]] = value[i];
-    if (nvr > 0) m->d.outputsValid = false;
-    return fmi2OK;
+    return result(m, set_reals(&m->d, "fmi2SetReal", vr, nvr, value, msg, sizeof msg), msg);
 }
 
 fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Boolean value[])
 {
     ModelInstance *m = c;
+    char msg[MSG_LEN];
     if (!allowed(m, "fmi2GetBoolean", READ_MODES) || !args_ok(m, "fmi2GetBoolean", vr, nvr, value)) return fmi2Error;
-    for (size_t i = 0; i < nvr; i++) {
-        if (vr[i] >= nBooleans || BOOL_VARS[vr[i]].kind == VAR_UNUSED)
-            return FAIL(m, "fmi2GetBoolean: no Boolean variable has value reference %u", (unsigned)vr[i]);
-    }
+    if (!bool_vrs_ok(&m->d, "fmi2GetBoolean", vr, nvr, false, msg, sizeof msg)) return FAIL(m, "%s", msg);
     for (size_t i = 0; i < nvr; i++) value[i] = m->d.b[vr[i]];
     return fmi2OK;
 }
@@ -297,14 +201,9 @@ fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t
 fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2Boolean value[])
 {
     ModelInstance *m = c;
+    char msg[MSG_LEN];
     if (!allowed(m, "fmi2SetBoolean", ALL_MODES) || !args_ok(m, "fmi2SetBoolean", vr, nvr, value)) return fmi2Error;
-    for (size_t i = 0; i < nvr; i++) {
-        if (vr[i] >= nBooleans || BOOL_VARS[vr[i]].kind == VAR_UNUSED)
-            return FAIL(m, "fmi2SetBoolean: no Boolean variable has value reference %u", (unsigned)vr[i]);
-        if (!settable(m, BOOL_VARS[vr[i]].kind))
-            return FAIL(m, "fmi2SetBoolean: %s (fixed parameter) cannot be set in %s", BOOL_VARS[vr[i]].name,
-                        mode_name(m->d.mode));
-    }
+    if (!bool_vrs_ok(&m->d, "fmi2SetBoolean", vr, nvr, true, msg, sizeof msg)) return FAIL(m, "%s", msg);
     for (size_t i = 0; i < nvr; i++) m->d.b[vr[i]] = value[i] ? fmi2True : fmi2False;
     if (nvr > 0) m->d.outputsValid = false;
     return fmi2OK;
@@ -345,15 +244,8 @@ fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *state)
 
 static fmi2Status restore(ModelInstance *m, const char *fn, const ModelData *d)
 {
-    if (d->magic != STATE_MAGIC) return FAIL(m, "%s: not a state of this FMU", fn);
-    switch (d->mode) {
-    case MODE_INSTANTIATED: case MODE_INITIALIZATION: case MODE_STEP_COMPLETE:
-    case MODE_EVENT: case MODE_CONTINUOUS: case MODE_TERMINATED: break;
-    default: return FAIL(m, "%s: not a state of this FMU (mode %d)", fn, (int)d->mode);
-    }
-    if ((m->type == fmi2CoSimulation) != !(d->mode & (MODE_EVENT | MODE_CONTINUOUS)))
-        return FAIL(m, "%s: the state was saved by a %s instance", fn,
-                    m->type == fmi2CoSimulation ? "Model Exchange" : "Co-Simulation");
+    char msg[MSG_LEN];
+    if (!restorable(&m->d, d, fn, msg, sizeof msg)) return FAIL(m, "%s", msg);
     m->d = *d;
     return fmi2OK;
 }
@@ -398,13 +290,13 @@ fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate state, fmi2Byte b
 fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte bytes[], size_t size, fmi2FMUstate *state)
 {
     ModelInstance *m = c;
+    char msg[MSG_LEN];
     ModelData d;
     ModelData *copy;
     if (!m) return fmi2Error;
     if (!bytes || !state) return FAIL(m, "fmi2DeSerializeFMUstate: NULL argument");
-    if (size != sizeof(ModelData)) return FAIL(m, "fmi2DeSerializeFMUstate: size = %zu: expected %zu bytes", size, sizeof(ModelData));
-    memcpy(&d, bytes, sizeof d);
-    if (d.magic != STATE_MAGIC) return FAIL(m, "fmi2DeSerializeFMUstate: the bytes are not a state of this FMU");
+    if (!deserialize((const unsigned char *)bytes, size, "fmi2DeSerializeFMUstate", &d, msg, sizeof msg))
+        return FAIL(m, "%s", msg);
     copy = *state ? *state : m->cb.allocateMemory(1, sizeof *copy);
     if (!copy) return FAIL(m, "fmi2DeSerializeFMUstate: out of memory");
     *copy = d;
@@ -446,30 +338,11 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2R
                       fmi2Boolean noSetFMUStatePriorToCurrentPoint)
 {
     ModelInstance *m = c;
-    char err[MSG_LEN];
-    ModelData saved;
+    char msg[MSG_LEN];
     (void)noSetFMUStatePriorToCurrentPoint;
     if (!m) return fmi2Error;
-    if (m->type != fmi2CoSimulation) return FAIL(m, "fmi2DoStep: this instance is Model Exchange");
-    if (!allowed(m, "fmi2DoStep", MODE_STEP_COMPLETE)) return fmi2Error;
-    if (!(is_finite(communicationStepSize) && communicationStepSize > 0))
-        return FAIL(m, "fmi2DoStep: communicationStepSize = %g: must be > 0", communicationStepSize);
-    if (!is_finite(currentCommunicationPoint) || !same_instant(currentCommunicationPoint, m->d.time))
-        return FAIL(m, "fmi2DoStep: currentCommunicationPoint = %.17g: the FMU is at time %.17g",
-                    currentCommunicationPoint, m->d.time);
-    if (m->d.stopTimeDefined && currentCommunicationPoint + communicationStepSize > m->d.stopTime * (1 + 1e-12) + 1e-12)
-        return FAIL(m, "fmi2DoStep: step to %.17g passes stopTime = %g", currentCommunicationPoint + communicationStepSize,
-                    m->d.stopTime);
-    saved = m->d;
-    m->d.time = currentCommunicationPoint;
-    if (!model_do_step(&m->d, communicationStepSize, err, sizeof err)) {
-        m->d = saved;
-        return FAIL(m, "fmi2DoStep at t = %.17g: %s", currentCommunicationPoint, err);
-    }
-    m->d.time = currentCommunicationPoint + communicationStepSize;
-    m->d.outputsValid = false;
-    refresh_outputs(m);
-    return fmi2OK;
+    return result(m, do_step(&m->d, "fmi2DoStep", currentCommunicationPoint, communicationStepSize,
+                             msg, sizeof msg), msg);
 }
 
 fmi2Status fmi2CancelStep(fmi2Component c)
@@ -507,18 +380,22 @@ fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real *
 
 /* ---- Model Exchange ----------------------------------------------------------------- */
 
-static bool is_me(ModelInstance *m, const char *fn)
+/* A Model Exchange call in one of `modes`: false (logged) otherwise. */
+static bool me_allowed(ModelInstance *m, const char *fn, int modes)
 {
+    char msg[MSG_LEN];
     if (!m) return false;
-    if (m->type == fmi2ModelExchange) return true;
-    logf_(m, fmi2Error, "logStatusError", "%s: this instance is Co-Simulation", fn);
-    return false;
+    if (!is_me(&m->d, fn, msg, sizeof msg)) {
+        logf_(m, fmi2Error, "logStatusError", "%s", msg);
+        return false;
+    }
+    return allowed(m, fn, modes);
 }
 
 fmi2Status fmi2EnterEventMode(fmi2Component c)
 {
     ModelInstance *m = c;
-    if (!is_me(m, "fmi2EnterEventMode") || !allowed(m, "fmi2EnterEventMode", MODE_EVENT | MODE_CONTINUOUS)) return fmi2Error;
+    if (!me_allowed(m, "fmi2EnterEventMode", MODE_EVENT | MODE_CONTINUOUS)) return fmi2Error;
     m->d.mode = MODE_EVENT;
     return fmi2OK;
 }
@@ -526,7 +403,7 @@ fmi2Status fmi2EnterEventMode(fmi2Component c)
 fmi2Status fmi2NewDiscreteStates(fmi2Component c, fmi2EventInfo *info)
 {
     ModelInstance *m = c;
-    if (!is_me(m, "fmi2NewDiscreteStates") || !allowed(m, "fmi2NewDiscreteStates", MODE_EVENT)) return fmi2Error;
+    if (!me_allowed(m, "fmi2NewDiscreteStates", MODE_EVENT)) return fmi2Error;
     if (!info) return FAIL(m, "fmi2NewDiscreteStates: eventInfo is NULL");
     model_event(&m->d);
     m->d.outputsValid = false;
@@ -542,7 +419,7 @@ fmi2Status fmi2NewDiscreteStates(fmi2Component c, fmi2EventInfo *info)
 fmi2Status fmi2EnterContinuousTimeMode(fmi2Component c)
 {
     ModelInstance *m = c;
-    if (!is_me(m, "fmi2EnterContinuousTimeMode") || !allowed(m, "fmi2EnterContinuousTimeMode", MODE_EVENT)) return fmi2Error;
+    if (!me_allowed(m, "fmi2EnterContinuousTimeMode", MODE_EVENT)) return fmi2Error;
     m->d.mode = MODE_CONTINUOUS;
     return fmi2OK;
 }
@@ -552,7 +429,7 @@ fmi2Status fmi2CompletedIntegratorStep(fmi2Component c, fmi2Boolean noSetFMUStat
 {
     ModelInstance *m = c;
     (void)noSetFMUStatePriorToCurrentPoint;
-    if (!is_me(m, "fmi2CompletedIntegratorStep") || !allowed(m, "fmi2CompletedIntegratorStep", MODE_CONTINUOUS)) return fmi2Error;
+    if (!me_allowed(m, "fmi2CompletedIntegratorStep", MODE_CONTINUOUS)) return fmi2Error;
     if (!enterEventMode || !terminateSimulation) return FAIL(m, "fmi2CompletedIntegratorStep: NULL argument");
     *enterEventMode = fmi2False;
     *terminateSimulation = fmi2False;
@@ -562,72 +439,48 @@ fmi2Status fmi2CompletedIntegratorStep(fmi2Component c, fmi2Boolean noSetFMUStat
 fmi2Status fmi2SetTime(fmi2Component c, fmi2Real time)
 {
     ModelInstance *m = c;
-    if (!is_me(m, "fmi2SetTime") || !allowed(m, "fmi2SetTime", MODE_EVENT | MODE_CONTINUOUS)) return fmi2Error;
-    if (!is_finite(time)) return FAIL(m, "fmi2SetTime: time = %g: must be finite", time);
-    m->d.time = time;
-    m->d.outputsValid = false;
-    return fmi2OK;
+    char msg[MSG_LEN];
+    if (!me_allowed(m, "fmi2SetTime", MODE_EVENT | MODE_CONTINUOUS)) return fmi2Error;
+    return result(m, set_time(&m->d, "fmi2SetTime", time, msg, sizeof msg), msg);
 }
 
 fmi2Status fmi2SetContinuousStates(fmi2Component c, const fmi2Real x[], size_t nx)
 {
     ModelInstance *m = c;
-    if (!is_me(m, "fmi2SetContinuousStates") || !allowed(m, "fmi2SetContinuousStates", MODE_CONTINUOUS)) return fmi2Error;
-    if (nx != N_STATES) return FAIL(m, "fmi2SetContinuousStates: nx = %zu: the model has %d states", nx, N_STATES);
-    if (nx > 0 && !x) return FAIL(m, "fmi2SetContinuousStates: x is NULL");
-    for (size_t i = 0; i < nx; i++)
-        if (!is_finite(x[i])) return FAIL(m, "fmi2SetContinuousStates: %s = %g: must be finite", REAL_VARS[STATE_VRS[i]].name, x[i]);
-    for (size_t i = 0; i < nx; i++) m->d.r[STATE_VRS[i]] = x[i];
-    m->d.outputsValid = false;
-    return fmi2OK;
-}
-
-static void current_states(const ModelData *d, double *x)
-{
-    for (int i = 0; i < N_STATES; i++) x[i] = d->r[STATE_VRS[i]];
+    char msg[MSG_LEN];
+    if (!me_allowed(m, "fmi2SetContinuousStates", MODE_CONTINUOUS)) return fmi2Error;
+    return result(m, set_states(&m->d, "fmi2SetContinuousStates", x, nx, msg, sizeof msg), msg);
 }
 
 fmi2Status fmi2GetDerivatives(fmi2Component c, fmi2Real derivatives[], size_t nx)
 {
     ModelInstance *m = c;
-    double x[DIM(N_STATES)];
-    if (!is_me(m, "fmi2GetDerivatives") || !allowed(m, "fmi2GetDerivatives", READ_MODES)) return fmi2Error;
-    if (nx != N_STATES) return FAIL(m, "fmi2GetDerivatives: nx = %zu: the model has %d states", nx, N_STATES);
-    if (nx == 0) return fmi2OK;
-    if (!derivatives) return FAIL(m, "fmi2GetDerivatives: derivatives is NULL");
-    current_states(&m->d, x);
-    model_derivatives(&m->d, m->d.time, x, derivatives);
-    for (size_t i = 0; i < nx; i++)
-        if (!is_finite(derivatives[i]))
-            return FAIL(m, "fmi2GetDerivatives: %s = %g at t = %g", REAL_VARS[DERIVATIVE_VRS[i]].name, derivatives[i], m->d.time);
-    return fmi2OK;
+    char msg[MSG_LEN];
+    if (!me_allowed(m, "fmi2GetDerivatives", READ_MODES)) return fmi2Error;
+    return result(m, get_derivatives(&m->d, "fmi2GetDerivatives", derivatives, nx, msg, sizeof msg), msg);
 }
 
 fmi2Status fmi2GetEventIndicators(fmi2Component c, fmi2Real eventIndicators[], size_t ni)
 {
     ModelInstance *m = c;
+    char msg[MSG_LEN];
     (void)eventIndicators;
-    if (!is_me(m, "fmi2GetEventIndicators") || !allowed(m, "fmi2GetEventIndicators", READ_MODES)) return fmi2Error;
-    if (ni != N_EVENT_INDICATORS) return FAIL(m, "fmi2GetEventIndicators: ni = %zu: the model has %d", ni, N_EVENT_INDICATORS);
-    return fmi2OK;
+    if (!me_allowed(m, "fmi2GetEventIndicators", READ_MODES)) return fmi2Error;
+    return result(m, count_ok("fmi2GetEventIndicators", "ni", ni, N_EVENT_INDICATORS, msg, sizeof msg), msg);
 }
 
 fmi2Status fmi2GetContinuousStates(fmi2Component c, fmi2Real x[], size_t nx)
 {
     ModelInstance *m = c;
-    if (!is_me(m, "fmi2GetContinuousStates") || !allowed(m, "fmi2GetContinuousStates", READ_MODES)) return fmi2Error;
-    if (nx != N_STATES) return FAIL(m, "fmi2GetContinuousStates: nx = %zu: the model has %d states", nx, N_STATES);
-    if (nx > 0 && !x) return FAIL(m, "fmi2GetContinuousStates: x is NULL");
-    current_states(&m->d, x);
-    return fmi2OK;
+    char msg[MSG_LEN];
+    if (!me_allowed(m, "fmi2GetContinuousStates", READ_MODES)) return fmi2Error;
+    return result(m, get_states(&m->d, "fmi2GetContinuousStates", x, nx, msg, sizeof msg), msg);
 }
 
 fmi2Status fmi2GetNominalsOfContinuousStates(fmi2Component c, fmi2Real x_nominal[], size_t nx)
 {
     ModelInstance *m = c;
-    if (!is_me(m, "fmi2GetNominalsOfContinuousStates") || !allowed(m, "fmi2GetNominalsOfContinuousStates", ALL_MODES)) return fmi2Error;
-    if (nx != N_STATES) return FAIL(m, "fmi2GetNominalsOfContinuousStates: nx = %zu: the model has %d states", nx, N_STATES);
-    if (nx > 0 && !x_nominal) return FAIL(m, "fmi2GetNominalsOfContinuousStates: x_nominal is NULL");
-    for (size_t i = 0; i < nx; i++) x_nominal[i] = 1.0;
-    return fmi2OK;
+    char msg[MSG_LEN];
+    if (!me_allowed(m, "fmi2GetNominalsOfContinuousStates", ALL_MODES)) return fmi2Error;
+    return result(m, get_nominals("fmi2GetNominalsOfContinuousStates", x_nominal, nx, msg, sizeof msg), msg);
 }

@@ -1,5 +1,5 @@
 /* One FMI 2.0 FMU as one translation unit: the model's generated variable table, its equations,
- * the Co-Simulation integrator and the FMI 2.0 glue. Everything but the 44 FMI functions is
+ * the Co-Simulation integrator, the checks shared with FMI 3.0 and the FMI 2.0 glue. Everything but the 44 FMI functions is
  * static (model.h), so that nothing else is exported and the FMUs built with
  * FMI2_FUNCTION_PREFIX link into one program. Compile this file alone:
  *
@@ -7,4 +7,5 @@
 #include "variables.c"
 #include "model.c"
 #include "dp54.c"
+#include "instance.c"
 #include "fmi2_glue.c"
