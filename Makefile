@@ -14,11 +14,12 @@ ASFLAGS := -std=c99 -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined 
 
 BUILD   := fmus/build
 DIST    := fmus/dist
-FMUS    := $(MODELS:%=$(DIST)/%.fmu)
+FMUS    := $(MODELS:%=$(DIST)/%.fmu) $(MODELS:%=$(DIST)/fmi3/%.fmu)
 FUZZERS := $(MODELS:%=$(BUILD)/asan/fuzz_%)
 # An FMU is one translation unit, fmus/common/fmu2.c, which includes the rest (fmus/README.md).
 COMMON  := fmus/common/fmu2.c fmus/common/fmi2_glue.c fmus/common/instance.c fmus/common/dp54.c fmus/common/model.h \
            fmus/common/fmi2Functions.h
+COMMON3 := fmus/common/fmu3.c fmus/common/fmi3_glue.c fmus/common/instance.c fmus/common/dp54.c fmus/common/model.h
 GEN      = $(BUILD)/$*/gen
 # generationDateAndTime: the last commit's date, so that a rebuild of a commit is reproducible.
 GEN_DATE := $(shell TZ=UTC git log -1 --format=%cd --date=format-local:%Y-%m-%dT%H:%M:%SZ 2>/dev/null)
@@ -31,6 +32,7 @@ MINGW   ?= x86_64-w64-mingw32-gcc
 HAVE_MINGW := $(shell command -v $(MINGW) 2>/dev/null)
 WIN_CFLAGS := -std=c99 -O2 -Wall -Wextra -Werror -pedantic
 BINARIES = $(BUILD)/lib/%.so $(if $(HAVE_MINGW),$(BUILD)/win64/%.dll)
+BINARIES3 = $(BUILD)/lib3/%.so $(if $(HAVE_MINGW),$(BUILD)/win64-3/%.dll)
 DRIVERS := $(BUILD)/driver/fmi2_driver $(if $(HAVE_MINGW),$(BUILD)/driver/fmi2_driver.exe)
 KERNEL  := python/cosim/_kernel.so
 
@@ -54,7 +56,7 @@ $(STAMP): requirements.lock pyproject.toml
 FMI_INC = $(shell $(PY) -c "import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), 'c-code'))")
 
 fmus: $(FMUS) docs
-	@echo "fmus: built linux64$(if $(HAVE_MINGW), and win64,; skipped win64: $(MINGW) not found (Debian package gcc-mingw-w64-x86-64))"
+	@echo "fmus: built linux64 (FMI 3.0: x86_64-linux)$(if $(HAVE_MINGW), and win64 (x86_64-windows),; skipped win64 and x86_64-windows: $(MINGW) not found (Debian package gcc-mingw-w64-x86-64))"
 
 # The variable tables of docs/models.md, rewritten from fmus/*/model.toml.
 docs: $(STAMP)
@@ -67,7 +69,8 @@ $(KERNEL): python/cosim/kernel.c $(STAMP)
 	$(CC) $(CFLAGS) -shared -I$(FMI_INC) -o $@ $< -lm
 
 # config.h, variables.c and modelDescription.xml, written from the model's table.
-$(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(BUILD)/%/gen/modelDescription.xml: \
+$(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(BUILD)/%/gen/modelDescription.xml \
+$(BUILD)/%/gen/fmi3/modelDescription.xml $(BUILD)/%/gen/fmi3/buildDescription.xml: \
     fmus/%/model.toml fmus/fmus.toml pyproject.toml fmus/generate.py $(DATE_STAMP) $(STAMP)
 	$(PY) fmus/generate.py build fmus/$* $(GEN) $(GEN_DATE)
 
@@ -94,6 +97,27 @@ $(DIST)/%.fmu: $(BINARIES) $(BUILD)/%/gen/modelDescription.xml
 	   $(FMI_INC)/fmi2FunctionTypes.h $(FMI_INC)/fmi2TypesPlatform.h $(BUILD)/$*/sources/
 	rm -f $@
 	cd $(BUILD)/$* && ../../../$(PY) -m zipfile -c ../../../$@ modelDescription.xml binaries sources
+
+# FMI 3.0 twins: the same model through fmus/common/fmu3.c, in fmus/dist/fmi3/.
+$(BUILD)/lib3/%.so: fmus/%/model.c $(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(COMMON3)
+	@mkdir -p $(dir $@)
+	$(CC) $(FMU_CFLAGS) -shared $(FMU_INC) -o $@ fmus/common/fmu3.c -lm
+
+$(BUILD)/win64-3/%.dll: fmus/%/model.c $(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(COMMON3)
+	@mkdir -p $(dir $@)
+	$(MINGW) $(WIN_CFLAGS) -shared -s -static-libgcc $(FMU_INC) -o $@ fmus/common/fmu3.c -lm
+
+$(DIST)/fmi3/%.fmu: $(BINARIES3) $(BUILD)/%/gen/fmi3/modelDescription.xml $(BUILD)/%/gen/fmi3/buildDescription.xml
+	@rm -rf $(BUILD)/fmi3/$*
+	@mkdir -p $(DIST)/fmi3 $(BUILD)/fmi3/$*/sources $(BUILD)/fmi3/$*/binaries/x86_64-linux
+	cp $(BUILD)/lib3/$*.so $(BUILD)/fmi3/$*/binaries/x86_64-linux/$*.so
+	$(if $(HAVE_MINGW),mkdir -p $(BUILD)/fmi3/$*/binaries/x86_64-windows && cp $(BUILD)/win64-3/$*.dll $(BUILD)/fmi3/$*/binaries/x86_64-windows/$*.dll)
+	cp $(GEN)/fmi3/modelDescription.xml $(BUILD)/fmi3/$*/modelDescription.xml
+	cp $(COMMON3) fmus/$*/model.c $(GEN)/config.h $(GEN)/variables.c $(GEN)/fmi3/buildDescription.xml \
+	   $(FMI_INC)/fmi3Functions.h $(FMI_INC)/fmi3FunctionTypes.h $(FMI_INC)/fmi3PlatformTypes.h \
+	   $(BUILD)/fmi3/$*/sources/
+	rm -f $@
+	cd $(BUILD)/fmi3/$* && ../../../../$(PY) -m zipfile -c ../../../../$@ modelDescription.xml binaries sources
 
 # tests/driver/fmi2_driver.c: loads an FMU binary itself; the .exe runs the win64 DLLs under Wine.
 drivers: $(DRIVERS)

@@ -7,6 +7,7 @@ writes, into a build folder:
 - config.h: the GUID, the sizes and one enum constant per value reference (VR_q1, VB_stuck1);
 - variables.c: the C variable table that the FMI glue checks every call against;
 - modelDescription.xml: the FMI 2.0 model description;
+- fmi3/modelDescription.xml and fmi3/buildDescription.xml: those of the FMI 3.0 twin;
 
 and the variable tables of docs/models.md (between the markers it finds there).
 
@@ -42,6 +43,9 @@ DERIVED_UNITS = {
     "Hz": {"s": -1},
 }
 GENERATION_TOOL = "AFTC co-simulation fmus/generate.py"
+# FMI 3.0 value references: Float64 as in FMI 2.0, time and the Booleans above every Real.
+FMI3_TIME_VR = 999
+FMI3_BOOLEAN_VR_BASE = 1000
 MODEL_KEYS = {"identifier", "modelName", "guid", "description", "aux", "eventIndicators"}
 VARIABLE_KEYS = {"name", "size", "vr", "type", "causality", "variability", "initial", "unit",
                  "displayUnit", "start", "min", "max", "above", "below", "state", "der", "depends",
@@ -292,6 +296,10 @@ def _scalar(raw, name, vr, element, start, type_, causality, entry, where) -> Sc
 
 
 def _check_model(model: Model, where: str) -> None:
+    for s in model.by_type("Real"):
+        if s.vr >= FMI3_TIME_VR:
+            raise TableError(f"{where}: {s.name}: vr {s.vr}: Real value references must be below "
+                             f"{FMI3_TIME_VR}, where FMI 3.0's time and Booleans begin")
     names = set()
     for s in model.scalars:
         if s.name in names:
@@ -379,6 +387,10 @@ def config_h(model: Model) -> str:
         f"#define N_STATES {len(model.states())}",
         f"#define N_EVENT_INDICATORS {model.event_indicators}",
         f"#define N_AUX {model.aux}", "",
+        "/* FMI 3.0: value references are unique across types, so the Booleans and the independent",
+        " * variable time take their own (the Float64 ones are the FMI 2.0 Real ones). */",
+        f"#define VR3_TIME {FMI3_TIME_VR}",
+        f"#define VR3_BOOLEAN_BASE {FMI3_BOOLEAN_VR_BASE}", "",
     ]
     for prefix, group in (("VR", reals), ("VB", booleans)):
         if group:
@@ -413,8 +425,8 @@ def variables_c(model: Model) -> str:
         "static const RealVar REAL_VARS[N_REALS] = {", *map(real, reals), "};", "",
         "static const BoolVar BOOL_VARS[DIM(N_BOOLEANS)] = {",
         *(map(boolean, booleans) if booleans else ["    {0, VAR_UNUSED, false},"]), "};", "",
-        f"static const fmi2ValueReference STATE_VRS[DIM(N_STATES)] = {{{state_vrs}}};",
-        f"static const fmi2ValueReference DERIVATIVE_VRS[DIM(N_STATES)] = {{{der_vrs}}};", "",
+        f"static const unsigned STATE_VRS[DIM(N_STATES)] = {{{state_vrs}}};",
+        f"static const unsigned DERIVATIVE_VRS[DIM(N_STATES)] = {{{der_vrs}}};", "",
     ])
 
 
@@ -425,8 +437,8 @@ def attrs(**values) -> str:
     return "".join(f" {k}={quoteattr(str(v))}" for k, v in values.items() if v is not None)
 
 
-def unit_definitions(model: Model) -> list[str]:
-    units = sorted({s.unit for s in model.scalars if s.unit})
+def unit_definitions(model: Model, extra: tuple[str, ...] = ()) -> list[str]:
+    units = sorted({s.unit for s in model.scalars if s.unit} | set(extra))
     lines = ["  <UnitDefinitions>"]
     for unit in units:
         exps = base_units(unit)
@@ -529,6 +541,93 @@ def model_description_2(model: Model, date: str | None) -> str:
     return "\n".join(lines)
 
 
+# --- FMI 3.0 model description and build description ---------------------------------------
+
+
+def fmi3_vr(s: Scalar) -> int:
+    return s.vr + FMI3_BOOLEAN_VR_BASE if s.type == "Boolean" else s.vr
+
+
+def dependencies_3(model: Model, s: Scalar) -> str | None:
+    """Value references this output or derivative depends on; a state depends on itself."""
+    if s.state:
+        return str(fmi3_vr(s))
+    if s.depends is None:
+        return None
+    return " ".join(str(fmi3_vr(d)) for d in sorted({d.index: d for ref in s.depends
+                                                      for d in expand(model, ref)}.values(),
+                                                     key=lambda d: d.index))
+
+
+def variable_3(model: Model, s: Scalar) -> str:
+    common = dict(name=s.name, valueReference=fmi3_vr(s), description=described(s),
+                  causality=s.causality, variability=s.variability, initial=s.initial)
+    if s.type == "Boolean":
+        return f"    <Boolean{attrs(**common, start=None if s.start is None else str(s.start).lower())}/>"
+    return "    <Float64" + attrs(
+        **common, unit=s.unit, displayUnit=s.display_unit,
+        min=None if s.min is None else number(s.min), max=None if s.max is None else number(s.max),
+        start=None if s.start is None else number(s.start),
+        derivative=fmi3_vr(model.scalar(s.der)) if s.der else None) + "/>"
+
+
+def model_structure_3(model: Model) -> list[str]:
+    outputs = [s for s in model.scalars if s.causality == "output"]
+    derivatives = [model.derivative_of(s) for s in model.states()]
+    initial = [s for s in model.scalars if s in (*outputs, *model.states(), *derivatives)
+               and s.initial in ("approx", "calculated")]
+    lines = ["  <ModelStructure>"]
+    lines += [f"    <Output{attrs(valueReference=fmi3_vr(s), dependencies=dependencies_3(model, s))}/>"
+              for s in outputs]
+    lines += [f"    <ContinuousStateDerivative{attrs(valueReference=fmi3_vr(s), dependencies=dependencies_3(model, s))}/>"
+              for s in derivatives]
+    lines += [f"    <InitialUnknown{attrs(valueReference=fmi3_vr(s), dependencies=dependencies_3(model, s))}/>"
+              for s in initial]
+    return lines + ["  </ModelStructure>"]
+
+
+def model_description_3(model: Model, date: str | None) -> str:
+    capabilities = attrs(canGetAndSetFMUState="true", canSerializeFMUState="true")
+    experiment = {k: number(v) for k, v in model.experiment.items()}
+    units = unit_definitions(model, extra=("s",))
+    time = (f"    <Float64{attrs(name='time', valueReference=FMI3_TIME_VR, description='simulation time', causality='independent', variability='continuous', unit='s')}/>")
+    return "\n".join([
+        '<?xml version="1.0" encoding="UTF-8"?>',
+        "<fmiModelDescription" + attrs(
+            fmiVersion="3.0", modelName=model.model_name, instantiationToken=model.guid,
+            description=model.description, author=model.metadata["author"],
+            version=model.metadata["version"], copyright=model.metadata["copyright"],
+            license=model.metadata["license"], generationTool=GENERATION_TOOL,
+            generationDateAndTime=date, variableNamingConvention="structured") + ">",
+        f"  <ModelExchange{attrs(modelIdentifier=model.identifier, needsCompletedIntegratorStep='false')}"
+        f"{capabilities}/>",
+        f"  <CoSimulation{attrs(modelIdentifier=model.identifier, canHandleVariableCommunicationStepSize='true', hasEventMode='false')}"
+        f"{capabilities}/>",
+        *units,
+        "  <LogCategories>",
+        '    <Category name="logStatusError" description="Errors: the call, the variable and the value"/>',
+        "  </LogCategories>",
+        f"  <DefaultExperiment{attrs(**experiment)}/>",
+        "  <ModelVariables>", time, *(variable_3(model, s) for s in model.scalars), "  </ModelVariables>",
+        *model_structure_3(model),
+        "</fmiModelDescription>", "",
+    ])
+
+
+def build_description_3(model: Model) -> str:
+    return "\n".join([
+        '<?xml version="1.0" encoding="UTF-8"?>',
+        '<fmiBuildDescription fmiVersion="3.0">',
+        f'  <BuildConfiguration{attrs(modelIdentifier=model.identifier, description="the whole FMU is the one translation unit fmu3.c")}>',
+        '    <SourceFileSet language="C99">',
+        '      <SourceFile name="fmu3.c"/>',
+        "    </SourceFileSet>",
+        '    <Library name="m" description="the C math library (POSIX platforms)"/>',
+        "  </BuildConfiguration>",
+        "</fmiBuildDescription>", "",
+    ])
+
+
 # --- docs/models.md ---------------------------------------------------------------------------
 
 
@@ -615,6 +714,9 @@ def build(folder: Path, out: Path, date: str | None) -> None:
     write_if_changed(out / "config.h", config_h(model))
     write_if_changed(out / "variables.c", variables_c(model))
     write_if_changed(out / "modelDescription.xml", model_description_2(model, date))
+    (out / "fmi3").mkdir(exist_ok=True)
+    write_if_changed(out / "fmi3" / "modelDescription.xml", model_description_3(model, date))
+    write_if_changed(out / "fmi3" / "buildDescription.xml", build_description_3(model))
 
 
 def docs(path: Path, folders: list[Path], check: bool) -> int:

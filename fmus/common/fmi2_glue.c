@@ -12,6 +12,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "fmi2Functions.h"
 #include "model.h"
 
 typedef struct {

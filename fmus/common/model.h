@@ -1,4 +1,4 @@
-/* The interface between the shared FMI 2.0 glue (fmi2_glue.c) and one model (model.c).
+/* The interface between the shared FMI glue (fmi2_glue.c, fmi3_glue.c) and one model (model.c).
  *
  * Each model folder holds model.toml (the variable table) and model.c (the equations).
  * fmus/generate.py writes from model.toml the config.h that this header includes (GUID, sizes,
@@ -8,7 +8,8 @@
  * integrator; model.c only equations. Variables live in one array per type, indexed by value
  * reference. fmus/README.md says how to add a model.
  *
- * An FMU is one translation unit (fmu2.c includes variables.c, model.c, dp54.c and the glue), and
+ * An FMU is one translation unit (fmu2.c or fmu3.c includes variables.c, model.c, dp54.c,
+ * instance.c and the glue), and
  * everything declared here is static: only the FMI functions have external linkage, so several
  * FMUs link into one program and none exports its internals. model.c defines the functions below
  * without a storage class (they stay static: C gives a later declaration the linkage of the
@@ -22,7 +23,6 @@
 #include <stdint.h>
 #include <string.h>
 
-#include "fmi2Functions.h"
 #include "config.h"
 
 #define DIM(n) ((n) > 0 ? (n) : 1)
@@ -67,7 +67,7 @@ typedef enum {
 typedef struct {
     unsigned long magic;          /* STATE_MAGIC: rejects foreign bytes in fmi2DeSerializeFMUstate */
     double r[N_REALS];
-    fmi2Boolean b[DIM(N_BOOLEANS)];
+    int b[DIM(N_BOOLEANS)];         /* Booleans, 0 or 1 */
     double aux[DIM(N_AUX)];       /* model-private discrete state */
     double time;
     double startTime;
@@ -85,8 +85,8 @@ typedef struct {
 
 static const RealVar REAL_VARS[N_REALS];
 static const BoolVar BOOL_VARS[DIM(N_BOOLEANS)];
-static const fmi2ValueReference STATE_VRS[DIM(N_STATES)];      /* continuous states */
-static const fmi2ValueReference DERIVATIVE_VRS[DIM(N_STATES)]; /* their derivatives */
+static const unsigned STATE_VRS[DIM(N_STATES)];      /* continuous states */
+static const unsigned DERIVATIVE_VRS[DIM(N_STATES)]; /* their derivatives */
 
 /* Provided by model.c ------------------------------------------------------------------- */
 
