@@ -33,10 +33,10 @@ HAVE_MINGW := $(shell command -v $(MINGW) 2>/dev/null)
 WIN_CFLAGS := -std=c99 -O2 -Wall -Wextra -Werror -pedantic
 BINARIES = $(BUILD)/lib/%.so $(if $(HAVE_MINGW),$(BUILD)/win64/%.dll)
 BINARIES3 = $(BUILD)/lib3/%.so $(if $(HAVE_MINGW),$(BUILD)/win64-3/%.dll)
-DRIVERS := $(BUILD)/driver/fmi2_driver $(if $(HAVE_MINGW),$(BUILD)/driver/fmi2_driver.exe)
+DRIVERS := $(BUILD)/driver/fmi_driver $(if $(HAVE_MINGW),$(BUILD)/driver/fmi_driver.exe)
 KERNEL  := python/cosim/_kernel.so
 
-.PHONY: all venv fmus docs drivers kernel asan run test paper benchmarks clean FORCE
+.PHONY: all venv fmus docs drivers interop kernel asan run test paper benchmarks clean FORCE
 
 all: fmus kernel
 
@@ -119,16 +119,30 @@ $(DIST)/fmi3/%.fmu: $(BINARIES3) $(BUILD)/%/gen/fmi3/modelDescription.xml $(BUIL
 	rm -f $@
 	cd $(BUILD)/fmi3/$* && ../../../../$(PY) -m zipfile -c ../../../../$@ modelDescription.xml binaries sources
 
-# tests/driver/fmi2_driver.c: loads an FMU binary itself; the .exe runs the win64 DLLs under Wine.
+# tests/driver/fmi_driver.c: loads an FMU binary itself; the .exe runs the win64 DLLs under Wine.
 drivers: $(DRIVERS)
 
-$(BUILD)/driver/fmi2_driver: tests/driver/fmi2_driver.c $(STAMP)
+$(BUILD)/driver/fmi_driver: tests/driver/fmi_driver.c $(STAMP)
 	@mkdir -p $(dir $@)
 	$(CC) $(WIN_CFLAGS) -I$(FMI_INC) -o $@ $< -ldl
 
-$(BUILD)/driver/fmi2_driver.exe: tests/driver/fmi2_driver.c $(STAMP)
+$(BUILD)/driver/fmi_driver.exe: tests/driver/fmi_driver.c $(STAMP)
 	@mkdir -p $(dir $@)
 	$(MINGW) $(WIN_CFLAGS) -D__USE_MINGW_ANSI_STDIO=1 -I$(FMI_INC) -o $@ $<
+
+# A third importer for the cross-importer comparison: fmi-sim 0.7.0 from crates.io, built once
+# (5 to 30 minutes; its bindgen step needs the Debian package libclang-dev) into a cache outside
+# the repository. The test suite uses it whenever it is there.
+FMI_SIM_CACHE ?= $(HOME)/.cache/aftc-cosim/fmi-sim-0.7.0
+FMI_SIM := $(FMI_SIM_CACHE)/bin/fmi-sim
+
+interop: $(STAMP) fmus $(FMI_SIM)
+	FMI_SIM=$(FMI_SIM) $(VENV)/bin/pytest -q -s tests/test_fmu_interop.py tests/test_fmu_libcosim.py
+
+$(FMI_SIM):
+	@command -v cargo >/dev/null || { echo "error: cargo not found (rustup or the Debian package cargo)"; exit 2; }
+	@[ -n "$$(ls /usr/lib/llvm-*/lib/libclang*.so* 2>/dev/null)" ] || { echo "error: libclang not found: apt-get install libclang-dev"; exit 2; }
+	cargo install fmi-sim --version 0.7.0 --locked --root $(FMI_SIM_CACHE)
 
 # Sanitizer builds: a randomized FMI call-sequence driver linked with each model.
 asan: $(FUZZERS)

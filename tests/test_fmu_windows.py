@@ -1,9 +1,10 @@
 """The win64 DLLs, run for real under Wine, reproduce the linux64 binaries.
 
-tests/driver/fmi2_driver.c is built twice by `make drivers`: natively (dlopen) and with
+tests/driver/fmi_driver.c is built twice by `make drivers`: natively (dlopen) and with
 mingw-w64 as a Windows program (LoadLibrary). Each FMU's case runs through the Windows driver
 and its binaries/win64 DLL under Wine, and through the native driver and its binaries/linux64
-library; the two trajectories must agree to 1e-12 (the arm: constant torque, 5 s at 1 ms).
+library; the two trajectories must agree to 1e-12 (the arm: constant torque, 5 s at 1 ms). The
+same for the FMI 3.0 twins' x86_64-windows and x86_64-linux binaries.
 The DLLs export the 44 FMI functions only and import only KERNEL32 and msvcrt.
 
 Skipped, with the reason, when the FMUs carry no win64 binary (no cross compiler when they
@@ -16,11 +17,12 @@ import os
 import re
 import shutil
 import subprocess
+import zipfile
 
 import numpy as np
 import pytest
 
-from conftest import ROOT
+from conftest import DIST, ROOT
 from fmi_ctypes_run import CASES
 from fmu_helpers import model_description, unzipped
 from test_fmu_symbols import fmi2_function_names
@@ -50,6 +52,14 @@ def drivers():
     return DRIVERS
 
 
+def fmi3_binary(name: str, platform: str, tmp_path):
+    with zipfile.ZipFile(DIST / "fmi3" / f"{name}.fmu") as archive:
+        member = f"binaries/{platform}/{name}.{'dll' if 'windows' in platform else 'so'}"
+        if member not in archive.namelist():
+            pytest.skip(f"fmi3/{name}.fmu has no {member}")
+        return archive.extract(member, tmp_path)
+
+
 def arguments(name: str, library) -> list[str]:
     inputs, outputs = CASES[name]
     return [str(library), model_description(name).guid, repr(STOP), repr(STEP),
@@ -65,12 +75,25 @@ def trajectory(command: list[str], env=None) -> np.ndarray:
 @pytest.mark.parametrize("name", sorted(CASES))
 def test_win64_dll_under_wine_reproduces_linux64(drivers, name):
     env = dict(os.environ, WINEPREFIX=str(WINE_PREFIX), WINEDEBUG="-all")
-    linux = trajectory([str(drivers / "fmi2_driver"),
+    linux = trajectory([str(drivers / "fmi_driver"),
                         *arguments(name, unzipped(name) / "binaries" / "linux64" / f"{name}.so")])
-    windows = trajectory(["wine", str(drivers / "fmi2_driver.exe"), *arguments(name, dll(name))], env)
+    windows = trajectory(["wine", str(drivers / "fmi_driver.exe"), *arguments(name, dll(name))], env)
     assert windows.shape == linux.shape == (round(STOP / STEP), 1 + len(CASES[name][1]))
     difference = float(np.max(np.abs(windows - linux)))
     print(f"{name}: win64 under Wine vs linux64, {len(linux)} steps: max |difference| = {difference:.3g}")
+    assert difference <= AGREEMENT
+
+
+@pytest.mark.parametrize("name", sorted(CASES))
+def test_fmi3_x86_64_windows_under_wine_reproduces_x86_64_linux(drivers, name, tmp_path):
+    env = dict(os.environ, WINEPREFIX=str(WINE_PREFIX), WINEDEBUG="-all")
+    linux = trajectory([str(drivers / "fmi_driver"), "--fmi3",
+                        *arguments(name, fmi3_binary(name, "x86_64-linux", tmp_path))])
+    windows = trajectory(["wine", str(drivers / "fmi_driver.exe"), "--fmi3",
+                          *arguments(name, fmi3_binary(name, "x86_64-windows", tmp_path))], env)
+    assert windows.shape == linux.shape == (round(STOP / STEP), 1 + len(CASES[name][1]))
+    difference = float(np.max(np.abs(windows - linux)))
+    print(f"{name} FMI 3.0: x86_64-windows under Wine vs x86_64-linux: max |difference| = {difference:.3g}")
     assert difference <= AGREEMENT
 
 
