@@ -5,7 +5,9 @@ PYTHON  ?= python3.11
 VENV    := .venv
 PY      := $(VENV)/bin/python
 STAMP   := $(VENV)/.installed
-MODELS  := TwoLinkArm HarmonicDrive ActuatorFault
+PLANTS  := TwoLinkArm HarmonicDrive ActuatorFault
+CONTROLLERS := AftcIsm RftcIsm Anftsmc Fibc ComputedTorquePd Reference57 Reference68 EncoderSensor
+MODELS  := $(PLANTS) $(CONTROLLERS)
 
 CC      ?= gcc
 CFLAGS  := -std=c99 -O2 -fPIC -Wall -Wextra -Werror -pedantic
@@ -16,6 +18,7 @@ DIST    := fmus/dist
 FMUS    := $(MODELS:%=$(DIST)/%.fmu)
 FUZZERS := $(MODELS:%=$(BUILD)/asan/fuzz_%)
 COMMON  := fmus/common/fmi2_glue.c fmus/common/model.h
+CONTROL := $(wildcard fmus/control/*.h)   # what the controller FMUs share (fmus/README.md)
 KERNEL  := python/cosim/_kernel.so
 
 .PHONY: all venv fmus kernel asan run test paper benchmarks clean
@@ -45,16 +48,16 @@ kernel: $(KERNEL)
 $(KERNEL): python/cosim/kernel.c $(STAMP)
 	$(CC) $(CFLAGS) -shared -I$(FMI_INC) -o $@ $< -lm
 
-$(BUILD)/lib/%.so: fmus/%/model.c fmus/%/config.h $(COMMON) $(STAMP)
+$(BUILD)/lib/%.so: fmus/%/model.c fmus/%/config.h $(COMMON) $(CONTROL) $(STAMP)
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) -shared -DFMI2_FUNCTION_PREFIX= -I$(FMI_INC) -Ifmus/common -Ifmus/$* \
+	$(CC) $(CFLAGS) -shared -DFMI2_FUNCTION_PREFIX= -I$(FMI_INC) -Ifmus/common -Ifmus/control -Ifmus/$* \
 	    -o $@ fmus/common/fmi2_glue.c fmus/$*/model.c -lm
 
 $(DIST)/%.fmu: $(BUILD)/lib/%.so fmus/%/modelDescription.xml
 	@mkdir -p $(DIST) $(BUILD)/$*/sources $(BUILD)/$*/binaries/linux64
 	cp $< $(BUILD)/$*/binaries/linux64/$*.so
 	cp fmus/$*/modelDescription.xml $(BUILD)/$*/modelDescription.xml
-	cp fmus/common/fmi2_glue.c fmus/common/model.h fmus/$*/model.c fmus/$*/config.h \
+	cp fmus/common/fmi2_glue.c fmus/common/model.h $(CONTROL) fmus/$*/model.c fmus/$*/config.h \
 	   $(FMI_INC)/fmi2Functions.h $(FMI_INC)/fmi2FunctionTypes.h $(FMI_INC)/fmi2TypesPlatform.h \
 	   $(BUILD)/$*/sources/
 	rm -f $@
@@ -63,9 +66,9 @@ $(DIST)/%.fmu: $(BUILD)/lib/%.so fmus/%/modelDescription.xml
 # Sanitizer builds: a randomized FMI call-sequence driver linked with each model.
 asan: $(FUZZERS)
 
-$(BUILD)/asan/fuzz_%: tests/fuzz/fmi_fuzz.c fmus/%/model.c fmus/%/config.h $(COMMON) $(STAMP)
+$(BUILD)/asan/fuzz_%: tests/fuzz/fmi_fuzz.c fmus/%/model.c fmus/%/config.h $(COMMON) $(CONTROL) $(STAMP)
 	@mkdir -p $(dir $@)
-	$(CC) $(ASFLAGS) -I$(FMI_INC) -Ifmus/common -Ifmus/$* -o $@ \
+	$(CC) $(ASFLAGS) -I$(FMI_INC) -Ifmus/common -Ifmus/control -Ifmus/$* -o $@ \
 	    tests/fuzz/fmi_fuzz.c fmus/common/fmi2_glue.c fmus/$*/model.c -lm
 
 run: $(STAMP) fmus kernel

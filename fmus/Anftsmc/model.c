@@ -1,0 +1,130 @@
+/* Anftsmc: ANFTSMC (63)-(65), as the Python class cosim.controllers.Anftsmc: same parameters,
+ * outputs and operation order.
+ *
+ *   S    = e + k1 Sig^a(e) + k2 Sig^b(de)                                           (63)
+ *   tau  = ueq + uasw                                                              (64)
+ *   ueq  = M0(q) [ddqRef - Sig^(2-b)(de) (1 + a k1 |e|^(a-1)) / (b k2)] + C0 dq + G0
+ *   uasw = -M0(q) [Lambda S + (c0_hat + c1_hat ||q|| + c2_hat ||dq||^2 + eta) Sgn(S)]
+ *   c_i_hat' of (65), forward Euler at samplingPeriod (fmus/control/sampled.h).
+ * The paper's gains violate a > b of (63); they run as given and ab_condition says so. */
+#include <math.h>
+
+#include "model.h"
+#include "sampled.h"
+#include "nominal.h"
+
+/* BEGIN variable table (generated from the controller's parameter list) */
+const RealVar REAL_VARS[N_REALS] = {
+    [VR_q1] = {"q[1]", VAR_INPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_q2] = {"q[2]", VAR_INPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_dq1] = {"dq[1]", VAR_INPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_dq2] = {"dq[2]", VAR_INPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_qRef1] = {"qRef[1]", VAR_INPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_qRef2] = {"qRef[2]", VAR_INPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_dqRef1] = {"dqRef[1]", VAR_INPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_dqRef2] = {"dqRef[2]", VAR_INPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_ddqRef1] = {"ddqRef[1]", VAR_INPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_ddqRef2] = {"ddqRef[2]", VAR_INPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_tau1] = {"tau[1]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_tau2] = {"tau[2]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_e1] = {"e[1]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_e2] = {"e[2]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_de1] = {"de[1]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_de2] = {"de[2]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_S1] = {"S[1]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_S2] = {"S[2]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_ueq1] = {"ueq[1]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_ueq2] = {"ueq[2]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_uasw1] = {"uasw[1]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_uasw2] = {"uasw[2]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_c0_hat] = {"c0_hat", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_c1_hat] = {"c1_hat", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_c2_hat] = {"c2_hat", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_ab_condition] = {"ab_condition", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_a] = {"a", VAR_PARAMETER, 1.5, 1.0, INFINITY, false, false},
+    [VR_b] = {"b", VAR_PARAMETER, 1.6666666666666667, 1.0, 2.0, true, true},
+    [VR_k11] = {"k1[1]", VAR_PARAMETER, 1.0, 0.0, INFINITY, true, false},
+    [VR_k12] = {"k1[2]", VAR_PARAMETER, 1.0, 0.0, INFINITY, true, false},
+    [VR_k21] = {"k2[1]", VAR_PARAMETER, 2.0, 0.0, INFINITY, true, false},
+    [VR_k22] = {"k2[2]", VAR_PARAMETER, 2.0, 0.0, INFINITY, true, false},
+    [VR_Lambda1] = {"Lambda[1]", VAR_PARAMETER, 150.0, 0.0, INFINITY, true, false},
+    [VR_Lambda2] = {"Lambda[2]", VAR_PARAMETER, 150.0, 0.0, INFINITY, true, false},
+    [VR_eta] = {"eta", VAR_PARAMETER, 0.1, 0.0, INFINITY, false, false},
+    [VR_lambda0] = {"lambda0", VAR_PARAMETER, 0.01, 0.0, INFINITY, false, false},
+    [VR_lambda1] = {"lambda1", VAR_PARAMETER, 0.01, 0.0, INFINITY, false, false},
+    [VR_lambda2] = {"lambda2", VAR_PARAMETER, 0.01, 0.0, INFINITY, false, false},
+    [VR_c0_hat0] = {"c0_hat0", VAR_PARAMETER, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_c1_hat0] = {"c1_hat0", VAR_PARAMETER, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_c2_hat0] = {"c2_hat0", VAR_PARAMETER, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_m1] = {"m1", VAR_PARAMETER, 0.4, 0.0, INFINITY, true, false},
+    [VR_m2] = {"m2", VAR_PARAMETER, 1.2, 0.0, INFINITY, true, false},
+    [VR_l1] = {"l1", VAR_PARAMETER, 1.0, 0.0, INFINITY, true, false},
+    [VR_l2] = {"l2", VAR_PARAMETER, 0.8, 0.0, INFINITY, true, false},
+    [VR_J1] = {"J1", VAR_PARAMETER, 5.0, 0.0, INFINITY, false, false},
+    [VR_J2] = {"J2", VAR_PARAMETER, 5.0, 0.0, INFINITY, false, false},
+    [VR_g] = {"g", VAR_PARAMETER, 9.8, -INFINITY, INFINITY, false, false},
+    [VR_samplingPeriod] = {"samplingPeriod", VAR_PARAMETER, 0.001, 0.0, INFINITY, true, false},
+};
+
+const BoolVar BOOL_VARS[N_BOOLEANS] = {
+    [VB_coriolis_as_printed] = {"coriolis_as_printed", VAR_PARAMETER, false},
+};
+
+const fmi2ValueReference STATE_VRS[1] = {0};
+const fmi2ValueReference DERIVATIVE_VRS[1] = {0};
+/* END variable table */
+
+#define J(vr, i) ((vr) + (i))
+
+static void law(ModelData *d, bool advance)
+{
+    double *r = d->r;
+    const Tracking x = tracking_inputs(d);
+    const Nominal model = nominal_model(d);
+    const double a = r[VR_a], b = r[VR_b];
+    const double c0 = r[VR_c0_hat], c1 = r[VR_c1_hat], c2 = r[VR_c2_hat];
+    double S[2], acc[2], v[2], M[2][2], Ma[2], Mv[2], h0[2], ueq[2], uasw[2], tau[2];
+    double nq, ndq2, gain, common;
+    for (int i = 0; i < 2; i++) {
+        const double k1 = r[J(VR_k11, i)], k2 = r[J(VR_k21, i)];
+        S[i] = x.e[i] + k1 * sig(x.e[i], a) + k2 * sig(x.de[i], b);                        /* (63) */
+        acc[i] = x.ddqRef[i] - sig(x.de[i], 2.0 - b) * (1.0 + a * k1 * pow(fabs(x.e[i]), a - 1.0)) / (b * k2);
+    }
+    nominal_M(&model, x.q, M);
+    nominal_h(&model, x.q, x.dq, h0);
+    mat_vec(M, acc, Ma);
+    nq = hypot(x.q[0], x.q[1]);
+    ndq2 = pow(x.dq[0], 2.0) + pow(x.dq[1], 2.0);
+    gain = c0 + c1 * nq + c2 * ndq2 + r[VR_eta];
+    for (int i = 0; i < 2; i++) v[i] = r[J(VR_Lambda1, i)] * S[i] + gain * sign(S[i]);
+    mat_vec(M, v, Mv);
+    for (int i = 0; i < 2; i++) {                                                          /* (64) */
+        ueq[i] = Ma[i] + h0[i];
+        uasw[i] = -Mv[i];
+        tau[i] = ueq[i] + uasw[i];
+        r[J(VR_S1, i)] = S[i];
+        r[J(VR_ueq1, i)] = ueq[i];
+        r[J(VR_uasw1, i)] = uasw[i];
+    }
+    tracking_outputs(d, &x, tau);
+    r[VR_ab_condition] = a > b ? 1.0 : 0.0;
+    if (!advance) return;
+    common = r[VR_samplingPeriod] * hypot(S[0], S[1]) * pow(hypot(x.de[0], x.de[1]), b - 1.0);
+    r[VR_c0_hat] = c0 + r[VR_lambda0] * common;                                             /* (65) */
+    r[VR_c1_hat] = c1 + r[VR_lambda1] * common * nq;
+    r[VR_c2_hat] = c2 + r[VR_lambda2] * common * ndq2;
+}
+
+static void reset_states(ModelData *d)
+{
+    d->r[VR_c0_hat] = d->r[VR_c0_hat0];
+    d->r[VR_c1_hat] = d->r[VR_c1_hat0];
+    d->r[VR_c2_hat] = d->r[VR_c2_hat0];
+}
+
+bool model_check(const ModelData *d, char *msg, size_t n)
+{
+    (void)d; (void)msg; (void)n;
+    return true;
+}
+

@@ -1,0 +1,50 @@
+/* Reference57: the desired trajectory (57) of Section 5 with its derivatives, as the Python
+ * source cosim.sources.Reference57 (source: reference57):
+ *
+ *   qRef1 = 1.25 - (7/5) e^-t + (7/20) e^-4t,   qRef2 = 1.25 + e^-t - (1/4) e^-4t      (57)
+ *
+ * No inputs and no states: the outputs are the exact values at the FMU's time, at every
+ * communication point (no sampling period). */
+#include <math.h>
+
+#include "model.h"
+
+/* BEGIN variable table (generated from the controller's parameter list) */
+const RealVar REAL_VARS[N_REALS] = {
+    [VR_qRef1] = {"qRef[1]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_qRef2] = {"qRef[2]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_dqRef1] = {"dqRef[1]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_dqRef2] = {"dqRef[2]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_ddqRef1] = {"ddqRef[1]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_ddqRef2] = {"ddqRef[2]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
+};
+
+const BoolVar BOOL_VARS[1] = {{NULL, VAR_UNUSED, false}};
+
+const fmi2ValueReference STATE_VRS[1] = {0};
+const fmi2ValueReference DERIVATIVE_VRS[1] = {0};
+/* END variable table */
+
+void model_outputs(ModelData *d)
+{
+    double *r = d->r;
+    const double a = exp(-d->time), b = exp(-4.0 * d->time);
+    r[VR_qRef1] = 1.25 - 1.4 * a + 0.35 * b;
+    r[VR_qRef2] = 1.25 + a - 0.25 * b;
+    r[VR_dqRef1] = 1.4 * a - 1.4 * b;
+    r[VR_dqRef2] = -a + b;
+    r[VR_ddqRef1] = -1.4 * a + 5.6 * b;
+    r[VR_ddqRef2] = a - 4.0 * b;
+}
+
+bool model_check(const ModelData *d, char *msg, size_t n) { (void)d; (void)msg; (void)n; return true; }
+void model_initialize(ModelData *d) { (void)d; }
+void model_event(ModelData *d) { d->nextEventTime = INFINITY; }
+void model_derivatives(const ModelData *d, double t, const double *x, double *dx) { (void)d; (void)t; (void)x; (void)dx; }
+
+bool model_do_step(ModelData *d, double h, char *msg, size_t n)
+{
+    (void)msg; (void)n;
+    d->time += h;
+    return true;
+}

@@ -1,0 +1,56 @@
+/* Reference68: the desired trajectory (68) of Section 6, as the Python source
+ * cosim.sources.Reference68 (source: reference68):
+ *
+ *   qRef_i = amplitude_i sin(omega t + phase)                                          (68)
+ *
+ * with its first and second derivatives; the defaults are equations.md's reading,
+ * qRef = [-(pi/4), pi/4] sin(0.5 t + pi/2). No inputs and no states: the outputs are the exact
+ * values at the FMU's time, at every communication point (no sampling period). */
+#include <math.h>
+
+#include "model.h"
+
+/* BEGIN variable table (generated from the controller's parameter list) */
+const RealVar REAL_VARS[N_REALS] = {
+    [VR_qRef1] = {"qRef[1]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_qRef2] = {"qRef[2]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_dqRef1] = {"dqRef[1]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_dqRef2] = {"dqRef[2]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_ddqRef1] = {"ddqRef[1]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_ddqRef2] = {"ddqRef[2]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_amplitude1] = {"amplitude[1]", VAR_PARAMETER, -0.7853981633974483, -INFINITY, INFINITY, false, false},
+    [VR_amplitude2] = {"amplitude[2]", VAR_PARAMETER, 0.7853981633974483, -INFINITY, INFINITY, false, false},
+    [VR_omega] = {"omega", VAR_PARAMETER, 0.5, -INFINITY, INFINITY, false, false},
+    [VR_phase] = {"phase", VAR_PARAMETER, 1.5707963267948966, -INFINITY, INFINITY, false, false},
+};
+
+const BoolVar BOOL_VARS[1] = {{NULL, VAR_UNUSED, false}};
+
+const fmi2ValueReference STATE_VRS[1] = {0};
+const fmi2ValueReference DERIVATIVE_VRS[1] = {0};
+/* END variable table */
+
+void model_outputs(ModelData *d)
+{
+    double *r = d->r;
+    const double w = r[VR_omega], s = sin(w * d->time + r[VR_phase]), c = cos(w * d->time + r[VR_phase]);
+    const double a1 = r[VR_amplitude1], a2 = r[VR_amplitude2];
+    r[VR_qRef1] = a1 * s;
+    r[VR_qRef2] = a2 * s;
+    r[VR_dqRef1] = a1 * w * c;
+    r[VR_dqRef2] = a2 * w * c;
+    r[VR_ddqRef1] = -a1 * w * w * s;
+    r[VR_ddqRef2] = -a2 * w * w * s;
+}
+
+bool model_check(const ModelData *d, char *msg, size_t n) { (void)d; (void)msg; (void)n; return true; }
+void model_initialize(ModelData *d) { (void)d; }
+void model_event(ModelData *d) { d->nextEventTime = INFINITY; }
+void model_derivatives(const ModelData *d, double t, const double *x, double *dx) { (void)d; (void)t; (void)x; (void)dx; }
+
+bool model_do_step(ModelData *d, double h, char *msg, size_t n)
+{
+    (void)msg; (void)n;
+    d->time += h;
+    return true;
+}

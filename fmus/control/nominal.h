@@ -1,0 +1,99 @@
+/* What the paper's controllers share, in C: the nominal arm model (52)-(55) built from the
+ * controller's own parameters, and the elementwise functions of (3)-(4). Each expression keeps
+ * the operation order of the Python classes (python/cosim/arm.py, controllers/common.py), so
+ * that an FMU and its class agree to rounding. Included by the controllers' model.c. */
+#ifndef AFTC_NOMINAL_H
+#define AFTC_NOMINAL_H
+
+#include <math.h>
+
+#include "model.h"
+
+typedef struct { double W[6]; bool printed; } Nominal;
+
+/* W1..W6 of (55) from the parameters m1 ... g (config.h value references). */
+static inline Nominal nominal_model(const ModelData *d)
+{
+    const double *r = d->r;
+    const double m1 = r[VR_m1], m2 = r[VR_m2], l1 = r[VR_l1], l2 = r[VR_l2], g = r[VR_g];
+    const double W3 = m2 * pow(l2, 2.0);
+    Nominal n;
+    n.W[0] = (m1 + m2) * pow(l1, 2.0) + m2 * pow(l2, 2.0) + r[VR_J1];
+    n.W[1] = m2 * l1 * l2;
+    n.W[2] = W3;
+    n.W[3] = W3 + r[VR_J2];
+    n.W[4] = (m1 + m2) * l1 * g;
+    n.W[5] = m2 * l2 * g;
+    n.printed = d->b[VB_coriolis_as_printed];
+    return n;
+}
+
+/* M0(q) (52), row-major. */
+static inline void nominal_M(const Nominal *n, const double q[2], double M[2][2])
+{
+    const double c2 = cos(q[1]);
+    M[0][0] = n->W[0] + 2.0 * n->W[1] * c2;
+    M[0][1] = M[1][0] = n->W[2] + n->W[1] * c2;
+    M[1][1] = n->W[3];
+}
+
+/* C0(q, dq) dq + G0(q): the consistent Coriolis form or (53) as printed, and (54). */
+static inline void nominal_h(const Nominal *n, const double q[2], const double dq[2], double h[2])
+{
+    const double s2 = n->W[1] * sin(q[1]), c12 = cos(q[0] + q[1]);
+    double C[2][2];
+    if (n->printed) {
+        C[0][0] = -s2 * dq[0]; C[0][1] = -2.0 * s2 * dq[0]; C[1][0] = 0.0; C[1][1] = s2 * dq[1];
+    } else {
+        C[0][0] = -s2 * dq[1]; C[0][1] = -s2 * (dq[0] + dq[1]); C[1][0] = s2 * dq[0]; C[1][1] = 0.0;
+    }
+    h[0] = C[0][0] * dq[0] + C[0][1] * dq[1] + (n->W[4] * cos(q[0]) + n->W[5] * c12);
+    h[1] = C[1][0] * dq[0] + C[1][1] * dq[1] + n->W[5] * c12;
+}
+
+static inline void mat_vec(double A[2][2], const double x[2], double y[2])
+{
+    y[0] = A[0][0] * x[0] + A[0][1] * x[1];
+    y[1] = A[1][0] * x[0] + A[1][1] * x[1];
+}
+
+/* sig^a(x) = |x|^a sign(x) (3)-(4). */
+static inline double sig(double x, double a)
+{
+    if (x > 0.0) return pow(x, a);
+    if (x < 0.0) return -pow(-x, a);
+    return 0.0;
+}
+
+/* sign(x) with sign(0) = 0. */
+static inline double sign(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
+
+/* The tracking inputs: q, dq, qRef, dqRef, ddqRef, and the errors e = q - qRef, de = dq - dqRef (5). */
+typedef struct { double q[2], dq[2], qRef[2], dqRef[2], ddqRef[2], e[2], de[2]; } Tracking;
+
+static inline Tracking tracking_inputs(const ModelData *d)
+{
+    Tracking x;
+    for (int i = 0; i < 2; i++) {
+        x.q[i] = d->r[VR_q1 + i];
+        x.dq[i] = d->r[VR_dq1 + i];
+        x.qRef[i] = d->r[VR_qRef1 + i];
+        x.dqRef[i] = d->r[VR_dqRef1 + i];
+        x.ddqRef[i] = d->r[VR_ddqRef1 + i];
+        x.e[i] = x.q[i] - x.qRef[i];
+        x.de[i] = x.dq[i] - x.dqRef[i];
+    }
+    return x;
+}
+
+/* Writes tau, e and de, the outputs every tracking controller has. */
+static inline void tracking_outputs(ModelData *d, const Tracking *x, const double tau[2])
+{
+    for (int i = 0; i < 2; i++) {
+        d->r[VR_tau1 + i] = tau[i];
+        d->r[VR_e1 + i] = x->e[i];
+        d->r[VR_de1 + i] = x->de[i];
+    }
+}
+
+#endif
