@@ -10,6 +10,9 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 DIST = ROOT / "fmus" / "dist"
 MODELS = ("TwoLinkArm", "HarmonicDrive", "ActuatorFault")
+CONTROLLER_MODELS = ("AftcIsm", "RftcIsm", "Anftsmc", "Fibc", "ComputedTorquePd", "Reference57",
+                     "Reference68", "EncoderSensor")
+"""The controllers, references and encoder of the paper as FMUs (tests/test_fmu_controllers.py)."""
 
 
 def fmu_file(name: str) -> Path:

@@ -1,6 +1,6 @@
 """Randomized FMI call sequences under AddressSanitizer and UndefinedBehaviorSanitizer.
 
-tests/fuzz/fmi_fuzz.c is linked directly with the glue and one model by `make asan`
+tests/fuzz/fmi_fuzz.c is linked directly with the glue and one model (plants and controllers) by `make asan`
 (fmus/build/asan/fuzz_<Model>). Each fuzzer runs for a few seeds; it must exit 0 and the
 sanitizers must report nothing (memory errors, undefined behaviour, leaks at exit).
 """
@@ -12,7 +12,7 @@ import subprocess
 
 import pytest
 
-from conftest import MODELS, ROOT
+from conftest import CONTROLLER_MODELS, MODELS, ROOT
 
 SEEDS = (1, 2, 3, 4)
 ITERATIONS = 20_000
@@ -33,7 +33,7 @@ def fuzzers():
     return FUZZERS
 
 
-@pytest.mark.parametrize("model", MODELS)
+@pytest.mark.parametrize("model", MODELS + CONTROLLER_MODELS)
 def test_random_fmi_call_sequences_trip_no_sanitizer(fuzzers, model):
     """fuzz_<Model> SEED ITERATIONS exits 0 with a clean stderr for every seed."""
     env = dict(os.environ, ASAN_OPTIONS="detect_leaks=1:abort_on_error=0",

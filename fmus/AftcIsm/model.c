@@ -45,6 +45,8 @@ const RealVar REAL_VARS[N_REALS] = {
     [VR_mu_I2] = {"mu_I[2]", VAR_LOCAL, 0.0, -INFINITY, INFINITY, false, false},
     [VR_tau2_prev1] = {"tau2_prev[1]", VAR_LOCAL, 0.0, -INFINITY, INFINITY, false, false},
     [VR_tau2_prev2] = {"tau2_prev[2]", VAR_LOCAL, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_k0_hat_state] = {"k0_hat_state", VAR_LOCAL, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_k1_hat_state] = {"k1_hat_state", VAR_LOCAL, 0.0, -INFINITY, INFINITY, false, false},
     [VR_alpha1] = {"alpha[1]", VAR_PARAMETER, 3.0, 0.0, INFINITY, true, false},
     [VR_alpha2] = {"alpha[2]", VAR_PARAMETER, 3.0, 0.0, INFINITY, true, false},
     [VR_beta1] = {"beta[1]", VAR_PARAMETER, 7.0, 0.0, INFINITY, true, false},
@@ -82,7 +84,7 @@ const fmi2ValueReference DERIVATIVE_VRS[1] = {0};
 /* k0_hat + k1_hat ||dq||^2 of (46). */
 static double bound(const ModelData *d, const double dq[2])
 {
-    return d->r[VR_k0_hat] + d->r[VR_k1_hat] * (pow(dq[0], 2.0) + pow(dq[1], 2.0));
+    return d->r[VR_k0_hat_state] + d->r[VR_k1_hat_state] * (pow(dq[0], 2.0) + pow(dq[1], 2.0));
 }
 
 /* Forward Euler step of (47): k0_hat' = vartheta0 ||S||, k1_hat' = vartheta1 ||dq||^2 ||S||. */
@@ -90,14 +92,21 @@ static void adapt(ModelData *d, const double S[2], const double dq[2])
 {
     double *r = d->r;
     const double T = r[VR_samplingPeriod], nS = pow(pow(S[0], 2.0) + pow(S[1], 2.0), 0.5);
-    r[VR_k0_hat] += T * r[VR_vartheta0] * nS;
-    r[VR_k1_hat] += T * r[VR_vartheta1] * (pow(dq[0], 2.0) + pow(dq[1], 2.0)) * nS;
+    r[VR_k0_hat_state] += T * r[VR_vartheta0] * nS;
+    r[VR_k1_hat_state] += T * r[VR_vartheta1] * (pow(dq[0], 2.0) + pow(dq[1], 2.0)) * nS;
+}
+
+/* The outputs k0_hat, k1_hat: the estimates used at this sample. */
+static void estimate_outputs(ModelData *d)
+{
+    d->r[VR_k0_hat] = d->r[VR_k0_hat_state];
+    d->r[VR_k1_hat] = d->r[VR_k1_hat_state];
 }
 
 static void reset_estimates(ModelData *d)
 {
-    d->r[VR_k0_hat] = d->r[VR_k0_hat0];
-    d->r[VR_k1_hat] = d->r[VR_k1_hat0];
+    d->r[VR_k0_hat_state] = d->r[VR_k0_hat0];
+    d->r[VR_k1_hat_state] = d->r[VR_k1_hat0];
 }
 
 #include "ism.h"

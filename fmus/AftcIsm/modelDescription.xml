@@ -212,6 +212,12 @@
     <!-- 61 --><ScalarVariable name="tau2_prev[2]" valueReference="75" description="previous sample's tau2 (coupling_delayed), joint 2" causality="local" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
+    <!-- 62 --><ScalarVariable name="k0_hat_state" valueReference="76" description="state of k0_hat: the estimate of the next sample taken" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 63 --><ScalarVariable name="k1_hat_state" valueReference="77" description="state of k1_hat: the estimate of the next sample taken" causality="local" variability="discrete" initial="calculated">
+      <Real unit="N.m.s2/rad2"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

@@ -41,6 +41,9 @@ const RealVar REAL_VARS[N_REALS] = {
     [VR_c1_hat] = {"c1_hat", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
     [VR_c2_hat] = {"c2_hat", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
     [VR_ab_condition] = {"ab_condition", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_c0_hat_state] = {"c0_hat_state", VAR_LOCAL, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_c1_hat_state] = {"c1_hat_state", VAR_LOCAL, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_c2_hat_state] = {"c2_hat_state", VAR_LOCAL, 0.0, -INFINITY, INFINITY, false, false},
     [VR_a] = {"a", VAR_PARAMETER, 1.5, 1.0, INFINITY, false, false},
     [VR_b] = {"b", VAR_PARAMETER, 1.6666666666666667, 1.0, 2.0, true, true},
     [VR_k11] = {"k1[1]", VAR_PARAMETER, 1.0, 0.0, INFINITY, true, false},
@@ -82,7 +85,7 @@ static void law(ModelData *d, bool advance)
     const Tracking x = tracking_inputs(d);
     const Nominal model = nominal_model(d);
     const double a = r[VR_a], b = r[VR_b];
-    const double c0 = r[VR_c0_hat], c1 = r[VR_c1_hat], c2 = r[VR_c2_hat];
+    const double c0 = r[VR_c0_hat_state], c1 = r[VR_c1_hat_state], c2 = r[VR_c2_hat_state];
     double S[2], acc[2], v[2], M[2][2], Ma[2], Mv[2], h0[2], ueq[2], uasw[2], tau[2];
     double nq, ndq2, gain, common;
     for (int i = 0; i < 2; i++) {
@@ -107,19 +110,22 @@ static void law(ModelData *d, bool advance)
         r[J(VR_uasw1, i)] = uasw[i];
     }
     tracking_outputs(d, &x, tau);
+    r[VR_c0_hat] = c0;
+    r[VR_c1_hat] = c1;
+    r[VR_c2_hat] = c2;
     r[VR_ab_condition] = a > b ? 1.0 : 0.0;
     if (!advance) return;
     common = r[VR_samplingPeriod] * hypot(S[0], S[1]) * pow(hypot(x.de[0], x.de[1]), b - 1.0);
-    r[VR_c0_hat] = c0 + r[VR_lambda0] * common;                                             /* (65) */
-    r[VR_c1_hat] = c1 + r[VR_lambda1] * common * nq;
-    r[VR_c2_hat] = c2 + r[VR_lambda2] * common * ndq2;
+    r[VR_c0_hat_state] = c0 + r[VR_lambda0] * common;                                       /* (65) */
+    r[VR_c1_hat_state] = c1 + r[VR_lambda1] * common * nq;
+    r[VR_c2_hat_state] = c2 + r[VR_lambda2] * common * ndq2;
 }
 
 static void reset_states(ModelData *d)
 {
-    d->r[VR_c0_hat] = d->r[VR_c0_hat0];
-    d->r[VR_c1_hat] = d->r[VR_c1_hat0];
-    d->r[VR_c2_hat] = d->r[VR_c2_hat0];
+    d->r[VR_c0_hat_state] = d->r[VR_c0_hat0];
+    d->r[VR_c1_hat_state] = d->r[VR_c1_hat0];
+    d->r[VR_c2_hat_state] = d->r[VR_c2_hat0];
 }
 
 bool model_check(const ModelData *d, char *msg, size_t n)

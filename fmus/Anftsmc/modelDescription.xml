@@ -179,6 +179,15 @@
     <!-- 50 --><ScalarVariable name="ab_condition" valueReference="45" description="1 when a > b of (63) holds, 0 when not" causality="output" variability="discrete" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
+    <!-- 51 --><ScalarVariable name="c0_hat_state" valueReference="70" description="state of c0_hat: the estimate of the next sample taken" causality="local" variability="discrete" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- 52 --><ScalarVariable name="c1_hat_state" valueReference="71" description="state of c1_hat: the estimate of the next sample taken" causality="local" variability="discrete" initial="calculated">
+      <Real unit="1/s2"/>
+    </ScalarVariable>
+    <!-- 53 --><ScalarVariable name="c2_hat_state" valueReference="72" description="state of c2_hat: the estimate of the next sample taken" causality="local" variability="discrete" initial="calculated">
+      <Real unit="1/rad"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

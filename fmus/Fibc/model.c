@@ -40,6 +40,10 @@ const RealVar REAL_VARS[N_REALS] = {
     [VR_uN2] = {"uN[2]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
     [VR_uA1] = {"uA[1]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
     [VR_uA2] = {"uA[2]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_varpi_state1] = {"varpi_state[1]", VAR_LOCAL, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_varpi_state2] = {"varpi_state[2]", VAR_LOCAL, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_chi_hat_state1] = {"chi_hat_state[1]", VAR_LOCAL, 0.0, -INFINITY, INFINITY, false, false},
+    [VR_chi_hat_state2] = {"chi_hat_state[2]", VAR_LOCAL, 0.0, -INFINITY, INFINITY, false, false},
     [VR_K11] = {"K1[1]", VAR_PARAMETER, 3.0, 0.0, INFINITY, true, false},
     [VR_K12] = {"K1[2]", VAR_PARAMETER, 3.0, 0.0, INFINITY, true, false},
     [VR_K21] = {"K2[1]", VAR_PARAMETER, 3.0, 0.0, INFINITY, true, false},
@@ -103,13 +107,15 @@ static void law(ModelData *d, bool advance)
     const double a = r[VR_a], T = r[VR_samplingPeriod];
     double z[2], acc[2], s[2], M[2][2], Ma[2], Ms[2], h0[2], uN[2], uA[2], tau[2];
     for (int i = 0; i < 2; i++) {
-        const double x1 = x.e[i], x2 = x.de[i], w = r[J(VR_varpi1, i)];
+        const double x1 = x.e[i], x2 = x.de[i], w = r[J(VR_varpi_state1, i)];
         const double p1 = -K(1, i) * x1 - K(4, i) * sig(x1, a);                                /* (61) */
         double p2;
         z[i] = x2 - p1;
         p2 = -K(2, i) * z[i] - K(5, i) * sig(z[i], a) - K(3, i) * w - K(6, i) * sig(w, a);
         acc[i] = dphi1(d, i, x1, x2) + p2 - x1 + x.ddqRef[i];
-        s[i] = sign(z[i]) * r[J(VR_chi_hat1, i)];
+        s[i] = sign(z[i]) * r[J(VR_chi_hat_state1, i)];
+        r[J(VR_varpi1, i)] = w;
+        r[J(VR_chi_hat1, i)] = r[J(VR_chi_hat_state1, i)];
     }
     nominal_M(&model, x.q, M);
     nominal_h(&model, x.q, x.dq, h0);
@@ -126,16 +132,16 @@ static void law(ModelData *d, bool advance)
     tracking_outputs(d, &x, tau);
     if (!advance) return;
     for (int i = 0; i < 2; i++) {
-        r[J(VR_varpi1, i)] += T * z[i];
-        r[J(VR_chi_hat1, i)] += fabs(z[i]) > r[VR_eps] ? T * r[J(VR_v1, i)] * fabs(z[i]) : 0.0;   /* (60) */
+        r[J(VR_varpi_state1, i)] += T * z[i];
+        r[J(VR_chi_hat_state1, i)] += fabs(z[i]) > r[VR_eps] ? T * r[J(VR_v1, i)] * fabs(z[i]) : 0.0;   /* (60) */
     }
 }
 
 static void reset_states(ModelData *d)
 {
     for (int i = 0; i < 2; i++) {
-        d->r[J(VR_varpi1, i)] = d->r[J(VR_varpi01, i)];
-        d->r[J(VR_chi_hat1, i)] = d->r[J(VR_chi01, i)];
+        d->r[J(VR_varpi_state1, i)] = d->r[J(VR_varpi01, i)];
+        d->r[J(VR_chi_hat_state1, i)] = d->r[J(VR_chi01, i)];
     }
 }
 

@@ -205,6 +205,18 @@
     <!-- 59 --><ScalarVariable name="uA[2]" valueReference="45" description="adaptive part of (59), joint 2" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
+    <!-- 60 --><ScalarVariable name="varpi_state[1]" valueReference="70" description="state of varpi: the value of the next sample taken, joint 1" causality="local" variability="discrete" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 61 --><ScalarVariable name="varpi_state[2]" valueReference="71" description="state of varpi: the value of the next sample taken, joint 2" causality="local" variability="discrete" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 62 --><ScalarVariable name="chi_hat_state[1]" valueReference="72" description="state of chi_hat: the value of the next sample taken, joint 1" causality="local" variability="discrete" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- 63 --><ScalarVariable name="chi_hat_state[2]" valueReference="73" description="state of chi_hat: the value of the next sample taken, joint 2" causality="local" variability="discrete" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

@@ -83,6 +83,8 @@ static double bound(const ModelData *d, const double dq[2])
 
 static void adapt(ModelData *d, const double S[2], const double dq[2]) { (void)d; (void)S; (void)dq; }
 
+static void estimate_outputs(ModelData *d) { (void)d; }
+
 static void reset_estimates(ModelData *d) { (void)d; }
 
 #include "ism.h"

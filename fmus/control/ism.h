@@ -3,6 +3,7 @@
  * which define, before including it:
  *   static double bound(const ModelData *d, const double dq[2]);   k0 + k1 ||dq||^2 of (30) or (46)
  *   static void adapt(ModelData *d, const double S[2], const double dq[2]);   estimates, one sample
+ *   static void estimate_outputs(ModelData *d);   the estimates used at this sample, as outputs
  *   static void reset_estimates(ModelData *d);
  * The states e_s, mu_I (and the estimates) advance by forward Euler at samplingPeriod. */
 #ifndef AFTC_ISM_H
@@ -126,6 +127,7 @@ static void law(ModelData *d, bool advance)
     }
     r[VR_w] = w;
     r[VR_coupling_residual] = (w_check - w) * hypot(b[0], b[1]);
+    estimate_outputs(d);
     if (!advance) return;
     for (int i = 0; i < 2; i++) {
         r[J(VR_tau2_prev1, i)] = tau2[i];
