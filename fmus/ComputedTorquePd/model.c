@@ -13,52 +13,6 @@
 #include "sampled.h"
 #include "nominal.h"
 
-/* BEGIN variable table (generated from the controller's parameter list) */
-const RealVar REAL_VARS[N_REALS] = {
-    [VR_q1] = {"q[1]", VAR_INPUT, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_q2] = {"q[2]", VAR_INPUT, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_dq1] = {"dq[1]", VAR_INPUT, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_dq2] = {"dq[2]", VAR_INPUT, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_qRef1] = {"qRef[1]", VAR_INPUT, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_qRef2] = {"qRef[2]", VAR_INPUT, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_dqRef1] = {"dqRef[1]", VAR_INPUT, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_dqRef2] = {"dqRef[2]", VAR_INPUT, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_ddqRef1] = {"ddqRef[1]", VAR_INPUT, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_ddqRef2] = {"ddqRef[2]", VAR_INPUT, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_tau1] = {"tau[1]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_tau2] = {"tau[2]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_e1] = {"e[1]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_e2] = {"e[2]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_de1] = {"de[1]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_de2] = {"de[2]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_Kp1] = {"Kp[1]", VAR_LOCAL, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_Kp2] = {"Kp[2]", VAR_LOCAL, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_Kd1] = {"Kd[1]", VAR_LOCAL, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_Kd2] = {"Kd[2]", VAR_LOCAL, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_q_e1] = {"q_e[1]", VAR_PARAMETER, 10000.0, 0.0, INFINITY, true, false},
-    [VR_q_e2] = {"q_e[2]", VAR_PARAMETER, 10000.0, 0.0, INFINITY, true, false},
-    [VR_q_de1] = {"q_de[1]", VAR_PARAMETER, 0.0, 0.0, INFINITY, false, false},
-    [VR_q_de2] = {"q_de[2]", VAR_PARAMETER, 0.0, 0.0, INFINITY, false, false},
-    [VR_r_u1] = {"r_u[1]", VAR_PARAMETER, 1.0, 0.0, INFINITY, true, false},
-    [VR_r_u2] = {"r_u[2]", VAR_PARAMETER, 1.0, 0.0, INFINITY, true, false},
-    [VR_m1] = {"m1", VAR_PARAMETER, 0.4, 0.0, INFINITY, true, false},
-    [VR_m2] = {"m2", VAR_PARAMETER, 1.2, 0.0, INFINITY, true, false},
-    [VR_l1] = {"l1", VAR_PARAMETER, 1.0, 0.0, INFINITY, true, false},
-    [VR_l2] = {"l2", VAR_PARAMETER, 0.8, 0.0, INFINITY, true, false},
-    [VR_J1] = {"J1", VAR_PARAMETER, 5.0, 0.0, INFINITY, false, false},
-    [VR_J2] = {"J2", VAR_PARAMETER, 5.0, 0.0, INFINITY, false, false},
-    [VR_g] = {"g", VAR_PARAMETER, 9.8, -INFINITY, INFINITY, false, false},
-    [VR_samplingPeriod] = {"samplingPeriod", VAR_PARAMETER, 0.001, 0.0, INFINITY, true, false},
-};
-
-const BoolVar BOOL_VARS[N_BOOLEANS] = {
-    [VB_coriolis_as_printed] = {"coriolis_as_printed", VAR_PARAMETER, false},
-};
-
-const fmi2ValueReference STATE_VRS[1] = {0};
-const fmi2ValueReference DERIVATIVE_VRS[1] = {0};
-/* END variable table */
-
 #define J(vr, i) ((vr) + (i))
 
 /* The LQR gains of e'' = v: with P the Riccati solution, K = [p12, p22]/r_u,
