@@ -407,3 +407,22 @@ def test_delayed_coupling_accepts_what_the_solved_one_refuses():
             expected = python.step(k * 1e-3, aftc_inputs(k))
             assert np.allclose(got, expected, rtol=REPLAY, atol=1e-300), k
             fmu.fmu.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
+
+
+@pytest.mark.parametrize("override, message", [
+    ("components.controller.parameters.kappa=1.5",
+     "components.controller.parameters.kappa: refused by the FMU: fmi2SetReal: kappa = 1.5: must be in (0, 1)"),
+    ("components.controller.parameters.gb2=0.05",
+     "components.controller: fmi2ExitInitializationMode refused the parameters or start values: "
+     "fmi2ExitInitializationMode: gb1 = 0.09, gb2 = 0.05: the bounds (12) must satisfy gb1 < gb2"),
+])
+def test_cosim_validate_names_the_refused_parameter_in_one_line(override, message):
+    """A scenario with a bad controller parameter: exit 2, one line, no traceback."""
+    import subprocess
+
+    run = subprocess.run([str(ROOT / ".venv" / "bin" / "cosim"), "validate",
+                          str(scenario_file("section5_fmu", "aftc_ism")), "--set", override],
+                         capture_output=True, text=True, cwd=ROOT, timeout=120)
+    assert run.returncode == 2, run.stderr
+    lines = run.stderr.strip().splitlines()
+    assert len(lines) == 1 and message in lines[0], run.stderr
