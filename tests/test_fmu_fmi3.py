@@ -158,3 +158,49 @@ def test_binary_exports_only_the_fmi3_functions(name, tmp_path):
                          capture_output=True, text=True, check=True).stdout
     symbols = {line.split()[-1] for line in out.splitlines() if line.strip()}
     assert symbols == fmi3_function_names(), sorted(symbols ^ fmi3_function_names())
+
+
+# --- refusals: the FMI 2.0 twin's rules, in FMI 3.0 calls --------------------------------------
+
+
+@pytest.fixture
+def arm3_instantiated(tmp_path):
+    md = read_model_description(str(fmu3("TwoLinkArm")))
+    fmu = FMU3Slave(guid=md.guid, unzipDirectory=extract(str(fmu3("TwoLinkArm")), unzipdir=str(tmp_path)),
+                    modelIdentifier="TwoLinkArm", instanceName="arm")
+    messages = []
+    fmu.instantiate(logMessage=lambda env, status, category, message: messages.append(message.decode()))
+    yield fmu, {v.name: v.valueReference for v in md.modelVariables}, messages
+    fmu.freeInstance()
+
+
+@pytest.mark.parametrize("name, value, message", [
+    ("m1", 0.0, "fmi3SetFloat64: m1 = 0: must be > 0"),
+    ("m1", float("nan"), "fmi3SetFloat64: m1 = nan: must be > 0"),
+    ("rtol", 1.0, "fmi3SetFloat64: rtol = 1: must be in (0, 1)"),
+    ("time", 1.0, "fmi3SetFloat64: time (independent variable) cannot be set"),
+])
+def test_a_refused_value_is_named_in_one_message(arm3_instantiated, name, value, message):
+    from fmpy.fmi1 import FMICallException
+    fmu, vrs, messages = arm3_instantiated
+    with pytest.raises(FMICallException):
+        fmu.setFloat64([vrs[name]], [value])
+    assert messages[-1] == message
+
+
+def test_unknown_value_references_and_event_mode_are_refused(arm3_instantiated, tmp_path):
+    from fmpy.fmi1 import FMICallException
+    fmu, vrs, messages = arm3_instantiated
+    with pytest.raises(FMICallException):
+        fmu.getFloat64([15])
+    with pytest.raises(FMICallException):
+        fmu.setBoolean([0], [True])  # FMI 2.0's Boolean vr 0 is 1000 here
+    assert messages[-1] == "fmi3SetBoolean: no Boolean variable has value reference 0"
+    fmu.setBoolean([vrs["disturbance"]], [True])
+    fmu.enterInitializationMode(startTime=0.0)
+    assert fmu.getBoolean([vrs["disturbance"]]) == [True]
+    other = FMU3Slave(guid=read_model_description(str(fmu3("TwoLinkArm"))).guid,
+                      unzipDirectory=extract(str(fmu3("TwoLinkArm")), unzipdir=str(tmp_path / "b")),
+                      modelIdentifier="TwoLinkArm", instanceName="b")
+    with pytest.raises(Exception, match="Failed to instantiate"):
+        other.instantiate(eventModeUsed=True, logMessage=lambda *a: None)
