@@ -6,7 +6,9 @@ VENV    := .venv
 PY      := $(VENV)/bin/python
 STAMP   := $(VENV)/.installed
 # Every FMU: one folder fmus/<Model>/ with model.toml and model.c (fmus/README.md).
-MODELS  := TwoLinkArm HarmonicDrive ActuatorFault
+PLANTS  := TwoLinkArm HarmonicDrive ActuatorFault
+CONTROLLERS := AftcIsm RftcIsm Anftsmc Fibc ComputedTorquePd Reference57 Reference68 EncoderSensor
+MODELS  := $(PLANTS) $(CONTROLLERS)
 
 CC      ?= gcc
 CFLAGS  := -std=c99 -O2 -fPIC -Wall -Wextra -Werror -pedantic
@@ -20,11 +22,13 @@ FUZZERS := $(MODELS:%=$(BUILD)/asan/fuzz_%)
 COMMON  := fmus/common/fmu2.c fmus/common/fmi2_glue.c fmus/common/instance.c fmus/common/dp54.c fmus/common/model.h \
            fmus/common/fmi2Functions.h
 COMMON3 := fmus/common/fmu3.c fmus/common/fmi3_glue.c fmus/common/instance.c fmus/common/dp54.c fmus/common/model.h
+# What the controller FMUs share: the sample clock, the nominal arm, the ISM law (fmus/README.md).
+CONTROL := $(wildcard fmus/control/*.h)
 GEN      = $(BUILD)/$*/gen
 # generationDateAndTime: the last commit's date, so that a rebuild of a commit is reproducible.
 GEN_DATE := $(shell TZ=UTC git log -1 --format=%cd --date=format-local:%Y-%m-%dT%H:%M:%SZ 2>/dev/null)
 DATE_STAMP := $(BUILD)/generation-date
-FMU_INC  = -Ifmus/common -I$(GEN) -Ifmus/$* -I$(FMI_INC)
+FMU_INC  = -Ifmus/common -Ifmus/control -I$(GEN) -Ifmus/$* -I$(FMI_INC)
 FMU_CFLAGS := $(CFLAGS) -fvisibility=hidden
 
 # Windows binaries, cross-compiled when the compiler is present (Debian: gcc-mingw-w64-x86-64).
@@ -80,11 +84,11 @@ $(DATE_STAMP): FORCE
 	@mkdir -p $(dir $@)
 	@echo '$(GEN_DATE)' | cmp -s - $@ || echo '$(GEN_DATE)' > $@
 
-$(BUILD)/lib/%.so: fmus/%/model.c $(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(COMMON)
+$(BUILD)/lib/%.so: fmus/%/model.c $(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(COMMON) $(CONTROL)
 	@mkdir -p $(dir $@)
 	$(CC) $(FMU_CFLAGS) -shared $(FMU_INC) -o $@ fmus/common/fmu2.c -lm
 
-$(BUILD)/win64/%.dll: fmus/%/model.c $(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(COMMON)
+$(BUILD)/win64/%.dll: fmus/%/model.c $(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(COMMON) $(CONTROL)
 	@mkdir -p $(dir $@)
 	$(MINGW) $(WIN_CFLAGS) -shared -s -static-libgcc $(FMU_INC) -o $@ fmus/common/fmu2.c -lm
 
@@ -94,17 +98,17 @@ $(DIST)/%.fmu: $(BINARIES) $(BUILD)/%/gen/modelDescription.xml
 	cp $(BUILD)/lib/$*.so $(BUILD)/$*/binaries/linux64/$*.so
 	$(if $(HAVE_MINGW),mkdir -p $(BUILD)/$*/binaries/win64 && cp $(BUILD)/win64/$*.dll $(BUILD)/$*/binaries/win64/$*.dll)
 	cp $(GEN)/modelDescription.xml $(BUILD)/$*/modelDescription.xml
-	cp $(COMMON) fmus/$*/model.c $(GEN)/config.h $(GEN)/variables.c \
+	cp $(COMMON) $(CONTROL) fmus/$*/model.c $(GEN)/config.h $(GEN)/variables.c \
 	   $(FMI_INC)/fmi2FunctionTypes.h $(FMI_INC)/fmi2TypesPlatform.h $(BUILD)/$*/sources/
 	rm -f $@
 	cd $(BUILD)/$* && ../../../$(PY) -m zipfile -c ../../../$@ modelDescription.xml binaries sources
 
 # FMI 3.0 twins: the same model through fmus/common/fmu3.c, in fmus/dist/fmi3/.
-$(BUILD)/lib3/%.so: fmus/%/model.c $(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(COMMON3)
+$(BUILD)/lib3/%.so: fmus/%/model.c $(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(COMMON3) $(CONTROL)
 	@mkdir -p $(dir $@)
 	$(CC) $(FMU_CFLAGS) -shared $(FMU_INC) -o $@ fmus/common/fmu3.c -lm
 
-$(BUILD)/win64-3/%.dll: fmus/%/model.c $(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(COMMON3)
+$(BUILD)/win64-3/%.dll: fmus/%/model.c $(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(COMMON3) $(CONTROL)
 	@mkdir -p $(dir $@)
 	$(MINGW) $(WIN_CFLAGS) -shared -s -static-libgcc $(FMU_INC) -o $@ fmus/common/fmu3.c -lm
 
@@ -114,7 +118,7 @@ $(DIST)/fmi3/%.fmu: $(BINARIES3) $(BUILD)/%/gen/fmi3/modelDescription.xml $(BUIL
 	cp $(BUILD)/lib3/$*.so $(BUILD)/fmi3/$*/binaries/x86_64-linux/$*.so
 	$(if $(HAVE_MINGW),mkdir -p $(BUILD)/fmi3/$*/binaries/x86_64-windows && cp $(BUILD)/win64-3/$*.dll $(BUILD)/fmi3/$*/binaries/x86_64-windows/$*.dll)
 	cp $(GEN)/fmi3/modelDescription.xml $(BUILD)/fmi3/$*/modelDescription.xml
-	cp $(COMMON3) fmus/$*/model.c $(GEN)/config.h $(GEN)/variables.c $(GEN)/fmi3/buildDescription.xml \
+	cp $(COMMON3) $(CONTROL) fmus/$*/model.c $(GEN)/config.h $(GEN)/variables.c $(GEN)/fmi3/buildDescription.xml \
 	   $(FMI_INC)/fmi3Functions.h $(FMI_INC)/fmi3FunctionTypes.h $(FMI_INC)/fmi3PlatformTypes.h \
 	   $(BUILD)/fmi3/$*/sources/
 	rm -f $@
@@ -148,7 +152,7 @@ $(FMI_SIM):
 # Sanitizer builds: a randomized FMI call-sequence driver linked with each model.
 asan: $(FUZZERS)
 
-$(BUILD)/asan/fuzz_%: tests/fuzz/fmi_fuzz.c fmus/%/model.c $(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(COMMON)
+$(BUILD)/asan/fuzz_%: tests/fuzz/fmi_fuzz.c fmus/%/model.c $(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(COMMON) $(CONTROL)
 	@mkdir -p $(dir $@)
 	$(CC) $(ASFLAGS) $(FMU_INC) -o $@ tests/fuzz/fmi_fuzz.c fmus/common/fmu2.c -lm
 

@@ -46,7 +46,8 @@ GENERATION_TOOL = "AFTC co-simulation fmus/generate.py"
 # FMI 3.0 value references: Float64 as in FMI 2.0, time and the Booleans above every Real.
 FMI3_TIME_VR = 999
 FMI3_BOOLEAN_VR_BASE = 1000
-MODEL_KEYS = {"identifier", "modelName", "guid", "description", "aux", "eventIndicators"}
+MODEL_KEYS = {"identifier", "modelName", "guid", "description", "aux", "eventIndicators", "interfaces"}
+INTERFACES = ("ModelExchange", "CoSimulation")
 VARIABLE_KEYS = {"name", "size", "vr", "type", "causality", "variability", "initial", "unit",
                  "displayUnit", "start", "min", "max", "above", "below", "state", "der", "depends",
                  "description"}
@@ -114,6 +115,7 @@ class Model:
     description: str
     aux: int
     event_indicators: int
+    interfaces: tuple
     experiment: dict
     entries: list[Entry]
     scalars: list[Scalar]
@@ -161,6 +163,7 @@ def load(folder: Path) -> Model:
         s.index = i + 1
     model = Model(folder, head["identifier"], head["modelName"], head["guid"], head["description"],
                   _count(head, "aux", where), _count(head, "eventIndicators", where),
+                  _interfaces(head, where),
                   _experiment(data.get("experiment", {}), where), entries, scalars)
     _check_model(model, where)
     model.metadata = project_metadata(folder.parent)
@@ -185,6 +188,14 @@ def _count(head: dict, key: str, where: str) -> int:
     if not isinstance(value, int) or isinstance(value, bool) or value < 0:
         raise TableError(f"{where}: model.{key}: a non-negative integer is required")
     return value
+
+
+def _interfaces(head: dict, where: str) -> tuple:
+    """model.interfaces: the FMI interfaces the FMU declares (default both)."""
+    value = head.get("interfaces", list(INTERFACES))
+    if not (isinstance(value, list) and value and all(v in INTERFACES for v in value)):
+        raise TableError(f"{where}: model.interfaces: a non-empty list of {', '.join(INTERFACES)} is required")
+    return tuple(value)
 
 
 def _experiment(raw: dict, where: str) -> dict:
@@ -519,14 +530,14 @@ def model_description_2(model: Model, date: str | None) -> str:
             license=model.metadata["license"], generationTool=GENERATION_TOOL,
             generationDateAndTime=date, variableNamingConvention="structured",
             numberOfEventIndicators=model.event_indicators) + ">",
-        f"  <ModelExchange{attrs(modelIdentifier=model.identifier, completedIntegratorStepNotNeeded='true')}"
-        f"{capabilities}>",
-        f"    {sources}", "  </ModelExchange>",
-        "  <CoSimulation" + attrs(
+        *([f"  <ModelExchange{attrs(modelIdentifier=model.identifier, completedIntegratorStepNotNeeded='true')}"
+           f"{capabilities}>", f"    {sources}", "  </ModelExchange>"]
+          if "ModelExchange" in model.interfaces else []),
+        *(["  <CoSimulation" + attrs(
             modelIdentifier=model.identifier, canHandleVariableCommunicationStepSize="true",
             canInterpolateInputs="false", maxOutputDerivativeOrder="0",
-            canRunAsynchronuously="false") + f"{capabilities}>",
-        f"    {sources}", "  </CoSimulation>",
+            canRunAsynchronuously="false") + f"{capabilities}>", f"    {sources}", "  </CoSimulation>"]
+          if "CoSimulation" in model.interfaces else []),
         *unit_definitions(model),
         "  <LogCategories>",
         '    <Category name="logStatusError" description="Errors: the call, the variable and the value"/>',
@@ -599,10 +610,10 @@ def model_description_3(model: Model, date: str | None) -> str:
             version=model.metadata["version"], copyright=model.metadata["copyright"],
             license=model.metadata["license"], generationTool=GENERATION_TOOL,
             generationDateAndTime=date, variableNamingConvention="structured") + ">",
-        f"  <ModelExchange{attrs(modelIdentifier=model.identifier, needsCompletedIntegratorStep='false')}"
-        f"{capabilities}/>",
-        f"  <CoSimulation{attrs(modelIdentifier=model.identifier, canHandleVariableCommunicationStepSize='true', hasEventMode='false')}"
-        f"{capabilities}/>",
+        *([f"  <ModelExchange{attrs(modelIdentifier=model.identifier, needsCompletedIntegratorStep='false')}"
+           f"{capabilities}/>"] if "ModelExchange" in model.interfaces else []),
+        *([f"  <CoSimulation{attrs(modelIdentifier=model.identifier, canHandleVariableCommunicationStepSize='true', hasEventMode='false')}"
+           f"{capabilities}/>"] if "CoSimulation" in model.interfaces else []),
         *units,
         "  <LogCategories>",
         '    <Category name="logStatusError" description="Errors: the call, the variable and the value"/>',

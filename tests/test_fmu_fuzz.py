@@ -1,6 +1,6 @@
 """Randomized FMI call sequences under AddressSanitizer and UndefinedBehaviorSanitizer.
 
-tests/fuzz/fmi_fuzz.c is linked directly with the glue and one model by `make asan`
+tests/fuzz/fmi_fuzz.c is linked directly with the glue and one model (plants and controllers) by `make asan`
 (fmus/build/asan/fuzz_<Model>). Each fuzzer runs for a few seeds; it must exit 0 and the
 sanitizers must report nothing (memory errors, undefined behaviour, leaks at exit).
 """

@@ -24,7 +24,7 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from conftest import MODELS, fmu_file  # noqa: E402
+from conftest import PLANTS, fmu_file  # noqa: E402
 
 H_NS = 1_000_000          # communication step, ns (libcosim's integer time)
 H = H_NS * 1e-9
@@ -123,7 +123,7 @@ def run_fmpy(name: str) -> tuple[list[str], np.ndarray]:
     return watched, np.array(rows)
 
 
-@pytest.mark.parametrize("name", MODELS)
+@pytest.mark.parametrize("name", PLANTS)
 def test_libcosim_and_fmpy_agree(name):
     """Every output and local variable after every step agrees to 1e-9 between the masters."""
     child = subprocess.run([sys.executable, __file__, name], capture_output=True, text=True,

@@ -53,12 +53,14 @@ def test_fmpy_validate_finds_no_problem(name):
 
 @pytest.mark.parametrize("name", MODELS)
 def test_capabilities(name):
-    """Both interfaces, with FMU state get/set and serialization and a variable step."""
+    """The interfaces of the table (both, or Co-Simulation for a sampled controller), with FMU
+    state get/set and serialization and a variable step."""
     md = model_description(name)
     assert md.fmiVersion == "2.0"
-    assert md.coSimulation is not None and md.modelExchange is not None
+    assert md.coSimulation is not None
+    assert (md.modelExchange is not None) == ("ModelExchange" in model_table(name).interfaces)
     cs = md.coSimulation
-    for interface in (cs, md.modelExchange):
+    for interface in (i for i in (cs, md.modelExchange) if i is not None):
         assert interface.canGetAndSetFMUstate, interface.modelIdentifier
         assert interface.canSerializeFMUstate, interface.modelIdentifier
         assert not interface.providesDirectionalDerivative, interface.modelIdentifier
@@ -87,7 +89,8 @@ def test_model_description_declares_the_model_table(name):
             assert v.start == (None if s.start is None else repr(s.start)), s.name
         else:
             assert v.start == (None if s.start is None else str(s.start).lower()), s.name
-    assert md.coSimulation.modelIdentifier == md.modelExchange.modelIdentifier == table.identifier
+    for interface in (i for i in (md.coSimulation, md.modelExchange) if i is not None):
+        assert interface.modelIdentifier == table.identifier
     assert (md.modelName, md.guid, md.description) == (table.model_name, table.guid, table.description)
 
 
@@ -127,7 +130,7 @@ def test_docs_tables_are_generated_from_the_model_tables():
     assert run.returncode == 0, run.stderr
 
 
-@pytest.mark.parametrize("name", MODELS)
+@pytest.mark.parametrize("name", sorted(DEFAULTS))  # the controllers: tests/test_fmu_controllers.py
 def test_parameter_defaults_match_the_model_table(name):
     """Start values of parameters and inputs are the table's defaults (Section 5, (56), (58))."""
     md = model_description(name)
