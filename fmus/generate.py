@@ -90,10 +90,11 @@ class Scalar:
 
     @property
     def c_name(self) -> str:
-        """The enum constant's suffix: q[1] -> q1, der(tauLag[2]) -> derTauLag2."""
+        """The enum constant's suffix: q[1] -> q1, der(tauLag[2]) -> derTauLag2,
+        nominal.m1 -> nominal_m1."""
         inner = re.fullmatch(r"der\((.*)\)", self.name)
         base = self.name if not inner else "der" + inner.group(1)[0].upper() + inner.group(1)[1:]
-        return re.sub(r"\[(\d+)\]", r"\1", base)
+        return re.sub(r"\[(\d+)\]", r"\1", base).replace(".", "_")
 
 
 @dataclass
@@ -213,8 +214,8 @@ def _entry(raw: dict, where: str) -> Entry:
         if key not in VARIABLE_KEYS:
             raise TableError(f"{where}: {key}: unknown field")
     name = raw.get("name")
-    if not isinstance(name, str) or not re.fullmatch(r"(der\()?[A-Za-z_]\w*\)?", name):
-        raise TableError(f"{where}: name: {name!r} is not an identifier or der(identifier)")
+    if not isinstance(name, str) or not re.fullmatch(r"(der\()?[A-Za-z_]\w*(\.[A-Za-z_]\w*)*\)?", name):
+        raise TableError(f"{where}: name: {name!r} is not an identifier (dotted for a record member) or der(identifier)")
     where = f"{where.rsplit(': ', 1)[0]}: {name}"
     size = raw.get("size")
     if size is not None and (not isinstance(size, int) or isinstance(size, bool) or size < 1):

@@ -4,7 +4,7 @@
   scenario of ``scenarios/section5`` (Table 1 gains) or ``scenarios/section6`` (Table 3 gains)
   are fed again, sample by sample, to a fresh Python instance and to the C FMU; every output
   agrees to 1e-12 relative at every sample. The references are compared at every communication
-  point with ``cosim.sources``.
+  point with ``cosim.aftc.references``.
 - Closed loop: ``scenarios/section{5,6}_fmu/<law>.yaml`` (every component an FMU) against the
   Python scenarios: the smooth laws' metrics to 1e-3 relative; the switching laws AFTC-ISM and
   RFTC-ISM within the spread that a few ulp of q(0) produce in the Python loop itself.
@@ -27,14 +27,15 @@ import pytest
 from conftest import ROOT
 from fmu_helpers import FMICallException, FmuDriver, model_description
 
-from cosim.build import build
-from cosim.controllers import CONTROLLERS
-from cosim.controllers.pd import design_gains
-from cosim.fmu import expand_array
-from cosim.metrics import compute
-from cosim.scenario import load
-from cosim.sensors import EncoderSensor
-from cosim.sources import Reference57, Reference68
+from cosim.engine.build import build
+from cosim.aftc.controllers import CONTROLLERS
+from cosim.aftc.controllers.pd import design_gains
+from cosim.aftc.arm import NOMINAL
+from cosim.engine.fmu import expand_setting
+from cosim.aftc.indexes import compute
+from cosim.engine.scenario import load
+from cosim.aftc.sensors import EncoderSensor
+from cosim.aftc.references import Reference57, Reference68
 
 pytestmark = pytest.mark.filterwarnings("ignore:Anftsmc.*violates a > b:UserWarning")
 
@@ -84,7 +85,7 @@ def fmu_settings(section: str, law: str, component: str) -> dict:
     """The scalar parameters of ``component`` in the all-FMU scenario, arrays expanded."""
     spec = load(scenario_file(f"{section}_fmu", law)).components[component]
     known = {v.name for v in model_description(Path(spec.fmu).stem).modelVariables}
-    return dict(pair for name, value in spec.parameters.items() for pair in expand_array(name, value, known))
+    return dict(pair for name, value in spec.parameters.items() for pair in expand_setting(name, value, known))
 
 
 def fmu_replay(model: str, settings: dict, t, period: float, input_names, u, output_names) -> np.ndarray:
@@ -196,7 +197,8 @@ def test_references_agree_with_the_python_sources(model, source):
 
 def metrics_of(section: str, law: str, overrides: tuple = ()) -> dict[str, float]:
     built, result, _ = python_run(section, law, overrides)
-    return compute(result, built.metrics, built.window)
+    binding = built.bindings["metrics"]
+    return compute(result, binding.signals, binding.window)
 
 
 def ulp_runs(section: str, law: str, steps=(-4, -3, -2, -1, 1, 2, 3, 4)) -> list[dict[str, float]]:
@@ -341,10 +343,12 @@ def test_parameters_and_defaults_are_the_python_classes(model):
             continue
         base = name.split("[")[0]
         option = next((o for o, (flag, _) in OPTIONS.items() if flag == name), None)
-        key = option or base
+        key = option or base.split(".")[0]
         assert key in defaults, f"{model}: {name} is not a parameter of the class"
         seen.add(key)
         default = defaults[key]
+        if key == "nominal":  # the record nominal.m1 ... of the class's `nominal` mapping
+            default = dict(NOMINAL, coriolis_as_printed=False)[base.split(".")[1]]
         if option:
             assert variable.start in ("false", "true")
             assert OPTIONS[option][1][default] == (variable.start == "true"), name
@@ -365,7 +369,7 @@ BAD = [
     ("AftcIsm", {"vartheta0": -0.5}, "vartheta0 = -0.5: must be >= 0"),
     ("AftcIsm", {"samplingPeriod": 0.0}, "samplingPeriod = 0: must be > 0"),
     ("RftcIsm", {"k1": -1.0}, "k1 = -1: must be >= 0"),
-    ("RftcIsm", {"m2": float("nan")}, "m2 = nan: must be > 0"),
+    ("RftcIsm", {"nominal.m2": float("nan")}, "nominal.m2 = nan: must be > 0"),
     ("Anftsmc", {"b": 2.0}, "b = 2: must be in (1, 2)"),
     ("Anftsmc", {"a": 0.5}, "a = 0.5: must be >= 1"),
     ("Fibc", {"a": 1.0}, "a = 1: must be in (0, 1)"),

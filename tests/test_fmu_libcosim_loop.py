@@ -52,8 +52,8 @@ AGREEMENT = 1e-9
 
 def loop(law: str, overrides=()):
     """The FMU components and scalar links of scenarios/section5_fmu/<law>.yaml."""
-    from cosim.build import build
-    from cosim.scenario import load
+    from cosim.engine.build import build
+    from cosim.engine.scenario import load
 
     path = ROOT / "scenarios" / "section5_fmu" / f"{law}.yaml"
     built = build(load(path, list(overrides)), path)

@@ -1,5 +1,5 @@
 /* AftcIsm: AFTC-ISM, the ISM law (16)-(29) with the adaptive bound (45)-(47), as the Python class
- * cosim.controllers.AftcIsm: same parameters, outputs and operation order. The law shared with
+ * cosim.aftc.controllers.AftcIsm: same parameters, outputs and operation order. The law shared with
  * RFTC-ISM is fmus/control/ism.h; the sample clock fmus/control/sampled.h. */
 #include <math.h>
 

@@ -1,4 +1,4 @@
-/* Anftsmc: ANFTSMC (63)-(65), as the Python class cosim.controllers.Anftsmc: same parameters,
+/* Anftsmc: ANFTSMC (63)-(65), as the Python class cosim.aftc.controllers.Anftsmc: same parameters,
  * outputs and operation order.
  *
  *   S    = e + k1 Sig^a(e) + k2 Sig^b(de)                                           (63)

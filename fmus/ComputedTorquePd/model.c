@@ -1,5 +1,5 @@
 /* ComputedTorquePd: the computed-torque PD on the nominal model, as the Python class
- * cosim.controllers.ComputedTorquePd:
+ * cosim.aftc.controllers.ComputedTorquePd:
  *
  *   tau = M0(q) (ddqRef - Kp e - Kd de) + C0(q, dq) dq + G0(q)
  *

@@ -1,5 +1,5 @@
 /* EncoderSensor: the joint encoders of the Section 6 SCARA, as the Python class
- * cosim.sensors.EncoderSensor: an incremental encoder on each motor shaft read through the
+ * cosim.aftc.sensors.EncoderSensor: an incremental encoder on each motor shaft read through the
  * drive (joint resolution 2 pi/(counts_per_rev ratio)), the position quantized (floor, or to the
  * nearest count with quantizer_round), the velocity the backward difference of two quantized
  * samples through an optional first-order low-pass (cutoff_hz). The input is named qIn (the

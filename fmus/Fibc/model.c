@@ -1,4 +1,4 @@
-/* Fibc: FIBC (59)-(62), as the Python class cosim.controllers.Fibc: same parameters, outputs
+/* Fibc: FIBC (59)-(62), as the Python class cosim.aftc.controllers.Fibc: same parameters, outputs
  * and operation order (readings of phi2 and (62) as there; dphi1_printed selects the printed
  * form of (62), the class's dphi1_form = "printed").
  *

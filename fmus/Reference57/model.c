@@ -1,5 +1,5 @@
 /* Reference57: the desired trajectory (57) of Section 5 with its derivatives, as the Python
- * source cosim.sources.Reference57 (source: reference57):
+ * source cosim.aftc.references.Reference57 (source: reference57):
  *
  *   qRef1 = 1.25 - (7/5) e^-t + (7/20) e^-4t,   qRef2 = 1.25 + e^-t - (1/4) e^-4t      (57)
  *

@@ -1,5 +1,5 @@
 /* Reference68: the desired trajectory (68) of Section 6, as the Python source
- * cosim.sources.Reference68 (source: reference68):
+ * cosim.aftc.references.Reference68 (source: reference68):
  *
  *   qRef_i = amplitude_i sin(omega t + phase)                                          (68)
  *

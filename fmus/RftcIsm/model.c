@@ -1,5 +1,5 @@
 /* RftcIsm: RFTC-ISM, the ISM law (16)-(30) with the bound coefficients k0, k1 known, as the
- * Python class cosim.controllers.RftcIsm. The law shared with AFTC-ISM is fmus/control/ism.h;
+ * Python class cosim.aftc.controllers.RftcIsm. The law shared with AFTC-ISM is fmus/control/ism.h;
  * the sample clock fmus/control/sampled.h. */
 #include <math.h>
 

@@ -15,16 +15,16 @@ typedef struct { double W[6]; bool printed; } Nominal;
 static inline Nominal nominal_model(const ModelData *d)
 {
     const double *r = d->r;
-    const double m1 = r[VR_m1], m2 = r[VR_m2], l1 = r[VR_l1], l2 = r[VR_l2], g = r[VR_g];
+    const double m1 = r[VR_nominal_m1], m2 = r[VR_nominal_m2], l1 = r[VR_nominal_l1], l2 = r[VR_nominal_l2], g = r[VR_nominal_g];
     const double W3 = m2 * pow(l2, 2.0);
     Nominal n;
-    n.W[0] = (m1 + m2) * pow(l1, 2.0) + m2 * pow(l2, 2.0) + r[VR_J1];
+    n.W[0] = (m1 + m2) * pow(l1, 2.0) + m2 * pow(l2, 2.0) + r[VR_nominal_J1];
     n.W[1] = m2 * l1 * l2;
     n.W[2] = W3;
-    n.W[3] = W3 + r[VR_J2];
+    n.W[3] = W3 + r[VR_nominal_J2];
     n.W[4] = (m1 + m2) * l1 * g;
     n.W[5] = m2 * l2 * g;
-    n.printed = d->b[VB_coriolis_as_printed];
+    n.printed = d->b[VB_nominal_coriolis_as_printed];
     return n;
 }
 

@@ -53,13 +53,7 @@ components:
       gamma1: 0.5
       vartheta: 1.0          # (25): not given in the paper
       coupling_delayed: false   # (26)-(27) solved (Python: coupling: solve); true: delayed
-      m1: 4.8                # nominal model: 0.8 x the link masses, g = 0
-      m2: 3.2
-      l1: 0.4
-      l2: 0.3
-      J1: 5.0
-      J2: 5.0
-      g: 0.0
+      nominal: {m1: 4.8, m2: 3.2, l1: 0.4, l2: 0.3, J1: 5.0, J2: 5.0, g: 0.0}   # nominal model: 0.8 x the link masses, g = 0
 connections:
   - reference.qRef -> controller.qRef
   - reference.dqRef -> controller.dqRef

@@ -50,13 +50,7 @@ components:
       lambda0: 0.7
       lambda1: 0.7
       lambda2: 0.7
-      m1: 4.8                # nominal model: 0.8 x the link masses, g = 0
-      m2: 3.2
-      l1: 0.4
-      l2: 0.3
-      J1: 5.0
-      J2: 5.0
-      g: 0.0
+      nominal: {m1: 4.8, m2: 3.2, l1: 0.4, l2: 0.3, J1: 5.0, J2: 5.0, g: 0.0}   # nominal model: 0.8 x the link masses, g = 0
 connections:
   - reference.qRef -> controller.qRef
   - reference.dqRef -> controller.dqRef

@@ -79,6 +79,23 @@ def expand_array(name: str, value, known) -> list[tuple[str, object]]:
     return list(zip(elements, value))
 
 
+def expand_setting(name: str, value, known) -> list[tuple[str, object]]:
+    """:func:`expand_array`, and a mapping as a record: ``nominal: {m1: 4.8}`` gives
+    ``[("nominal.m1", 4.8)]``.
+
+    Raises
+    ------
+    KeyError
+        A name (the record member's, for a mapping) that is neither a scalar nor an array.
+    ValueError
+        As :func:`expand_array`.
+    """
+    if isinstance(value, dict):
+        return [pair for key, item in value.items()
+                for pair in expand_setting(f"{name}.{key}", item, known)]
+    return expand_array(name, value, known)
+
+
 def array_elements(name: str, known) -> list[str]:
     """The scalar names ``name[1]``, ``name[2]``, ... present in ``known``, in index order."""
     elements = []
@@ -182,14 +199,10 @@ class FmuComponent:
             Unknown variable, wrong kind, or a value of the wrong type.
         """
         where = f"{field}.{name}"
-        if isinstance(value, dict):
-            for key, item in value.items():
-                self.add_setting(field, f"{name}.{key}", item, kind)
-            return
         try:
-            pairs = expand_array(name, value, self.variables)
-        except KeyError:
-            raise ScenarioError(where, f"{self.path.name} has no variable '{name}'") from None
+            pairs = expand_setting(name, value, self.variables)
+        except KeyError as err:
+            raise ScenarioError(where, f"{self.path.name} has no variable '{err.args[0]}'") from None
         except ValueError as err:
             raise ScenarioError(where, f"'{name}' {err}") from None
         for scalar, item in pairs:
