@@ -40,7 +40,7 @@ def parser() -> argparse.ArgumentParser:
                                   "step functions described by a YAML scenario.")
     commands = top.add_subparsers(dest="command", required=True, metavar="COMMAND")
     run = commands.add_parser("run", help="run a scenario and write its results")
-    run.add_argument("scenario", type=Path, help="scenario YAML file")
+    run.add_argument("scenario", type=Path, help="scenario YAML file or SSP archive (.ssp)")
     run.add_argument("--out", type=Path, default=None,
                      help="output folder (default: results/<scenario name>)")
     run.add_argument("--set", dest="overrides", action="append", default=[], metavar="PATH=VALUE",
@@ -51,6 +51,11 @@ def parser() -> argparse.ArgumentParser:
     validate.add_argument("scenario", type=Path)
     validate.add_argument("--set", dest="overrides", action="append", default=[],
                           metavar="PATH=VALUE")
+    export = commands.add_parser("export-ssp", help="write an all-FMU scenario as an SSP 1.0 archive")
+    export.add_argument("scenario", type=Path)
+    export.add_argument("--out", type=Path, required=True, metavar="FILE.ssp")
+    export.add_argument("--set", dest="overrides", action="append", default=[],
+                        metavar="PATH=VALUE")
     info = commands.add_parser("info", help="describe an FMU's variables and dependencies")
     info.add_argument("fmu", type=Path)
     commands.add_parser("schema", help="print the scenario JSON Schema")
@@ -77,7 +82,8 @@ def _dispatch(argv: list) -> int:
         module, function, _ = DELEGATED[argv[0]]
         return getattr(importlib.import_module(module), function)(argv[1:])
     args = parser().parse_args(argv)
-    handlers = {"run": _run, "validate": _validate, "info": _info, "schema": _schema}
+    handlers = {"run": _run, "validate": _validate, "info": _info, "schema": _schema,
+                "export-ssp": _export_ssp}
     try:
         code = handlers[args.command](args)
     except ScenarioError as err:
@@ -150,6 +156,14 @@ def _run(args) -> int:
     print(f"{built.scenario.name}: {recording.steps} steps in {recording.wall_time:.2f} s, results in {out}")
     for name, value in outcome.metrics.items():
         print(f"  {name:5s} = {value:.6g}")
+    return EXIT_OK
+
+
+def _export_ssp(args) -> int:
+    """``cosim export-ssp``: the scenario's FMUs, connections and values as an SSP archive."""
+    from .engine.ssp import export
+    out = export(args.scenario, args.out, args.overrides)
+    print(f"{args.scenario}: written to {out}")
     return EXIT_OK
 
 

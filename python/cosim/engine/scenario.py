@@ -197,8 +197,10 @@ def load(path: str | Path, overrides=()) -> Scenario:
 
 
 def load_document(path: str | Path, overrides=()) -> dict:
-    """A scenario file's raw document with the ``--set`` overrides applied."""
-    document = read_yaml(path)
+    """A scenario file's raw document with the ``--set`` overrides applied (a YAML file, or an
+    SSP archive read by :mod:`cosim.engine.ssp`)."""
+    from . import ssp
+    document = ssp.read_document(path) if ssp.is_ssp(path) else read_yaml(path)
     if isinstance(document, dict):
         for assignment in overrides:
             apply_override(document, assignment)

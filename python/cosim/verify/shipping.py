@@ -15,6 +15,7 @@ from pathlib import Path
 
 from cosim.engine.documents import read_mapping
 from cosim.engine.paths import PathError, set_path
+from cosim.engine.ssp import is_ssp, read_document
 
 from .campaign import Campaign, CampaignError
 from .requirements import parse_requirements
@@ -151,7 +152,7 @@ def prepare_variants(campaign: Campaign, campaign_file: Path) -> list[VariantSet
     for i, variant in enumerate(campaign.variant_list()):
         base = variant.base if variant.base is not None else campaign.base
         file = (campaign_file.parent / base).resolve()
-        document = read_mapping(file)
+        document = read_document(file) if is_ssp(file) else read_mapping(file)
         for path, value in variant.set.items():
             try:
                 set_path(document, path, value)
