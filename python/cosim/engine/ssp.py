@@ -25,7 +25,6 @@ refused with one line naming the element.
 
 from __future__ import annotations
 
-import copy
 import hashlib
 import json
 import os
@@ -143,7 +142,7 @@ def _description(document: dict, scenario, built, resources) -> ET.Element:
         elements.append(_component(name, component, spec, resources[name][0], connected, units))
     if built.master.links:
         connections = ET.SubElement(system, _q(SSD, "Connections"))
-        for (dst, dst_var), (src, src_var) in _links_in_order(built):
+        for (dst, dst_var), (src, src_var) in built.master.links.items():
             ET.SubElement(connections, _q(SSD, "Connection"), {
                 "startElement": src, "startConnector": src_var,
                 "endElement": dst, "endConnector": dst_var})
@@ -157,12 +156,6 @@ def _tool() -> str:
     """The generationTool attribute."""
     from .. import __version__
     return f"aftc-cosim {__version__}"
-
-
-def _links_in_order(built) -> list:
-    """The scalar connections in the order of the scenario's connection list."""
-    order = {link: i for i, link in enumerate(built.master.links.items())}
-    return sorted(built.master.links.items(), key=lambda item: order[item])
 
 
 def _component(name, fmu, spec, member, connected, units) -> ET.Element:
@@ -406,7 +399,6 @@ class _Reader:
                 time.update(self.osp_algorithm(annotation))
             elif annotation.get("type") == COSIM_TYPE:
                 fields = self.cosim_fields(annotation)
-        fields = copy.deepcopy(fields)
         return {"time": time, **fields}
 
     def osp_algorithm(self, annotation) -> dict:
