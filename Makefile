@@ -5,7 +5,10 @@ PYTHON  ?= python3.11
 VENV    := .venv
 PY      := $(VENV)/bin/python
 STAMP   := $(VENV)/.installed
-MODELS  := TwoLinkArm HarmonicDrive ActuatorFault
+# Every FMU: one folder fmus/<Model>/ with model.toml and model.c (fmus/README.md).
+PLANTS  := TwoLinkArm HarmonicDrive ActuatorFault
+CONTROLLERS := AftcIsm RftcIsm Anftsmc Fibc ComputedTorquePd Reference57 Reference68 EncoderSensor
+MODELS  := $(PLANTS) $(CONTROLLERS)
 
 CC      ?= gcc
 CFLAGS  := -std=c99 -O2 -fPIC -Wall -Wextra -Werror -pedantic
@@ -15,14 +18,31 @@ BUILD   := fmus/build
 DIST    := fmus/dist
 FMUS    := $(MODELS:%=$(DIST)/%.fmu)
 FUZZERS := $(MODELS:%=$(BUILD)/asan/fuzz_%)
-COMMON  := fmus/common/fmi2_glue.c fmus/common/model.h
+# An FMU is one translation unit, fmus/common/fmu2.c, which includes the rest (fmus/README.md).
+COMMON  := fmus/common/fmu2.c fmus/common/fmi2_glue.c fmus/common/instance.c fmus/common/dp54.c fmus/common/model.h \
+           fmus/common/fmi2Functions.h
+# What the controller FMUs share: the sample clock, the nominal arm, the ISM law (fmus/README.md).
+CONTROL := $(wildcard fmus/control/*.h)
+GEN      = $(BUILD)/$*/gen
+# generationDateAndTime: the last commit's date, so that a rebuild of a commit is reproducible.
+GEN_DATE := $(shell TZ=UTC git log -1 --format=%cd --date=format-local:%Y-%m-%dT%H:%M:%SZ 2>/dev/null)
+DATE_STAMP := $(BUILD)/generation-date
+FMU_INC  = -Ifmus/common -Ifmus/control -I$(GEN) -Ifmus/$* -I$(FMI_INC)
+FMU_CFLAGS := $(CFLAGS) -fvisibility=hidden
+
+# Windows binaries, cross-compiled when the compiler is present (Debian: gcc-mingw-w64-x86-64).
+MINGW   ?= x86_64-w64-mingw32-gcc
+HAVE_MINGW := $(shell command -v $(MINGW) 2>/dev/null)
+WIN_CFLAGS := -std=c99 -O2 -Wall -Wextra -Werror -pedantic
+BINARIES = $(BUILD)/lib/%.so $(if $(HAVE_MINGW),$(BUILD)/win64/%.dll)
+DRIVERS := $(BUILD)/driver/fmi2_driver $(if $(HAVE_MINGW),$(BUILD)/driver/fmi2_driver.exe)
 KERNEL  := python/cosim/engine/_kernel$(shell $(PYTHON) -c "import sysconfig; print(sysconfig.get_config_var('EXT_SUFFIX'))")
 
-.PHONY: all venv fmus kernel asan run test paper benchmarks clean
+.PHONY: all venv fmus docs drivers kernel asan run test paper benchmarks clean FORCE
 
 all: fmus kernel
 
-.SECONDARY: $(MODELS:%=$(BUILD)/lib/%.so)
+.SECONDARY:
 
 venv: $(STAMP)
 
@@ -37,7 +57,12 @@ $(STAMP): requirements.lock pyproject.toml
 # The FMI 2.0 headers come from fmpy's c-code folder (see fmus/README.md).
 FMI_INC = $(shell $(PY) -c "import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), 'c-code'))")
 
-fmus: $(FMUS)
+fmus: $(FMUS) docs
+	@echo "fmus: built linux64$(if $(HAVE_MINGW), and win64,; skipped win64: $(MINGW) not found (Debian package gcc-mingw-w64-x86-64))"
+
+# The variable tables of docs/models.md, rewritten from fmus/*/model.toml.
+docs: $(STAMP)
+	$(PY) fmus/generate.py docs docs/models.md $(MODELS:%=fmus/%)
 
 # The master's compiled inner loop of FMU calls (python/cosim/engine/kernel.py), built by the
 # package's build backend (setup.py) as pip installs the package; rebuilt here when it changes.
@@ -46,33 +71,57 @@ kernel: $(KERNEL)
 $(KERNEL): python/cosim/engine/kernel.c setup.py $(STAMP)
 	$(PY) setup.py --quiet build_ext --inplace
 
-$(BUILD)/lib/%.so: fmus/%/model.c fmus/%/config.h $(COMMON) $(STAMP)
-	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) -shared -DFMI2_FUNCTION_PREFIX= -I$(FMI_INC) -Ifmus/common -Ifmus/$* \
-	    -o $@ fmus/common/fmi2_glue.c fmus/$*/model.c -lm
+# config.h, variables.c and modelDescription.xml, written from the model's table.
+$(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(BUILD)/%/gen/modelDescription.xml: \
+    fmus/%/model.toml fmus/fmus.toml pyproject.toml fmus/generate.py $(DATE_STAMP) $(STAMP)
+	$(PY) fmus/generate.py build fmus/$* $(GEN) $(GEN_DATE)
 
-$(DIST)/%.fmu: $(BUILD)/lib/%.so fmus/%/modelDescription.xml
+# Rewritten only when the last commit's date changes.
+$(DATE_STAMP): FORCE
+	@mkdir -p $(dir $@)
+	@echo '$(GEN_DATE)' | cmp -s - $@ || echo '$(GEN_DATE)' > $@
+
+$(BUILD)/lib/%.so: fmus/%/model.c $(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(COMMON) $(CONTROL)
+	@mkdir -p $(dir $@)
+	$(CC) $(FMU_CFLAGS) -shared $(FMU_INC) -o $@ fmus/common/fmu2.c -lm
+
+$(BUILD)/win64/%.dll: fmus/%/model.c $(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(COMMON) $(CONTROL)
+	@mkdir -p $(dir $@)
+	$(MINGW) $(WIN_CFLAGS) -shared -s -static-libgcc $(FMU_INC) -o $@ fmus/common/fmu2.c -lm
+
+$(DIST)/%.fmu: $(BINARIES) $(BUILD)/%/gen/modelDescription.xml
+	@rm -rf $(BUILD)/$*/binaries
 	@mkdir -p $(DIST) $(BUILD)/$*/sources $(BUILD)/$*/binaries/linux64
-	cp $< $(BUILD)/$*/binaries/linux64/$*.so
-	cp fmus/$*/modelDescription.xml $(BUILD)/$*/modelDescription.xml
-	cp fmus/common/fmi2_glue.c fmus/common/model.h fmus/$*/model.c fmus/$*/config.h \
-	   $(FMI_INC)/fmi2Functions.h $(FMI_INC)/fmi2FunctionTypes.h $(FMI_INC)/fmi2TypesPlatform.h \
-	   $(BUILD)/$*/sources/
+	cp $(BUILD)/lib/$*.so $(BUILD)/$*/binaries/linux64/$*.so
+	$(if $(HAVE_MINGW),mkdir -p $(BUILD)/$*/binaries/win64 && cp $(BUILD)/win64/$*.dll $(BUILD)/$*/binaries/win64/$*.dll)
+	cp $(GEN)/modelDescription.xml $(BUILD)/$*/modelDescription.xml
+	cp $(COMMON) $(CONTROL) fmus/$*/model.c $(GEN)/config.h $(GEN)/variables.c \
+	   $(FMI_INC)/fmi2FunctionTypes.h $(FMI_INC)/fmi2TypesPlatform.h $(BUILD)/$*/sources/
 	rm -f $@
 	cd $(BUILD)/$* && ../../../$(PY) -m zipfile -c ../../../$@ modelDescription.xml binaries sources
+
+# tests/driver/fmi2_driver.c: loads an FMU binary itself; the .exe runs the win64 DLLs under Wine.
+drivers: $(DRIVERS)
+
+$(BUILD)/driver/fmi2_driver: tests/driver/fmi2_driver.c $(STAMP)
+	@mkdir -p $(dir $@)
+	$(CC) $(WIN_CFLAGS) -I$(FMI_INC) -o $@ $< -ldl
+
+$(BUILD)/driver/fmi2_driver.exe: tests/driver/fmi2_driver.c $(STAMP)
+	@mkdir -p $(dir $@)
+	$(MINGW) $(WIN_CFLAGS) -D__USE_MINGW_ANSI_STDIO=1 -I$(FMI_INC) -o $@ $<
 
 # Sanitizer builds: a randomized FMI call-sequence driver linked with each model.
 asan: $(FUZZERS)
 
-$(BUILD)/asan/fuzz_%: tests/fuzz/fmi_fuzz.c fmus/%/model.c fmus/%/config.h $(COMMON) $(STAMP)
+$(BUILD)/asan/fuzz_%: tests/fuzz/fmi_fuzz.c fmus/%/model.c $(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(COMMON) $(CONTROL)
 	@mkdir -p $(dir $@)
-	$(CC) $(ASFLAGS) -I$(FMI_INC) -Ifmus/common -Ifmus/$* -o $@ \
-	    tests/fuzz/fmi_fuzz.c fmus/common/fmi2_glue.c fmus/$*/model.c -lm
+	$(CC) $(ASFLAGS) $(FMU_INC) -o $@ tests/fuzz/fmi_fuzz.c fmus/common/fmu2.c -lm
 
 run: $(STAMP) fmus kernel
 	$(VENV)/bin/cosim run scenarios/section5.yaml --out results/section5
 
-test: $(STAMP) fmus kernel asan
+test: $(STAMP) fmus kernel asan drivers
 	$(VENV)/bin/pytest -q
 
 paper: $(STAMP) fmus kernel
