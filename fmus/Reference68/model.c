@@ -3,7 +3,7 @@
  *
  *   qRef_i = amplitude_i sin(omega t + phase)                                          (68)
  *
- * with its first and second derivatives; the defaults are equations.md's reading,
+ * with its first and second derivatives; the defaults are docs/equations.md's reading,
  * qRef = [-(pi/4), pi/4] sin(0.5 t + pi/2). No inputs and no states: the outputs are the exact
  * values at the FMU's time, at every communication point (no sampling period). */
 #include <math.h>

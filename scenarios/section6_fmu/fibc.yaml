@@ -33,7 +33,7 @@ components:
     period: 0.002
     parameters: {counts_per_rev: 10000.0, ratio: [80.0, 50.0], quantizer_round: false, cutoff_hz: 0.0, samplingPeriod: 0.002}
   reference:
-    fmu: ../../fmus/dist/Reference68.fmu   # (68), equations.md's reading. The other reading (equations.md
+    fmu: ../../fmus/dist/Reference68.fmu   # (68), docs/equations.md's reading. The other reading (docs/equations.md
     # gives -(pi/2) sin(0.5 t + pi/4) for joint 1; joint 2 by symmetry) is
     # parameters: {amplitude: [-1.5707963267948966, 1.5707963267948966], phase: 0.7853981633974483}
   controller:
