@@ -456,6 +456,7 @@ def consistent_starts(scenario: Path) -> list[str]:
             for (dst, variable), (src, output) in built.master.links.items()]
 
 
+@pytest.mark.filterwarnings("ignore:metrics.window starts at 3 s")
 def test_section5_loop_in_libcosim_is_within_the_loops_own_rounding_spread(tmp_path):
     """The all-FMU AFTC-ISM loop of Section 5, exported and run in libcosim, against cosim's
     Jacobi master.
