@@ -115,7 +115,7 @@ def test_every_model_compiles_balanced_with_a_unit_on_every_real(name):
     structure = model.structure()
     assert structure.is_balanced and structure.is_matched, structure
     variables = [*model.states, *model.algebraics, *model.inputs, *model.outputs, *model.parameters]
-    booleans = {"coriolisAsPrinted", "disturbance", "stuck"}
+    booleans = {"coriolisAsPrinted", "disturbance", "stuck", "captureAtOnset"}
     missing = [v.name for v in variables if not v.unit and v.name.rpartition(".")[2] not in booleans]
     assert not missing, f"{name}: variables without a unit: {missing}"
 

@@ -9,7 +9,7 @@ model HarmonicDrive "Two joint drives: torque limit, first-order lag, gear ratio
   parameter Units.Torque fc[2] = {0, 0} "Coulomb friction torques";
   parameter Units.AngularVelocity dqSmooth = 0.01 "Smoothing speed of the Coulomb friction";
 
-  input Units.Torque tauRef[2] "Requested joint torques";
+  input Units.Torque tauRef[2](start = zeros(2)) "Requested joint torques";
   input Units.AngularVelocity dq[2] = zeros(2) "Joint speeds, for the friction";
 
   output Units.Torque tau[2] "Delivered joint torques";
@@ -38,7 +38,8 @@ equation
     tauMotor[i] = tauLag[i]/ratio[i];
     // the guard lets the assert on dqSmooth report a bad value before a division by zero does
     tau[i] = tauLag[i] - fv[i]*dq[i] - fc[i]*(if dqSmooth > 0 then tanh(dq[i]/dqSmooth) else 0);
-    saturated[i] = if abs(tauRef[i]) > tauMax[i] then 1 else 0;
+    // noEvent: a flag, read at each sample, that switches no equation
+    saturated[i] = if noEvent(abs(tauRef[i]) > tauMax[i]) then 1 else 0;
   end for;
 
   annotation (Documentation(info = "<html>

@@ -12,8 +12,11 @@ model ActuatorFault "Actuator faults per joint: loss of effectiveness (58), bias
   parameter Units.Time tOnset[2] = {8, 8} "Onset times of the faults";
   parameter Boolean stuck[2] = {false, false}
     "true: from the onset the actuator holds the torque it had at the onset";
+  parameter Boolean captureAtOnset = true
+    "false: no capture of the stuck torque (stuck must then be false), for an exporter without events"
+    annotation (Evaluate = true);
 
-  input Units.Torque tauIn[2] "Commanded joint torques";
+  input Units.Torque tauIn[2](start = zeros(2)) "Commanded joint torques";
   output Units.Torque tauOut[2] "Joint torques delivered";
   output Units.DimensionlessRatio gamma[2] "Actuator health in effect, the diagonal of Gamma(t)";
 
@@ -25,27 +28,36 @@ protected
 
 equation
   // One scalar when-equation per joint: the capture at each joint's own onset (and at the
-  // start, so that an onset at the start time is captured too).
-  when {initial(), time >= tOnset[1]} then
-    tauStuck1 = tauIn[1];
-  end when;
-  when {initial(), time >= tOnset[2]} then
-    tauStuck2 = tauIn[2];
-  end when;
+  // start, so that an onset at the start time is captured too). The capture is an event:
+  // captureAtOnset = false (fixed at translation) leaves it out for an event-free export.
+  if captureAtOnset then
+    when {initial(), time >= tOnset[1]} then
+      tauStuck1 = tauIn[1];
+    end when;
+    when {initial(), time >= tOnset[2]} then
+      tauStuck2 = tauIn[2];
+    end when;
+  else
+    tauStuck1 = 0;
+    tauStuck2 = 0;
+  end if;
   tauStuck = {tauStuck1, tauStuck2};
   for i in 1:2 loop
     assert(effectiveness[i] - abs(rippleAmplitude[i]) >= 0 and
       effectiveness[i] + abs(rippleAmplitude[i]) <= 1,
       "ActuatorFault: effectiveness +- |rippleAmplitude| must lie within [0, 1]");
+    assert(captureAtOnset or not stuck[i],
+      "ActuatorFault: stuck needs captureAtOnset = true (the capture at the onset is an event)");
   end for;
-  // (1), (58): tauOut = Gamma(t) tauIn (+ bias), one scalar equation per joint
-  gamma[1] = if time < tOnset[1] then 1 elseif stuck[1] then 0
+  // (1), (58): tauOut = Gamma(t) tauIn (+ bias), one scalar equation per joint. noEvent: the
+  // switch at the onset changes no state, so no event is needed to place it.
+  gamma[1] = if noEvent(time < tOnset[1]) then 1 elseif stuck[1] then 0
     else effectiveness[1] + rippleAmplitude[1]*sin(rippleOmega[1]*time);
-  gamma[2] = if time < tOnset[2] then 1 elseif stuck[2] then 0
+  gamma[2] = if noEvent(time < tOnset[2]) then 1 elseif stuck[2] then 0
     else effectiveness[2] + rippleAmplitude[2]*sin(rippleOmega[2]*time);
-  tauOut[1] = if time < tOnset[1] then tauIn[1] elseif stuck[1] then tauStuck1
+  tauOut[1] = if noEvent(time < tOnset[1]) then tauIn[1] elseif stuck[1] then tauStuck1
     else gamma[1]*tauIn[1] + bias[1];
-  tauOut[2] = if time < tOnset[2] then tauIn[2] elseif stuck[2] then tauStuck2
+  tauOut[2] = if noEvent(time < tOnset[2]) then tauIn[2] elseif stuck[2] then tauStuck2
     else gamma[2]*tauIn[2] + bias[2];
 
   annotation (Documentation(info = "<html>

@@ -19,7 +19,7 @@ model TwoLinkArm "Rigid two-link arm: M(q) ddq + C(q,dq) dq + G(q) = tau + d + d
     "false: the passivity-consistent Coriolis matrix; true: (53) as printed";
   parameter Boolean disturbance = false "true: the built-in disturbance (56) acts (dGen)";
 
-  input Units.Torque tau[2] "Joint torque delivered by the actuators";
+  input Units.Torque tau[2](start = zeros(2)) "Joint torque delivered by the actuators";
   input Units.Torque d[2] = zeros(2) "External disturbance torque";
 
   output Units.Angle q[2](start = zeros(2), each fixed = true) "Joint positions";
@@ -47,31 +47,30 @@ equation
   // (52)
   M = [W1 + 2*W2*cos(q[2]), W3 + W2*cos(q[2]);
        W3 + W2*cos(q[2]), W4];
-  if coriolisAsPrinted then
+  // if-expressions, not if-equations, so that both choices stay parameters of an exported FMU
+  C = if coriolisAsPrinted then
     // (53) as printed
-    C = [-W2*sin(q[2])*dq[1], -2*W2*sin(q[2])*dq[1];
-         0, W2*sin(q[2])*dq[2]];
+    [-W2*sin(q[2])*dq[1], -2*W2*sin(q[2])*dq[1];
+     0, W2*sin(q[2])*dq[2]]
   else
     // passivity-consistent form: der(M) - 2 C is skew-symmetric
-    C = [-W2*sin(q[2])*dq[2], -W2*sin(q[2])*(dq[1] + dq[2]);
-         W2*sin(q[2])*dq[1], 0];
-  end if;
+    [-W2*sin(q[2])*dq[2], -W2*sin(q[2])*(dq[1] + dq[2]);
+     W2*sin(q[2])*dq[1], 0];
   // (54)
   G = {W5*cos(q[1]) + W6*cos(q[1] + q[2]), W6*cos(q[1] + q[2])};
   // (56)
-  if disturbance then
-    dGen = {dAmp[1]*sin(dOmega[1]*time) + dAmpHF*sin(dOmegaHF*time),
-            dAmp[2]*cos(dOmega[2]*time) + dAmpHF*sin(dOmegaHF*time)};
-  else
-    dGen = zeros(2);
-  end if;
+  dGen = if disturbance then
+    {dAmp[1]*sin(dOmega[1]*time) + dAmpHF*sin(dOmegaHF*time),
+     dAmp[2]*cos(dOmega[2]*time) + dAmpHF*sin(dOmegaHF*time)}
+  else zeros(2);
   // (1)
   der(q) = dq;
   der(dq) = ddq;
   M*ddq + C*dq + G = tau + d + dGen;
   Ekin = 0.5*dq*M*dq;
 
-  annotation (Documentation(info = "<html>
+  annotation (experiment(StopTime = 20, Interval = 0.001, Tolerance = 1e-10),
+    Documentation(info = "<html>
 <p>The rigid two-link arm of the AFTC-ISM paper, equation (1):</p>
 <pre>  M(q) ddq + C(q, dq) dq + G(q) = tau + d + dGen(t)</pre>
 <p>with the inertia matrix (52), the Coriolis matrix (53) and the gravity vector (54), built
