@@ -82,3 +82,6 @@ benchmarks: $(STAMP) fmus kernel
 
 clean:
 	rm -rf $(BUILD) $(DIST) $(KERNEL) results
+
+# The FMUs exported from modelica/AFTC by rumoca: make exported, make export.
+include fmus/exported.mk

@@ -225,7 +225,11 @@ class FmuComponent:
             raise RunError(self.name, "fmi2Instantiate", t0, self.last_log() or "returned NULL")
         self.slave.component = self.comp
         self._bind_raw_functions()
-        self.check(dll.fmi2SetupExperiment(self.comp, 0, 0.0, t0, 0, 0.0), "fmi2SetupExperiment", t0)
+        # The model's own DefaultExperiment tolerance, when it declares one (the exported FMUs).
+        declared = self.md.defaultExperiment.tolerance if self.md.defaultExperiment else None
+        tolerance = float(declared) if declared else 0.0
+        self.check(dll.fmi2SetupExperiment(self.comp, int(tolerance > 0), tolerance, t0, 0, 0.0),
+                   "fmi2SetupExperiment", t0)
         for name, value in self.settings:
             self._apply(name, value)
         for call in ("fmi2EnterInitializationMode", "fmi2ExitInitializationMode"):

@@ -20,6 +20,8 @@ model HarmonicDrive "Two joint drives: torque limit, first-order lag, gear ratio
   Units.Torque tauLag[2] "Lagged torques (tauSat where Tlag = 0)";
 
 protected
+  parameter Units.AngularVelocity dqSmoothDivisor = if dqSmooth > 0 then dqSmooth else 1
+    "dqSmooth, or 1 where the assert refuses it";
   Units.Torque xLag[2] "State of the lag; equals tauLag where Tlag > 0, constant where Tlag = 0";
 
 initial equation
@@ -36,8 +38,9 @@ equation
     der(xLag[i]) = if Tlag[i] > 0 then (tauSat[i] - xLag[i])/Tlag[i] else 0;
     tauLag[i] = if Tlag[i] > 0 then xLag[i] else tauSat[i];
     tauMotor[i] = tauLag[i]/ratio[i];
-    // the guard lets the assert on dqSmooth report a bad value before a division by zero does
-    tau[i] = tauLag[i] - fv[i]*dq[i] - fc[i]*(if dqSmooth > 0 then tanh(dq[i]/dqSmooth) else 0);
+    // dqSmoothDivisor lets the assert on dqSmooth report a bad value before a division by
+    // zero does; a parameter, not an if-expression here, so that dqSmooth stays tunable
+    tau[i] = tauLag[i] - fv[i]*dq[i] - fc[i]*tanh(dq[i]/dqSmoothDivisor);
     // noEvent: a flag, read at each sample, that switches no equation
     saturated[i] = if noEvent(abs(tauRef[i]) > tauMax[i]) then 1 else 0;
   end for;

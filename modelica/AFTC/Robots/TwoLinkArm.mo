@@ -39,6 +39,8 @@ protected
   parameter Units.Inertia W4 = W3 + J2 "W4 of (55)";
   parameter Units.Torque W5 = (m1 + m2)*l1*g "W5 of (55)";
   parameter Units.Torque W6 = m2*l2*g "W6 of (55)";
+  parameter Units.DimensionlessRatio printed = if coriolisAsPrinted then 1 else 0
+    "Weight of (53) as printed in C: 1 or 0";
 
 equation
   assert(m1 > 0 and m2 > 0, "TwoLinkArm: m1, m2 must be > 0");
@@ -47,15 +49,13 @@ equation
   // (52)
   M = [W1 + 2*W2*cos(q[2]), W3 + W2*cos(q[2]);
        W3 + W2*cos(q[2]), W4];
-  // if-expressions, not if-equations, so that both choices stay parameters of an exported FMU
-  C = if coriolisAsPrinted then
-    // (53) as printed
-    [-W2*sin(q[2])*dq[1], -2*W2*sin(q[2])*dq[1];
-     0, W2*sin(q[2])*dq[2]]
-  else
-    // passivity-consistent form: der(M) - 2 C is skew-symmetric
-    [-W2*sin(q[2])*dq[2], -W2*sin(q[2])*(dq[1] + dq[2]);
-     W2*sin(q[2])*dq[1], 0];
+  // (53) as printed (weight printed = 1) or the passivity-consistent form, for which
+  // der(M) - 2 C is skew-symmetric (printed = 0). A 0/1 weight rather than an if-expression,
+  // whose branches differ in structure: an exporter would fix those at translation.
+  C = printed*[-W2*sin(q[2])*dq[1], -2*W2*sin(q[2])*dq[1];
+               0, W2*sin(q[2])*dq[2]]
+    + (1 - printed)*[-W2*sin(q[2])*dq[2], -W2*sin(q[2])*(dq[1] + dq[2]);
+                     W2*sin(q[2])*dq[1], 0];
   // (54)
   G = {W5*cos(q[1]) + W6*cos(q[1] + q[2]), W6*cos(q[1] + q[2])};
   // (56)
