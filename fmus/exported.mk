@@ -3,6 +3,7 @@
 # Makefile; see fmus/README.md, "Two families of FMUs".
 #   make exported   compile fmus/exported/ into fmus/dist/exported/ (seconds)
 #   make export     rebuild the exporter if it is not cached (~30 min), regenerate fmus/exported/
+#   make export-check   the same exporter, into a temporary folder: fail if fmus/exported/ differs
 
 EXPORTED     := fmus/exported
 EXP_DIST     := $(DIST)/exported
@@ -14,7 +15,7 @@ EXP_CFLAGS   := $(CFLAGS) -Wno-unused-parameter
 EXP_FMI3_FLAGS := -DFMI3_OVERRIDE_FUNCTION_PREFIX
 EXP_ID        = $$(sed -n 's/.*<CoSimulation[^>]*modelIdentifier="\([^"]*\)".*/\1/p' $(1)/modelDescription.xml)
 
-.PHONY: exported export
+.PHONY: exported export export-check
 
 exported: $(EXP_FMUS)
 
@@ -41,3 +42,7 @@ export: $(STAMP)
 	exporter=$$(PYTHON=$(abspath $(PY)) tools/build_exporter.sh) && \
 	  $(PY) tools/export_fmus.py "$$exporter"
 	$(MAKE) exported
+
+export-check: $(STAMP)
+	exporter=$$(PYTHON=$(abspath $(PY)) tools/build_exporter.sh) && \
+	  $(PY) tools/export_fmus.py "$$exporter" --check

@@ -17,9 +17,10 @@ PYTHON="${PYTHON:-python3}"
 
 fail() { echo "error: tools/build_exporter.sh: $*" >&2; exit 2; }
 
+# What the binary is built from: a change of either rebuilds it.
 recipe_hash() {
-    cat "$HERE/build_exporter.sh" "$HERE/rumoca_exporter/Cargo.toml.in" \
-        "$HERE/rumoca_exporter/src/main.rs" | sha256sum | cut -d' ' -f1
+    { echo "$RUMOCA_VERSION"; cat "$HERE/rumoca_exporter/Cargo.toml.in" \
+        "$HERE/rumoca_exporter/src/main.rs"; } | sha256sum | cut -d' ' -f1
 }
 
 fetch_sdist() {
@@ -46,8 +47,14 @@ write_project() {
     [ -f "$PROJECT/Cargo.lock" ] || cp "$SRC/Cargo.lock" "$PROJECT/Cargo.lock"
 }
 
+rust_is_recent() {
+    local version
+    version="$(cargo --version 2>/dev/null | cut -d' ' -f2)"
+    [ -n "$version" ] && [ "$(printf '%s\n' 1.85.0 "$version" | sort -V | head -n1)" = 1.85.0 ]
+}
+
 build() {
-    command -v cargo >/dev/null || fail "cargo not found; rumoca $RUMOCA_VERSION needs Rust >= 1.85 (edition 2024)"
+    rust_is_recent || fail "rumoca $RUMOCA_VERSION needs cargo and Rust >= 1.85 (edition 2024); found: $(cargo --version 2>&1 | head -n1)"
     local start=$SECONDS
     nice -n 10 cargo build --release --jobs "${CARGO_JOBS:-2}" \
         --manifest-path "$PROJECT/Cargo.toml" --target-dir "$CACHE/target" >&2

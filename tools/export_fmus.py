@@ -8,7 +8,10 @@ need, and the DefaultExperiment tolerance of the model's `experiment` annotation
 fmus/exported/manifest.json records the sha256 of the modelica/AFTC sources the files came
 from and of every generated file; tests/test_fmu_exported.py fails when either is stale.
 
-Usage: python tools/export_fmus.py EXPORTER     (EXPORTER: the binary build_exporter.sh prints)
+Usage: python tools/export_fmus.py EXPORTER [--check]
+  EXPORTER  the binary tools/build_exporter.sh prints
+  --check   export into a temporary folder and compare with fmus/exported/ (each export draws
+            a new GUID, which the comparison ignores); exit 1 when they differ
 """
 
 from __future__ import annotations
@@ -226,9 +229,9 @@ def run_exporter(exporter: Path, name: str, fmi: str, work: Path) -> Path:
     return folders[0]
 
 
-def export_model(exporter: Path, name: str, fmi: str) -> Path:
-    """Export one model to fmus/exported/<fmi>/<name>/ and complete its description."""
-    target = EXPORTED / fmi / name
+def export_model(exporter: Path, name: str, fmi: str, root: Path = EXPORTED) -> Path:
+    """Export one model to <root>/<fmi>/<name>/ and complete its description."""
+    target = root / fmi / name
     with tempfile.TemporaryDirectory(prefix="aftc-export-") as tmp:
         unpacked = run_exporter(exporter, name, fmi, Path(tmp))
         if target.exists():
@@ -255,23 +258,50 @@ def write_manifest() -> None:
     MANIFEST.write_text(json.dumps(manifest, indent=2) + "\n")
 
 
+GUID = re.compile(r"[0-9a-f]{8}([-_])[0-9a-f]{4}\1[0-9a-f]{4}\1[0-9a-f]{4}\1[0-9a-f]{12}")
+
+
+def differences(fresh: Path) -> list[str]:
+    """Generated files that differ between ``fresh`` and fmus/exported/, GUIDs aside."""
+    def files(root: Path) -> dict[str, str]:
+        return {p.relative_to(root).as_posix(): GUID.sub("GUID", p.read_text())
+                for p in sorted(root.rglob("*")) if p.is_file() and p.name != MANIFEST.name}
+
+    new, old = files(fresh), files(EXPORTED)
+    return sorted(name for name in new.keys() | old.keys() if new.get(name) != old.get(name))
+
+
+def export_all(exporter: Path, root: Path) -> list[str]:
+    """Export every model to both FMI versions under ``root``; return the failures."""
+    failures = []
+    for name in MODELS:
+        for fmi in FMI_VERSIONS:
+            try:
+                print(f"exported {export_model(exporter, name, fmi, root)}")
+            except ExportError as err:
+                failures.append(str(err))
+                print(f"error: {err}", file=sys.stderr)
+    return failures
+
+
 def main(argv: list[str]) -> int:
-    if len(argv) != 2:
-        print("usage: python tools/export_fmus.py EXPORTER", file=sys.stderr)
+    if len(argv) not in (2, 3) or argv[2:] not in ([], ["--check"]):
+        print("usage: python tools/export_fmus.py EXPORTER [--check]", file=sys.stderr)
         return 2
     exporter = Path(argv[1])
     if not exporter.is_file():
         print(f"error: {exporter}: no such exporter (tools/build_exporter.sh builds it)",
               file=sys.stderr)
         return 2
-    failures = []
-    for name in MODELS:
-        for fmi in FMI_VERSIONS:
-            try:
-                print(f"exported {export_model(exporter, name, fmi).relative_to(ROOT)}")
-            except ExportError as err:
-                failures.append(str(err))
-                print(f"error: {err}", file=sys.stderr)
+    if argv[2:] == ["--check"]:
+        with tempfile.TemporaryDirectory(prefix="aftc-export-check-") as tmp:
+            failures = export_all(exporter, Path(tmp))
+            stale = differences(Path(tmp))
+        for name in stale:
+            print(f"error: fmus/exported/{name}: differs from a fresh export: run `make export`",
+                  file=sys.stderr)
+        return 1 if failures or stale else 0
+    failures = export_all(exporter, EXPORTED)
     write_manifest()
     return 1 if failures else 0
 
