@@ -106,9 +106,6 @@ class Instance:
         self._keep = callbacks
         return callbacks
 
-    def has(self, name: str) -> bool:
-        return name in self.scalars
-
     # -- values -----------------------------------------------------------------------------
 
     def _array(self, variable, count: int) -> list[float]:

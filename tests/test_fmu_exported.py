@@ -27,6 +27,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from fmpy import read_model_description
+from fmpy.fmi1 import FMICallException  # fmpy.fmi2 and fmpy.fmi3 raise the class defined here
 from fmpy.validation import validate_fmu
 from scipy.integrate import solve_ivp
 
@@ -123,7 +124,7 @@ def test_fmpy_validate_finds_no_problem(name, fmi):
 
 def compare(name, values, t_end, outputs, inputs, tolerance=TIGHT, hand_values=None,
             step_only=()):
-    """Run a case on the hand-written FMU and on both exported FMUs; return the worst gap.
+    """Run a case on the hand-written FMU and on both exported FMUs: gaps below 1e-9.
 
     Outputs are compared when read after the inputs of t_k are set (direct feedthrough) and
     when read right after each step. ``step_only``: outputs compared only after the step.
@@ -133,7 +134,6 @@ def compare(name, values, t_end, outputs, inputs, tolerance=TIGHT, hand_values=N
         hand.initialize({**values, **(hand_values or {})})
         reference = run_cs(hand, t_end, H, outputs, inputs, after_hand)
     compared = np.array([True, *(n not in step_only for n in outputs)])
-    worst = {}
     for fmi in FMI_VERSIONS:
         after = []
         with Instance(exported_file(name, fmi)) as fmu:
@@ -141,12 +141,10 @@ def compare(name, values, t_end, outputs, inputs, tolerance=TIGHT, hand_values=N
             rows = run_cs(fmu, t_end, H, outputs, inputs, after)
         after_set = (np.abs(rows - reference) * compared).max(axis=0)
         gap = np.maximum(after_set, np.abs(np.array(after) - np.array(after_hand)).max(axis=0))
-        worst[fmi] = float(gap.max())
         print(f"{name} {fmi}: worst |exported - hand-written| {gap.max():.2e} "
               f"({outputs[int(np.argmax(gap[1:]))]})")
         assert gap.max() < AGREEMENT, (fmi, outputs[int(np.argmax(gap[1:]))])
     assert np.ptp(reference[:, 1:], axis=0).max() > 0.1, "the case should move its outputs"
-    return worst
 
 
 def held_pd(arm: ArmModel):
@@ -312,7 +310,7 @@ def test_exported_fault_refuses_a_stuck_actuator(fmi):
     """The stuck capture is an event, which the exporter cannot generate: the exported fault
     leaves it out (captureAtOnset = false) and refuses stuck = true with the assert's message."""
     with Instance(exported_file("ActuatorFault", fmi)) as fmu:
-        with pytest.raises(Exception):
+        with pytest.raises(FMICallException):
             fmu.initialize({"stuck[1]": True, "tOnset[1]": 0.2})
         assert any("stuck needs captureAtOnset" in m for m in fmu.messages), fmu.messages
 
