@@ -170,3 +170,6 @@ benchmarks: $(STAMP) fmus kernel
 
 clean:
 	rm -rf $(BUILD) $(DIST) $(KERNEL) build results
+
+# The FMUs exported from modelica/AFTC by rumoca: make exported, make export.
+include fmus/exported.mk

@@ -9,7 +9,7 @@ model HarmonicDrive "Two joint drives: torque limit, first-order lag, gear ratio
   parameter Units.Torque fc[2] = {0, 0} "Coulomb friction torques";
   parameter Units.AngularVelocity dqSmooth = 0.01 "Smoothing speed of the Coulomb friction";
 
-  input Units.Torque tauRef[2] "Requested joint torques";
+  input Units.Torque tauRef[2](start = zeros(2)) "Requested joint torques";
   input Units.AngularVelocity dq[2] = zeros(2) "Joint speeds, for the friction";
 
   output Units.Torque tau[2] "Delivered joint torques";
@@ -20,6 +20,8 @@ model HarmonicDrive "Two joint drives: torque limit, first-order lag, gear ratio
   Units.Torque tauLag[2] "Lagged torques (tauSat where Tlag = 0)";
 
 protected
+  parameter Units.AngularVelocity dqSmoothDivisor = if dqSmooth > 0 then dqSmooth else 1
+    "dqSmooth, or 1 where the assert refuses it";
   Units.Torque xLag[2] "State of the lag; equals tauLag where Tlag > 0, constant where Tlag = 0";
 
 initial equation
@@ -36,9 +38,11 @@ equation
     der(xLag[i]) = if Tlag[i] > 0 then (tauSat[i] - xLag[i])/Tlag[i] else 0;
     tauLag[i] = if Tlag[i] > 0 then xLag[i] else tauSat[i];
     tauMotor[i] = tauLag[i]/ratio[i];
-    // the guard lets the assert on dqSmooth report a bad value before a division by zero does
-    tau[i] = tauLag[i] - fv[i]*dq[i] - fc[i]*(if dqSmooth > 0 then tanh(dq[i]/dqSmooth) else 0);
-    saturated[i] = if abs(tauRef[i]) > tauMax[i] then 1 else 0;
+    // dqSmoothDivisor lets the assert on dqSmooth report a bad value before a division by
+    // zero does; a parameter, not an if-expression here, so that dqSmooth stays tunable
+    tau[i] = tauLag[i] - fv[i]*dq[i] - fc[i]*tanh(dq[i]/dqSmoothDivisor);
+    // noEvent: a flag, read at each sample, that switches no equation
+    saturated[i] = if noEvent(abs(tauRef[i]) > tauMax[i]) then 1 else 0;
   end for;
 
   annotation (Documentation(info = "<html>
