@@ -52,7 +52,8 @@ $(STAMP): requirements.lock pyproject.toml
 	$(PY) -m pip install --quiet --no-deps -e .
 	touch $@
 
-# The FMI 2.0 headers come from fmpy's c-code folder (see fmus/README.md).
+# fmpy ships the standard FMI headers in its c-code folder: the FMI 2.0 type headers (the
+# function declarations are fmus/common/fmi2Functions.h) and the FMI 3.0 headers.
 FMI_INC = $(shell $(PY) -c "import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), 'c-code'))")
 
 fmus: $(FMUS) docs
