@@ -559,13 +559,29 @@ def dependencies_3(model: Model, s: Scalar) -> str | None:
                                                      key=lambda d: d.index))
 
 
+def type_name_3(unit: str, display_unit: str | None) -> str:
+    """The Float64Type that carries a unit (and display unit) in the FMI 3.0 description."""
+    return unit if display_unit is None else f"{unit}:{display_unit}"
+
+
+def type_definitions_3(model: Model) -> list[str]:
+    """One Float64Type per unit and display unit. Variables refer to them by declaredType rather
+    than carry unit themselves, as the Reference FMUs do: fmi-sim 0.7.0 refuses a unit on a
+    Float64 variable ('unknown field "unit" in element "FmiFloat64"')."""
+    kinds = sorted({(s.unit, s.display_unit) for s in model.by_type("Real")} | {("s", None)},
+                   key=lambda k: (k[0], k[1] or ""))
+    return ["  <TypeDefinitions>",
+            *(f"    <Float64Type{attrs(name=type_name_3(u, d), unit=u, displayUnit=d)}/>" for u, d in kinds),
+            "  </TypeDefinitions>"]
+
+
 def variable_3(model: Model, s: Scalar) -> str:
     common = dict(name=s.name, valueReference=fmi3_vr(s), description=described(s),
                   causality=s.causality, variability=s.variability, initial=s.initial)
     if s.type == "Boolean":
         return f"    <Boolean{attrs(**common, start=None if s.start is None else str(s.start).lower())}/>"
     return "    <Float64" + attrs(
-        **common, unit=s.unit, displayUnit=s.display_unit,
+        **common, declaredType=type_name_3(s.unit, s.display_unit),
         min=None if s.min is None else number(s.min), max=None if s.max is None else number(s.max),
         start=None if s.start is None else number(s.start),
         derivative=fmi3_vr(model.scalar(s.der)) if s.der else None) + "/>"
@@ -590,7 +606,7 @@ def model_description_3(model: Model, date: str | None) -> str:
     capabilities = attrs(canGetAndSetFMUState="true", canSerializeFMUState="true")
     experiment = {k: number(v) for k, v in model.experiment.items()}
     units = unit_definitions(model, extra=("s",))
-    time = (f"    <Float64{attrs(name='time', valueReference=FMI3_TIME_VR, description='simulation time', causality='independent', variability='continuous', unit='s')}/>")
+    time = (f"    <Float64{attrs(name='time', valueReference=FMI3_TIME_VR, description='simulation time', causality='independent', variability='continuous', declaredType='s')}/>")
     return "\n".join([
         '<?xml version="1.0" encoding="UTF-8"?>',
         "<fmiModelDescription" + attrs(
@@ -604,6 +620,7 @@ def model_description_3(model: Model, date: str | None) -> str:
         f"  <CoSimulation{attrs(modelIdentifier=model.identifier, canHandleVariableCommunicationStepSize='true', hasEventMode='false')}"
         f"{capabilities}/>",
         *units,
+        *type_definitions_3(model),
         "  <LogCategories>",
         '    <Category name="logStatusError" description="Errors: the call, the variable and the value"/>',
         "  </LogCategories>",

@@ -7,7 +7,9 @@ comparison (tests/test_fmu_libcosim.py). The regular test suite runs it when fmi
 (or FMI_SIM names it) and skips it with that message otherwise.
 
 Each case starts from constant inputs given as start values and runs 2 s at 1 ms. Co-Simulation:
-fmi-sim's `co-simulation` against fmpy's, both the FMU's own step, to 1e-12. Model Exchange:
+fmi-sim's `co-simulation` against fmpy's, both the FMU's own step, to 1e-10 (the two
+masters compute the communication points differently, which moves the arm's error-controlled
+substeps by rounding). Model Exchange:
 fmi-sim has forward Euler only, so it is compared with fmpy's Euler at the same 1 ms step, to
 1e-9 (the same method, two implementations of the event and output handling).
 """
@@ -28,7 +30,7 @@ from conftest import DIST
 
 CACHE = Path(os.environ.get("FMI_SIM_CACHE", Path.home() / ".cache" / "aftc-cosim" / "fmi-sim-0.7.0"))
 STOP, STEP = 2.0, 1e-3
-AGREEMENT = {"co-simulation": 1e-12, "model-exchange": 1e-9}
+AGREEMENT = {"co-simulation": 1e-10, "model-exchange": 1e-9}
 
 CASES = {
     "TwoLinkArm": ({"tau[1]": 20.0, "tau[2]": 5.0, "q[1]": 0.5}, ["q[1]", "q[2]", "dq[1]", "dq[2]", "Ekin"]),
@@ -50,7 +52,7 @@ def fmi_sim() -> str:
 def run_fmi_sim(tool: str, fmu: Path, interface: str, start: dict, out: Path) -> dict[str, np.ndarray]:
     command = [tool, "--model", str(fmu), "-o", str(out), interface,
                *(a for name, value in start.items() for a in ("--init-values", f"{name}={value!r}")),
-               "--step", repr(STEP), "-s", "0", "-f", repr(STOP)]
+               "--step", repr(STEP), "-n", "0", "-s", "0", "-f", repr(STOP)]
     env = {k: v for k, v in os.environ.items() if k != "RUST_BACKTRACE"}
     run = subprocess.run(command, capture_output=True, text=True, timeout=600, env=env)
     assert run.returncode == 0, f"{' '.join(command)}\n{run.stderr[-2000:]}"
@@ -78,10 +80,13 @@ def test_fmi_sim_agrees_with_fmpy(name, version, interface, tmp_path):
     start, outputs = CASES[name]
     theirs = run_fmi_sim(tool, fmu, interface, start, tmp_path / "out.csv")
     ours = run_fmpy(fmu, interface, start, outputs)
-    # compare at the common sample times (either may add event rows)
-    t_ours, t_theirs = np.round(ours["time"] / STEP).astype(int), np.round(theirs["time"] / STEP).astype(int)
-    last = {k: i for i, k in enumerate(t_theirs)}
-    common = [(i, last[k]) for i, k in enumerate(t_ours) if k in last]
+    # compare on the 1 ms grid (either may add rows at event times between grid points; at a
+    # grid time the last row is the value after the event)
+    def grid(times):
+        k = np.round(times / STEP)
+        return {int(n): i for i, (n, on) in enumerate(zip(k, np.abs(times / STEP - k) < 1e-6)) if on}
+    mine, other = grid(ours["time"]), grid(theirs["time"])
+    common = [(mine[k], other[k]) for k in sorted(mine) if k in other]
     assert len(common) >= int(STOP / STEP), (len(common), len(t_ours), len(t_theirs))
     a, b = zip(*common)
     difference = max(float(np.max(np.abs(ours[o][list(a)] - theirs[o][list(b)]))) for o in outputs)
