@@ -127,8 +127,8 @@ def check_algebraic_outputs(arm: ArmModel, out, u, dist: dict | None):
     assert worst["dGen"] < 1e-11, worst
 
 
-# (56) with the FMU's default dOmegaHF of docs/models.md (200 pi rounded to 628.3185307179586).
-SECTION5_DIST = dict(amp=(2.0, 1.0), omega=(1.0, 2.0), amp_hf=0.5, omega_hf=628.3185307179586)
+# (56) with the FMU's default dOmegaHF of docs/models.md (200 pi rounded to 628.3185307179587).
+SECTION5_DIST = dict(amp=(2.0, 1.0), omega=(1.0, 2.0), amp_hf=0.5, omega_hf=628.3185307179587)
 
 
 def test_section5_cosimulation_matches_scipy_over_20_s():
