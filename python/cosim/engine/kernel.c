@@ -1,5 +1,6 @@
 /* The master's inner loop for FMU calls: a run of consecutive fmi2GetReal / fmi2SetReal /
- * fmi2DoStep calls of a compiled schedule, executed in one call from Python.
+ * fmi2DoStep calls of a compiled schedule executed in one call from Python (kernel_run), and
+ * whole steps, many at a time, when only FMUs are due (kernel_steps).
  *
  * A Python master pays about a microsecond of call overhead per FMI call; a Section 5 step has
  * ten of them. The schedule (python/cosim/engine/loop.py) fuses each run of FMU operations between two
@@ -52,8 +53,8 @@ static fmi2Status set_inputs(const Op *op, const double *values, const double *s
 
 /* Executes ops[0..count-1] at time t. Returns KERNEL_OK, or KERNEL_STATUS with the FMU's
  * status in *status, or KERNEL_NON_FINITE; *failed is then the index of the failing op. */
-int kernel_run(const Op *ops, int count, double t, double *values, double *snapshot,
-               int *failed, int *status)
+static int run_ops(const Op *ops, int count, double t, double *values, double *snapshot,
+                   int *failed, int *status)
 {
     for (int i = 0; i < count; i++) {
         const Op *op = &ops[i];
@@ -88,5 +89,78 @@ int kernel_run(const Op *ops, int count, double t, double *values, double *snaps
             return KERNEL_STATUS;
         }
     }
+    return KERNEL_OK;
+}
+
+/* One run of ops from Python (a stretch of a step between two Python components). */
+int kernel_run(const Op *ops, int count, double t, double *values, double *snapshot,
+               int *failed, int *status)
+{
+    return run_ops(ops, count, t, values, snapshot, failed, status);
+}
+
+/* Whole steps: when no Python component is due at step k, the step is the ops of
+ * evaluate[k % cycle], the sample, then the ops of advance[k % cycle] (the fmi2DoStep calls and
+ * the reads that open step k + 1), exactly as python/cosim/engine/loop.py runs them one by one. */
+
+typedef struct {
+    const Op *ops;
+    int count;         /* evaluate: -1 when a Python component is due (the step is Python's) */
+} Table;
+
+typedef struct {
+    long cycle;                /* least common multiple of the periods, in base steps */
+    const Table *evaluate;     /* per residue of k modulo cycle: steps 1-2 */
+    const Table *advance;      /* per residue: step 4, then the next step's leading reads */
+    Table first;               /* the leading reads of step 0 */
+    double t0, h;              /* t_k = t0 + k h */
+    long n, every;             /* last step; record when k % every == 0 or k == n */
+    double *values, *snapshot; /* the slots, and the Jacobi start-of-step copy */
+    double *data;              /* the samples: rows of `width` slots */
+    long width;
+} Plan;
+
+typedef struct {
+    long k;        /* in: first step; out: the next step to run, or the failing step */
+    long row;      /* in/out: samples written */
+    int phase;     /* out, on failure: 0 first, 1 evaluate, 2 advance */
+    int failed;    /* out, on failure: the op's index in its table */
+    int status;    /* out, on KERNEL_STATUS: the FMU's status */
+} Progress;
+
+static int run_table(const Table *table, double t, const Plan *plan, Progress *at, int phase)
+{
+    if (table->count <= 0) return KERNEL_OK;
+    int code = run_ops(table->ops, table->count, t, plan->values, plan->snapshot,
+                       &at->failed, &at->status);
+    if (code != KERNEL_OK) at->phase = phase;
+    return code;
+}
+
+static void record(const Plan *plan, Progress *at)
+{
+    size_t width = (size_t)plan->width;
+    memcpy(plan->data + (size_t)at->row * width, plan->values, width * sizeof *plan->values);
+    at->row++;
+}
+
+/* Runs steps at->k .. end - 1, stopping early before a step at which a Python component is due
+ * or at a failure (returned as by kernel_run; at->k is then the failing step). */
+int kernel_steps(const Plan *plan, long end, Progress *at)
+{
+    for (long k = at->k; k < end; k++) {
+        long r = k % plan->cycle;
+        at->k = k;
+        if (plan->evaluate[r].count < 0) return KERNEL_OK;
+        double t = plan->t0 + (double)k * plan->h;
+        int code = k == 0 ? run_table(&plan->first, t, plan, at, 0) : KERNEL_OK;
+        if (code == KERNEL_OK) code = run_table(&plan->evaluate[r], t, plan, at, 1);
+        if (code != KERNEL_OK) return code;
+        if (k % plan->every == 0 || k == plan->n) record(plan, at);
+        if (k == plan->n) break;
+        code = run_table(&plan->advance[r], t, plan, at, 2);
+        if (code != KERNEL_OK) return code;
+    }
+    at->k = end;
     return KERNEL_OK;
 }

@@ -73,23 +73,23 @@ def library() -> Path:
                        "package (`pip install .`, or `make` in a checkout)")
 
 
-def _load():
-    lib = ctypes.CDLL(str(library()))
-    run = lib.kernel_run
-    run.restype = ctypes.c_int
-    run.argtypes = None  # arguments are passed as ready ctypes objects: no conversion per call
-    return run
+_functions = {}
 
 
-_run = None
+def _function(name: str):
+    """A C function of the kernel, loaded once; its arguments are passed as ready ctypes
+    objects (no conversion per call)."""
+    if name not in _functions:
+        function = getattr(ctypes.CDLL(str(library())), name)
+        function.restype = ctypes.c_int
+        function.argtypes = None
+        _functions[name] = function
+    return _functions[name]
 
 
 def kernel_run():
-    """The C function ``kernel_run``, loaded once."""
-    global _run
-    if _run is None:
-        _run = _load()
-    return _run
+    """The C function ``kernel_run``: one run of ops."""
+    return _function("kernel_run")
 
 
 class Segment:
@@ -126,10 +126,117 @@ class Segment:
                 raise self.failure(code, t)
         return step
 
-    def failure(self, code: int, t: float):
-        """The :class:`~cosim.engine.errors.RunError` of the op that failed at time t."""
-        op = self.ops[self.failed.value]
+    def failure(self, code: int, t: float, failed: int | None = None, status: int | None = None):
+        """The :class:`~cosim.engine.errors.RunError` of the op that failed at time t (by
+        default the op and status the last ``kernel_run`` of this segment reported)."""
+        op = self.ops[self.failed.value if failed is None else failed]
+        status = self.status.value if status is None else status
         t = t + op.time_offset
         if code == KERNEL_STATUS:
-            return op.component.fail(self.status.value, op.call, t)
+            return op.component.fail(status, op.call, t)
         return self.non_finite(op.component, op.call, t)
+
+
+class TableStruct(ctypes.Structure):
+    """The C ``Table`` of kernel.c: a segment's ops (count -1: the step is Python's)."""
+
+    _fields_ = [("ops", ctypes.c_void_p), ("count", ctypes.c_int)]
+
+
+class PlanStruct(ctypes.Structure):
+    """The C ``Plan`` of kernel.c, field for field."""
+
+    _fields_ = [
+        ("cycle", ctypes.c_long),
+        ("evaluate", ctypes.c_void_p),
+        ("advance", ctypes.c_void_p),
+        ("first", TableStruct),
+        ("t0", ctypes.c_double),
+        ("h", ctypes.c_double),
+        ("n", ctypes.c_long),
+        ("every", ctypes.c_long),
+        ("values", ctypes.c_void_p),
+        ("snapshot", ctypes.c_void_p),
+        ("data", ctypes.c_void_p),
+        ("width", ctypes.c_long),
+    ]
+
+
+class ProgressStruct(ctypes.Structure):
+    """The C ``Progress`` of kernel.c."""
+
+    _fields_ = [("k", ctypes.c_long), ("row", ctypes.c_long), ("phase", ctypes.c_int),
+                ("failed", ctypes.c_int), ("status", ctypes.c_int)]
+
+
+def _table(segment) -> TableStruct:
+    """The table of one Segment (None: no op)."""
+    if segment is None:
+        return TableStruct(None, 0)
+    return TableStruct(ctypes.addressof(segment.table), len(segment.ops))
+
+
+PYTHON_STEP = TableStruct(None, -1)
+
+
+class WholeSteps:
+    """Whole steps in C (``kernel_steps``): every step at which no Python component is due.
+
+    Parameters
+    ----------
+    first : Segment or None
+        The reads that open step 0.
+    evaluate : list
+        Per residue of k modulo the cycle: the one Segment of steps 1-2 (None: no op), or
+        ``PYTHON`` when a Python component is due (the step then runs in Python).
+    advance : list of Segment or None
+        Per residue: step 4 and the next step's leading reads.
+    values, snapshot : ctypes arrays of double
+    t0, h : float
+    n, every : int
+        The last step; the recording interval in steps.
+    width : int
+        Slots per sample (the first ``width`` of ``values``).
+    """
+
+    PYTHON = object()
+
+    def __init__(self, first, evaluate, advance, values, snapshot, t0, h, n, every, width):
+        self.segments = (first, evaluate, advance)
+        cycle = len(evaluate)
+        self.evaluate = (TableStruct * cycle)(*[PYTHON_STEP if s is self.PYTHON else _table(s)
+                                                for s in evaluate])
+        self.advance = (TableStruct * cycle)(*[_table(s) for s in advance])
+        self.plan = PlanStruct(cycle=cycle, evaluate=ctypes.addressof(self.evaluate),
+                               advance=ctypes.addressof(self.advance), first=_table(first),
+                               t0=t0, h=h, n=n, every=every, values=ctypes.addressof(values),
+                               snapshot=ctypes.addressof(snapshot), width=width)
+        self.at = ProgressStruct()
+        self.t0, self.h = t0, h
+        self.steps = _function("kernel_steps")
+        self.any = any(s is not self.PYTHON for s in evaluate)
+
+    def run(self, data: int, k: int, row: int, end: int) -> tuple[int, int]:
+        """Steps from ``k`` up to ``end`` (excluded) or the first Python step, samples written
+        from ``row`` into the array at address ``data``; returns (next step, rows written).
+
+        Raises
+        ------
+        RunError
+            An FMU call failed or a connected output is not finite; ``self.at`` then holds the
+            failing step and the rows written before it.
+        """
+        self.plan.data = data
+        self.at.k, self.at.row = k, row
+        code = self.steps(ctypes.byref(self.plan), ctypes.c_long(end), ctypes.byref(self.at))
+        if code:
+            raise self._failure(code)
+        return self.at.k, self.at.row
+
+    def _failure(self, code: int):
+        """The RunError of the op that failed at step ``self.at.k``."""
+        at = self.at
+        first, evaluate, advance = self.segments
+        cycle = len(evaluate)
+        segment = (first, evaluate[at.k % cycle], advance[at.k % cycle])[at.phase]
+        return segment.failure(code, self.t0 + at.k * self.h, at.failed, at.status)

@@ -17,7 +17,10 @@ from operator import itemgetter
 import numpy as np
 
 from .errors import RunError
-from .kernel import OP_GET, OP_SET, OP_SNAPSHOT, OP_STEP, Op, Segment
+from .kernel import OP_GET, OP_SET, OP_SNAPSHOT, OP_STEP, Op, Segment, WholeSteps
+
+CHUNK = 1 << 16
+"""Most steps per call into ``kernel_steps`` (Python sees a Ctrl-C between two calls)."""
 
 
 @dataclass
@@ -248,11 +251,18 @@ class Schedule:
         lead = [self._leading_ops(group) for group in items]
         # The FMU reads that open step k + 1 run in the same kernel call as step k's
         # fmi2DoStep calls; their failures are reported at t_k + h.
-        self.first = self._fuse(lead[0])
-        self.evaluate = [self._fuse(group[len(lead[r]):]) for r, group in enumerate(items)]
-        self.advance = [self._fuse(self._due(advance, r) + [replace(op, time_offset=master.step)
-                                                           for op in lead[(r + 1) % self.cycle]])
-                        for r in residues]
+        first = self._fuse(lead[0])
+        evaluate = [self._fuse(group[len(lead[r]):]) for r, group in enumerate(items)]
+        advance = [self._fuse(self._due(advance, r) + [replace(op, time_offset=master.step)
+                                                      for op in lead[(r + 1) % self.cycle]])
+                   for r in residues]
+        self.first = _closures(first)
+        self.evaluate = [_closures(parts) for parts in evaluate]
+        self.advance = [_closures(parts) for parts in advance]
+        self.whole = WholeSteps(_only_segment(first), [_only_segment(p) for p in evaluate],
+                                [_only_segment(p) for p in advance], self.values,
+                                self.snapshot if self.jacobi else self.values, master.start,
+                                master.step, master.n_steps, master.record_every, self.n_slots)
         self._compile_checks()
 
     def _due(self, ops, r):
@@ -274,19 +284,20 @@ class Schedule:
         return Op(None, "snapshot", dict(kind=OP_SNAPSHOT, offset=self.n_slots))
 
     def _fuse(self, items) -> list:
-        """Closures for one residue: each run of consecutive FMU ops becomes one kernel call."""
-        closures, run = [], []
+        """One residue's parts: each run of consecutive FMU ops becomes one :class:`Segment`
+        (one kernel call); Python closures stay as they are."""
+        parts, run = [], []
         snapshot = self.snapshot if self.jacobi else self.values
         for item in items + [None]:
             if isinstance(item, Op):
                 run.append(item)
                 continue
             if run:
-                closures.append(Segment(run, self.values, snapshot, self._non_finite).closure())
+                parts.append(Segment(run, self.values, snapshot, self._non_finite))
                 run = []
             if item is not None:
-                closures.append(item)
-        return closures
+                parts.append(item)
+        return parts
 
     def _compile_checks(self) -> None:
         """The slot of each recorded variable."""
@@ -326,7 +337,31 @@ class Schedule:
         return Recording(times, master.record_names, rec, error, wall, min(self.k, n))
 
     def _steps(self, first: int, end: int) -> None:
-        """Base steps ``first`` .. ``end - 1`` (the last one, k = n, without fmi2DoStep)."""
+        """Base steps ``first`` .. ``end - 1`` (the last one, k = n, without fmi2DoStep):
+        in C where only FMUs are due, one by one in Python otherwise."""
+        if self.whole.any:
+            self._whole_steps(first, end)
+        else:
+            self._python_steps(first, end)
+
+    def _whole_steps(self, first: int, end: int) -> None:
+        """Stretches of FMU-only steps in ``kernel_steps``, each other step in Python."""
+        whole, base, evaluate = self.whole, self.data.ctypes.data, self.whole.segments[1]
+        k = first
+        while k < end:
+            try:
+                k, self.row = whole.run(base, k, self.row, min(end, k + CHUNK))
+            except RunError:
+                self.k, self.row = whole.at.k, whole.at.row
+                raise
+            self.k = k
+            if k < end and evaluate[k % self.cycle] is WholeSteps.PYTHON:
+                self._python_steps(k, k + 1)  # keeps self.k and self.row, also on a failure
+                k += 1
+        self.k = k
+
+    def _python_steps(self, first: int, end: int) -> None:
+        """Base steps ``first`` .. ``end - 1``, each through the Python closures."""
         master = self.master
         t0, h, n, every = master.start, master.step, master.n_steps, master.record_every
         evaluate, advance, cycle = self.evaluate, self.advance, self.cycle
@@ -355,6 +390,21 @@ class Schedule:
         finally:
             self.row = row
             self.k = k
+
+
+def _closures(parts) -> list:
+    """The per-step closures of a residue's parts."""
+    return [part.closure() if isinstance(part, Segment) else part for part in parts]
+
+
+def _only_segment(parts):
+    """The one Segment of FMU-only parts, None for no part, ``WholeSteps.PYTHON`` when a
+    Python closure is among them."""
+    if not parts:
+        return None
+    if len(parts) == 1 and isinstance(parts[0], Segment):
+        return parts[0]
+    return WholeSteps.PYTHON
 
 
 def _python_failure(name, t, err, n_out) -> RunError:
