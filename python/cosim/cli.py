@@ -155,11 +155,11 @@ def _run(args) -> int:
 
 def _info(args) -> int:
     """``cosim info``: an FMU's variables and its outputs' input dependencies."""
-    from .engine.fmu import FmuComponent
+    from .engine.fmu import open_fmu
     if not args.fmu.is_file():
         raise ScenarioError("", "no such file", str(args.fmu))
     try:
-        fmu = FmuComponent(args.fmu.stem, args.fmu)
+        fmu = open_fmu(args.fmu.stem, args.fmu)
     except Exception as err:  # fmpy raises plain exceptions on a malformed FMU
         raise ScenarioError("", f"not a usable FMU: {err}", str(args.fmu)) from None
     md = fmu.md

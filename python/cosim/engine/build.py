@@ -21,7 +21,7 @@ from pathlib import Path
 
 from .component import StepFunction
 from .errors import ScenarioError
-from .fmu import FmuComponent, array_elements
+from .fmu import FmuComponent, array_elements, open_fmu
 from .master import Master, split_name
 from . import plugins
 from .python_component import PythonComponent
@@ -111,7 +111,7 @@ def _fmu(where: str, name: str, spec, folder: Path, period: int) -> FmuComponent
     if not path.is_file():
         raise ScenarioError(f"{where}.fmu", f"no such file: {path}")
     try:
-        component = FmuComponent(name, path, period)
+        component = open_fmu(name, path, period)
     except Exception as err:  # fmpy raises plain exceptions on a malformed FMU
         raise ScenarioError(f"{where}.fmu", f"not a usable FMU: {err}") from None
     for kind in ("parameters", "start"):

@@ -111,17 +111,22 @@ class FmuComponent:
     """
 
     kind = "fmu"
+    fmi_version = 2
+    calls = {"get": "fmi2GetReal", "set": "fmi2SetReal", "step": "fmi2DoStep"}
+    """The names of the per-step calls, as failures name them."""
+    REAL = "Real"
+    """The type of the variables the master connects and records."""
 
-    def __init__(self, name: str, path: str | Path, period: int = 1):
+    def __init__(self, name: str, path: str | Path, period: int = 1, md=None):
         self.name = name
         self.path = Path(path)
         self.period = period
-        self.md = read_model_description(str(self.path))
-        if self.md.fmiVersion != "2.0" or self.md.coSimulation is None:
-            raise ValueError("is not an FMI 2.0 Co-Simulation FMU")
+        self.md = read_model_description(str(self.path)) if md is None else md
+        if not self.md.fmiVersion.startswith(str(self.fmi_version)) or self.md.coSimulation is None:
+            raise ValueError(f"is not an FMI {self.fmi_version}.0 Co-Simulation FMU")
         self._check_binary()
         self.variables = {v.name: v for v in self.md.modelVariables}
-        reals = [v for v in self.md.modelVariables if v.type == "Real"]
+        reals = [v for v in self.md.modelVariables if v.type == self.REAL]
         self.inputs = tuple(v.name for v in reals if v.causality == "input")
         self.outputs = tuple(v.name for v in reals if v.causality == "output")
         self.units = {n: u for n, u in ((v.name, _unit(v)) for v in self.md.modelVariables) if u}
@@ -135,12 +140,17 @@ class FmuComponent:
 
     def _check_binary(self) -> None:
         """The FMU must carry a binary for this platform (its sources are not built here)."""
-        binary = (f"binaries/{fmpy.platform}/{self.md.coSimulation.modelIdentifier}"
+        binary = (f"binaries/{self.platform()}/{self.md.coSimulation.modelIdentifier}"
                   f"{fmpy.sharedLibraryExtension}")
         with zipfile.ZipFile(self.path) as archive:
             if binary not in archive.namelist():
                 raise ValueError(f"has no binary for this platform ({binary}); rebuild it from "
                                  "its sources/ (see fmus/README.md)")
+
+    @staticmethod
+    def platform() -> str:
+        """The binaries/ folder of this platform (FMI 2.0: ``linux64``, ...)."""
+        return fmpy.platform
 
     def _dependencies(self) -> dict[str, frozenset[str]]:
         """Output -> inputs it depends on, from ModelStructure."""
@@ -319,6 +329,21 @@ class FmuComponent:
             self.unzipdir = None
 
 
+def open_fmu(name: str, path: str | Path, period: int = 1):
+    """The component of a Co-Simulation FMU, FMI 2.0 or 3.0 as its modelDescription.xml says.
+
+    Raises
+    ------
+    ValueError
+        Not a Co-Simulation FMU of either version, or no binary for this platform.
+    """
+    md = read_model_description(str(path))
+    if md.fmiVersion.startswith("3"):
+        from .fmu3 import Fmu3Component
+        return Fmu3Component(name, path, period, md)
+    return FmuComponent(name, path, period, md)
+
+
 def _unit(variable) -> str:
     """Declared unit of a variable (its own, or its type's)."""
     if variable.unit:
@@ -343,7 +368,7 @@ def _check_value(where: str, variable, value):
                                    "(YAML reads 1.0e6 as text: write 1.0e+6)")
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise ScenarioError(where, f"'{variable.name}' is {kind}: got {value!r}")
-    if kind in ("Integer", "Enumeration"):
+    if kind in ("Integer", "Enumeration") or kind.startswith(("Int", "UInt")):
         if not float(value).is_integer():
             raise ScenarioError(where, f"'{variable.name}' is Integer: got {value!r}")
         return int(value)

@@ -23,8 +23,20 @@ typedef fmi2Status fmi2GetRealTYPE(fmi2Component, const fmi2ValueReference[], si
 typedef fmi2Status fmi2SetRealTYPE(fmi2Component, const fmi2ValueReference[], size_t, const fmi2Real[]);
 typedef fmi2Status fmi2DoStepTYPE(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean);
 
-enum { OP_GET = 0, OP_SET = 1, OP_STEP = 2, OP_SNAPSHOT = 3 };
-enum { KERNEL_OK = 0, KERNEL_STATUS = 1, KERNEL_NON_FINITE = 2 };
+/* Their FMI 3.0 counterparts, as fmi3FunctionTypes.h declares them (fmi3Status has the same
+ * values as fmi2Status up to fmi3Fatal, fmi3ValueReference is a uint32_t, fmi3Boolean a bool). */
+typedef void *fmi3Instance;
+typedef unsigned int fmi3ValueReference;
+typedef _Bool fmi3Boolean;
+typedef int fmi3Status;
+typedef fmi3Status fmi3GetFloat64TYPE(fmi3Instance, const fmi3ValueReference[], size_t, double[], size_t);
+typedef fmi3Status fmi3SetFloat64TYPE(fmi3Instance, const fmi3ValueReference[], size_t, const double[], size_t);
+typedef fmi3Status fmi3DoStepTYPE(fmi3Instance, double, double, fmi3Boolean, fmi3Boolean *,
+                                  fmi3Boolean *, fmi3Boolean *, double *);
+
+/* The FMI version of a call is the op's: the GET, SET and STEP kinds have FMI 3.0 twins. */
+enum { OP_GET = 0, OP_SET = 1, OP_STEP = 2, OP_SNAPSHOT = 3, OP_GET3 = 4, OP_SET3 = 5, OP_STEP3 = 6 };
+enum { KERNEL_OK = 0, KERNEL_STATUS = 1, KERNEL_NON_FINITE = 2, KERNEL_TERMINATE = 3 };
 
 typedef struct {
     int kind;
@@ -41,47 +53,80 @@ typedef struct {
     int fromSnapshot;    /* OP_SET: read the start-of-step values (Jacobi) */
     size_t check;        /* OP_GET: the first `check` values written must be finite */
     double h;            /* OP_STEP: communication step size */
+    fmi3GetFloat64TYPE *getFloat64;  /* OP_GET3 */
+    fmi3SetFloat64TYPE *setFloat64;  /* OP_SET3 */
+    fmi3DoStepTYPE *doStep3;         /* OP_STEP3 */
 } Op;
 
-static fmi2Status set_inputs(const Op *op, const double *values, const double *snapshot)
+/* The input values of an OP_SET / OP_SET3: in place when their slots are consecutive. */
+static const double *inputs_of(const Op *op, const double *values, const double *snapshot)
 {
     const double *source = op->fromSnapshot ? snapshot : values;
-    if (op->offset >= 0) return op->setReal(op->component, op->vr, op->n, source + op->offset);
+    if (op->offset >= 0) return source + op->offset;
     for (size_t j = 0; j < op->n; j++) op->buffer[j] = source[op->gather[j]];
-    return op->setReal(op->component, op->vr, op->n, op->buffer);
+    return op->buffer;
+}
+
+static int first_non_finite(const Op *op, const double *values)
+{
+    for (size_t j = 0; j < op->check; j++) {
+        if (!isfinite(values[op->offset + (long)j])) return 1;
+    }
+    return 0;
+}
+
+/* fmi3DoStep without event mode and early return: a request to terminate is a failure. */
+static int do_step3(const Op *op, double t, int *terminate)
+{
+    fmi3Boolean event = 0, stop = 0, early = 0;
+    double reached = t;
+    int s = op->doStep3(op->component, t, op->h, 1, &event, &stop, &early, &reached);
+    *terminate = s <= fmi2Warning && stop;
+    return s;
 }
 
 /* Executes ops[0..count-1] at time t. Returns KERNEL_OK, or KERNEL_STATUS with the FMU's
- * status in *status, or KERNEL_NON_FINITE; *failed is then the index of the failing op. */
+ * status in *status, or KERNEL_NON_FINITE, or KERNEL_TERMINATE (fmi3DoStep asked to end the
+ * simulation); *failed is then the index of the failing op. */
 static int run_ops(const Op *ops, int count, double t, double *values, double *snapshot,
                    int *failed, int *status)
 {
     for (int i = 0; i < count; i++) {
         const Op *op = &ops[i];
-        fmi2Status s = fmi2OK;
+        int s = fmi2OK, terminate = 0;
         switch (op->kind) {
         case OP_GET:
             s = op->getReal(op->component, op->vr, op->n, values + op->offset);
-            if (s <= fmi2Warning) {
-                for (size_t j = 0; j < op->check; j++) {
-                    if (!isfinite(values[op->offset + j])) {
-                        *failed = i;
-                        return KERNEL_NON_FINITE;
-                    }
-                }
-            }
+            break;
+        case OP_GET3:
+            s = op->getFloat64(op->component, op->vr, op->n, values + op->offset, op->n);
             break;
         case OP_SET:
-            s = set_inputs(op, values, snapshot);
+            s = op->setReal(op->component, op->vr, op->n, inputs_of(op, values, snapshot));
+            break;
+        case OP_SET3:
+            s = op->setFloat64(op->component, op->vr, op->n, inputs_of(op, values, snapshot), op->n);
             break;
         case OP_STEP:
             s = op->doStep(op->component, t, op->h, fmi2True);
+            break;
+        case OP_STEP3:
+            s = do_step3(op, t, &terminate);
             break;
         case OP_SNAPSHOT:
             memcpy(snapshot, values, (size_t)op->offset * sizeof *values);
             break;
         default:
             break;
+        }
+        if ((op->kind == OP_GET || op->kind == OP_GET3) && s <= fmi2Warning
+            && first_non_finite(op, values)) {
+            *failed = i;
+            return KERNEL_NON_FINITE;
+        }
+        if (terminate) {
+            *failed = i;
+            return KERNEL_TERMINATE;
         }
         if (s > fmi2Warning) {
             *failed = i;

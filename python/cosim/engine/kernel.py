@@ -12,10 +12,14 @@ import importlib.machinery
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from .errors import RunError
+
 HERE = Path(__file__).parent
 
 OP_GET, OP_SET, OP_STEP, OP_SNAPSHOT = 0, 1, 2, 3
-KERNEL_STATUS = 1
+OP_FMI3 = 4
+"""Added to OP_GET, OP_SET or OP_STEP: the FMI 3.0 call (fmi3GetFloat64, ...)."""
+KERNEL_STATUS, KERNEL_NON_FINITE, KERNEL_TERMINATE = 1, 2, 3
 
 
 class OpStruct(ctypes.Structure):
@@ -35,6 +39,9 @@ class OpStruct(ctypes.Structure):
         ("fromSnapshot", ctypes.c_int),
         ("check", ctypes.c_size_t),
         ("h", ctypes.c_double),
+        ("getFloat64", ctypes.c_void_p),
+        ("setFloat64", ctypes.c_void_p),
+        ("doStep3", ctypes.c_void_p),
     ]
 
 
@@ -47,7 +54,8 @@ class Op:
     component : cosim.engine.fmu.FmuComponent or None
         The FMU (None for the Jacobi snapshot).
     call : str
-        ``fmi2GetReal``, ``fmi2SetReal``, ``fmi2DoStep`` or ``snapshot``.
+        ``fmi2GetReal``, ``fmi2SetReal``, ``fmi2DoStep`` (or their FMI 3.0 twins
+        ``fmi3GetFloat64``, ``fmi3SetFloat64``, ``fmi3DoStep``) or ``snapshot``.
     fields : dict
         Values of the :class:`OpStruct` fields.
     keep : list
@@ -134,6 +142,9 @@ class Segment:
         t = t + op.time_offset
         if code == KERNEL_STATUS:
             return op.component.fail(status, op.call, t)
+        if code == KERNEL_TERMINATE:
+            return RunError(op.component.name, op.call, t, "the FMU asked to terminate the "
+                            f"simulation{': ' + op.component.last_log() if op.component.last_log() else ''}")
         return self.non_finite(op.component, op.call, t)
 
 

@@ -17,7 +17,7 @@ from operator import itemgetter
 import numpy as np
 
 from .errors import RunError
-from .kernel import OP_GET, OP_SET, OP_SNAPSHOT, OP_STEP, Op, Segment, WholeSteps
+from .kernel import OP_FMI3, OP_GET, OP_SET, OP_SNAPSHOT, OP_STEP, Op, Segment, WholeSteps
 
 CHUNK = 1 << 16
 """Most steps per call into ``kernel_steps`` (Python sees a Ctrl-C between two calls)."""
@@ -136,6 +136,18 @@ class Schedule:
         """The C address of a ctypes function."""
         return ctypes.cast(function, ctypes.c_void_p).value
 
+    def _call(self, component, action: str) -> tuple[dict, str]:
+        """The op fields (kind and function pointer) and the call's name of an FMU's
+        ``get``, ``set`` or ``step``, in the FMI version of the FMU."""
+        fmi3 = component.fmi_version == 3
+        kind, function, fields = {
+            "get": (OP_GET, component.get_real, ("getReal", "getFloat64")),
+            "set": (OP_SET, component.set_real, ("setReal", "setFloat64")),
+            "step": (OP_STEP, component.do_step, ("doStep", "doStep3")),
+        }[action]
+        return ({"kind": kind + (OP_FMI3 if fmi3 else 0), fields[fmi3]: self._address(function)},
+                component.calls[action])
+
     def _connected_count(self, component, outputs) -> int:
         """How many of ``outputs`` are connected; _assign_slots puts them first."""
         connected = set(self.master.links.values())
@@ -144,11 +156,11 @@ class Schedule:
     def _fmu_read(self, component, outputs) -> Op:
         """fmi2GetReal of ``outputs`` straight into their slots; connected ones must be finite."""
         vrs = (ctypes.c_uint * len(outputs))(*[component.vr(o) for o in outputs])
-        fields = dict(kind=OP_GET, component=component.comp, getReal=self._address(component.get_real),
-                      vr=ctypes.addressof(vrs), n=len(outputs),
+        call, name = self._call(component, "get")
+        fields = dict(call, component=component.comp, vr=ctypes.addressof(vrs), n=len(outputs),
                       offset=self.slot[(component.name, outputs[0])],
                       check=self._connected_count(component, outputs))
-        return Op(component, "fmi2GetReal", fields, [vrs])
+        return Op(component, name, fields, [vrs])
 
     def _finite_check(self, component, outputs):
         """Gather of the connected ones among ``outputs`` (None when none is connected)."""
@@ -184,8 +196,9 @@ class Schedule:
             return reads
         vrs = (ctypes.c_uint * len(names))(*[component.vr(i) for i in names])
         keep = [vrs]
-        fields = dict(kind=OP_SET, component=component.comp, setReal=self._address(component.set_real),
-                      vr=ctypes.addressof(vrs), n=len(names), fromSnapshot=int(self.jacobi))
+        call, name = self._call(component, "set")
+        fields = dict(call, component=component.comp, vr=ctypes.addressof(vrs), n=len(names),
+                      fromSnapshot=int(self.jacobi))
         if indices == list(range(indices[0], indices[0] + len(indices))):
             fields["offset"] = indices[0]  # consecutive sources: fmi2SetReal reads them in place
         else:
@@ -193,7 +206,7 @@ class Schedule:
             buffer = (ctypes.c_double * len(indices))()
             keep += [gather, buffer]
             fields.update(offset=-1, gather=ctypes.addressof(gather), buffer=ctypes.addressof(buffer))
-        return [Op(component, "fmi2SetReal", fields, keep)] + reads
+        return [Op(component, name, fields, keep)] + reads
 
     def _python_step(self, component):
         """Closure: ``outputs = step(t, inputs)`` written into the component's slots."""
@@ -220,10 +233,10 @@ class Schedule:
         return evaluate
 
     def _fmu_advance(self, component) -> Op:
-        """fmi2DoStep(t, period)."""
-        fields = dict(kind=OP_STEP, component=component.comp, doStep=self._address(component.do_step),
-                      h=component.period * self.master.step)
-        return Op(component, "fmi2DoStep", fields)
+        """fmi2DoStep(t, period) (fmi3DoStep for an FMI 3.0 FMU)."""
+        call, name = self._call(component, "step")
+        fields = dict(call, component=component.comp, h=component.period * self.master.step)
+        return Op(component, name, fields)
 
     def _compile(self) -> None:
         """Per residue of k modulo the periods' least common multiple: the list of closures
