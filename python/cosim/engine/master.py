@@ -23,7 +23,10 @@ array; every FMU call is described once as an op (value references, slots, funct
 and each run of consecutive FMU ops between two Python components is executed by one call
 into the compiled kernel (``kernel.c``): per step of Section 5, two calls into C and the two
 Python step functions. The fmi2DoStep calls of step k and the reads that open step k + 1 share
-one kernel call.
+one kernel call. Wherever no Python component is due, whole steps (evaluation, sample, advance)
+run in the kernel, many at a time (``kernel_steps``): an all-FMU scenario returns to Python only
+at the end, at a failure, and every 65536 steps (so that Ctrl-C is seen). FMI 3.0 FMUs
+(:mod:`cosim.engine.fmu3`) are the same ops with the FMI 3.0 calls.
 """
 
 from __future__ import annotations
