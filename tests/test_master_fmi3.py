@@ -10,6 +10,8 @@ loop with its Python controller. Failures and refused parameters name the FMI 3.
 
 from __future__ import annotations
 
+import ctypes
+
 import numpy as np
 import pytest
 
@@ -107,3 +109,31 @@ def test_fmi3_parameter_refusal_is_one_line(tmp_path, capsys):
     assert code == 2 and len(err) == 1
     assert "components.arm.parameters.m1: refused by the FMU:" in err[0]
     assert "m1" in err[0].split("refused by the FMU:")[1]
+
+
+def test_fmi3_do_step_asking_to_terminate_ends_the_run(tmp_path, monkeypatch):
+    """fmi3DoStep returning fmi3OK with terminateSimulation set is a failure at its time."""
+    prototype = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_double, ctypes.c_double,
+                                 ctypes.c_bool, *[ctypes.POINTER(ctypes.c_bool)] * 3,
+                                 ctypes.POINTER(ctypes.c_double))
+    original = Fmu3Component._bind_raw_functions
+
+    def bind(self):
+        original(self)
+        real = self.do_step
+
+        def do_step(instance, t, h, no_set, event, terminate, early, reached):
+            status = real(ctypes.c_void_p(instance), ctypes.c_double(t), ctypes.c_double(h),
+                          ctypes.c_bool(no_set), event, terminate, early, reached)
+            if self.name == "drive" and t >= 0.2 - 1e-12:
+                terminate[0] = True
+            return status
+        self.do_step = prototype(do_step)
+
+    monkeypatch.setattr(Fmu3Component, "_bind_raw_functions", bind)
+    result = prepare(write_scenario(tmp_path, as_fmi3(chain()))).master.run()
+    error = result.error
+    assert (error.component, error.call) == ("drive", "fmi3DoStep")
+    assert error.time == pytest.approx(0.2, abs=1e-12)
+    assert "terminate" in error.message
+    assert result.time[-1] == pytest.approx(0.2, abs=1e-12)  # the sample at 0.2 s is kept

@@ -67,7 +67,7 @@ static const double *inputs_of(const Op *op, const double *values, const double 
     return op->buffer;
 }
 
-static int first_non_finite(const Op *op, const double *values)
+static int any_non_finite(const Op *op, const double *values)
 {
     for (size_t j = 0; j < op->check; j++) {
         if (!isfinite(values[op->offset + (long)j])) return 1;
@@ -120,7 +120,7 @@ static int run_ops(const Op *ops, int count, double t, double *values, double *s
             break;
         }
         if ((op->kind == OP_GET || op->kind == OP_GET3) && s <= fmi2Warning
-            && first_non_finite(op, values)) {
+            && any_non_finite(op, values)) {
             *failed = i;
             return KERNEL_NON_FINITE;
         }
