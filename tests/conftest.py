@@ -9,10 +9,13 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 DIST = ROOT / "fmus" / "dist"
-MODELS = ("TwoLinkArm", "HarmonicDrive", "ActuatorFault")
+PLANTS = ("TwoLinkArm", "HarmonicDrive", "ActuatorFault")
+"""The plant FMUs, the ones with a Modelica twin (modelica/AFTC)."""
 CONTROLLER_MODELS = ("AftcIsm", "RftcIsm", "Anftsmc", "Fibc", "ComputedTorquePd", "Reference57",
                      "Reference68", "EncoderSensor")
 """The controllers, references and encoder of the paper as FMUs (tests/test_fmu_controllers.py)."""
+MODELS = PLANTS + CONTROLLER_MODELS
+"""Every FMU of fmus/: the tests every FMU must pass run on each."""
 
 
 def fmu_file(name: str) -> Path:

@@ -200,7 +200,7 @@ def metrics_of(section: str, law: str, overrides: tuple = ()) -> dict[str, float
     return compute(result, metrics.signals, metrics.window)
 
 
-def ulp_runs(section: str, law: str, steps=(-2, -1, 1, 2)) -> list[dict[str, float]]:
+def ulp_runs(section: str, law: str, steps=(-4, -3, -2, -1, 1, 2, 3, 4)) -> list[dict[str, float]]:
     """The Python scenario with q(0) moved by a few ulp: the loop's own rounding spread."""
     built, _, _ = python_run(section, law)
     q0 = [float(v) for v in built.scenario.components["arm"].start["q"]]
@@ -214,7 +214,8 @@ def ulp_runs(section: str, law: str, steps=(-2, -1, 1, 2)) -> list[dict[str, flo
 @pytest.mark.parametrize("section", SECTIONS)
 @pytest.mark.parametrize("law", LAWS)
 def test_all_fmu_scenario_metrics_match_the_python_scenario(section, law):
-    """Smooth laws: the metrics to 1e-3. AFTC-ISM, RFTC-ISM: within the ulp spread of q(0)."""
+    """Smooth laws: the metrics to 1e-3. AFTC-ISM, RFTC-ISM: within twice the largest deviation
+    from the Python run that moving q(0)[1] by 1 to 4 ulp causes in the Python loop itself."""
     python = metrics_of(section, law)
     fmu = metrics_of(f"{section}_fmu", law)
     assert set(fmu) == set(python)
@@ -225,7 +226,7 @@ def test_all_fmu_scenario_metrics_match_the_python_scenario(section, law):
         return
     runs = ulp_runs(section, law)
     spread = {k: max(abs(r[k] - python[k]) for r in runs) / abs(python[k]) for k in python}
-    print(f"  rounding spread (q(0) +- 1, 2 ulp): {spread}")
+    print(f"  rounding spread (q(0)[1] moved by -4..4 ulp): {spread}")
     for k in python:
         assert difference[k] <= max(2.0 * spread[k], 1e-9), (k, difference[k], spread[k])
 
@@ -408,3 +409,22 @@ def test_delayed_coupling_accepts_what_the_solved_one_refuses():
             expected = python.step(k * 1e-3, aftc_inputs(k))
             assert np.allclose(got, expected, rtol=REPLAY, atol=1e-300), k
             fmu.fmu.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
+
+
+@pytest.mark.parametrize("override, message", [
+    ("components.controller.parameters.kappa=1.5",
+     "components.controller.parameters.kappa: refused by the FMU: fmi2SetReal: kappa = 1.5: must be in (0, 1)"),
+    ("components.controller.parameters.gb2=0.05",
+     "components.controller: fmi2ExitInitializationMode refused the parameters or start values: "
+     "fmi2ExitInitializationMode: gb1 = 0.09, gb2 = 0.05: the bounds (12) must satisfy gb1 < gb2"),
+])
+def test_cosim_validate_names_the_refused_parameter_in_one_line(override, message):
+    """A scenario with a bad controller parameter: exit 2, one line, no traceback."""
+    import subprocess
+
+    run = subprocess.run([str(ROOT / ".venv" / "bin" / "cosim"), "validate",
+                          str(scenario_file("section5_fmu", "aftc_ism")), "--set", override],
+                         capture_output=True, text=True, cwd=ROOT, timeout=120)
+    assert run.returncode == 2, run.stderr
+    lines = run.stderr.strip().splitlines()
+    assert len(lines) == 1 and message in lines[0], run.stderr

@@ -12,7 +12,7 @@ import subprocess
 
 import pytest
 
-from conftest import CONTROLLER_MODELS, MODELS, ROOT
+from conftest import MODELS, ROOT
 
 SEEDS = (1, 2, 3, 4)
 ITERATIONS = 20_000
@@ -33,7 +33,7 @@ def fuzzers():
     return FUZZERS
 
 
-@pytest.mark.parametrize("model", MODELS + CONTROLLER_MODELS)
+@pytest.mark.parametrize("model", MODELS)
 def test_random_fmi_call_sequences_trip_no_sanitizer(fuzzers, model):
     """fuzz_<Model> SEED ITERATIONS exits 0 with a clean stderr for every seed."""
     env = dict(os.environ, ASAN_OPTIONS="detect_leaks=1:abort_on_error=0",

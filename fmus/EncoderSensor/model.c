@@ -10,36 +10,6 @@
 #include "model.h"
 #include "sampled.h"
 
-/* BEGIN variable table (generated from the controller's parameter list) */
-const RealVar REAL_VARS[N_REALS] = {
-    [VR_qIn1] = {"qIn[1]", VAR_INPUT, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_qIn2] = {"qIn[2]", VAR_INPUT, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_q1] = {"q[1]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_q2] = {"q[2]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_dq1] = {"dq[1]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_dq2] = {"dq[2]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_qPrev1] = {"qPrev[1]", VAR_LOCAL, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_qPrev2] = {"qPrev[2]", VAR_LOCAL, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_dqPrev1] = {"dqPrev[1]", VAR_LOCAL, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_dqPrev2] = {"dqPrev[2]", VAR_LOCAL, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_counts_per_rev1] = {"counts_per_rev[1]", VAR_PARAMETER, 10000.0, 0.0, INFINITY, true, false},
-    [VR_counts_per_rev2] = {"counts_per_rev[2]", VAR_PARAMETER, 10000.0, 0.0, INFINITY, true, false},
-    [VR_ratio1] = {"ratio[1]", VAR_PARAMETER, 80.0, 0.0, INFINITY, true, false},
-    [VR_ratio2] = {"ratio[2]", VAR_PARAMETER, 50.0, 0.0, INFINITY, true, false},
-    [VR_cutoff_hz] = {"cutoff_hz", VAR_PARAMETER, 0.0, 0.0, INFINITY, false, false},
-    [VR_dq01] = {"dq0[1]", VAR_PARAMETER, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_dq02] = {"dq0[2]", VAR_PARAMETER, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_samplingPeriod] = {"samplingPeriod", VAR_PARAMETER, 0.001, 0.0, INFINITY, true, false},
-};
-
-const BoolVar BOOL_VARS[N_BOOLEANS] = {
-    [VB_quantizer_round] = {"quantizer_round", VAR_PARAMETER, false},
-};
-
-const fmi2ValueReference STATE_VRS[1] = {0};
-const fmi2ValueReference DERIVATIVE_VRS[1] = {0};
-/* END variable table */
-
 #define J(vr, i) ((vr) + (i))
 #define M_PI_VALUE 3.14159265358979323846
 

@@ -3,32 +3,12 @@
  *
  *   qRef_i = amplitude_i sin(omega t + phase)                                          (68)
  *
- * with its first and second derivatives; the defaults are equations.md's reading,
+ * with its first and second derivatives; the defaults are the reading of docs/equations.md,
  * qRef = [-(pi/4), pi/4] sin(0.5 t + pi/2). No inputs and no states: the outputs are the exact
  * values at the FMU's time, at every communication point (no sampling period). */
 #include <math.h>
 
 #include "model.h"
-
-/* BEGIN variable table (generated from the controller's parameter list) */
-const RealVar REAL_VARS[N_REALS] = {
-    [VR_qRef1] = {"qRef[1]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_qRef2] = {"qRef[2]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_dqRef1] = {"dqRef[1]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_dqRef2] = {"dqRef[2]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_ddqRef1] = {"ddqRef[1]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_ddqRef2] = {"ddqRef[2]", VAR_OUTPUT, 0.0, -INFINITY, INFINITY, false, false},
-    [VR_amplitude1] = {"amplitude[1]", VAR_PARAMETER, -0.7853981633974483, -INFINITY, INFINITY, false, false},
-    [VR_amplitude2] = {"amplitude[2]", VAR_PARAMETER, 0.7853981633974483, -INFINITY, INFINITY, false, false},
-    [VR_omega] = {"omega", VAR_PARAMETER, 0.5, -INFINITY, INFINITY, false, false},
-    [VR_phase] = {"phase", VAR_PARAMETER, 1.5707963267948966, -INFINITY, INFINITY, false, false},
-};
-
-const BoolVar BOOL_VARS[1] = {{NULL, VAR_UNUSED, false}};
-
-const fmi2ValueReference STATE_VRS[1] = {0};
-const fmi2ValueReference DERIVATIVE_VRS[1] = {0};
-/* END variable table */
 
 void model_outputs(ModelData *d)
 {
