@@ -137,3 +137,17 @@ def test_fmi3_do_step_asking_to_terminate_ends_the_run(tmp_path, monkeypatch):
     assert error.time == pytest.approx(0.2, abs=1e-12)
     assert "terminate" in error.message
     assert result.time[-1] == pytest.approx(0.2, abs=1e-12)  # the sample at 0.2 s is kept
+
+
+def test_all_fmu_section5_loop_in_fmi3_gives_the_fmi2_samples():
+    """scenarios/section5_fmu/aftc_ism.yaml with every FMU replaced by its FMI 3.0 twin (the
+    controller and the reference too): the same samples, all steps in the C kernel."""
+    scenario = ROOT / "scenarios" / "section5_fmu" / "aftc_ism.yaml"
+    fmi2 = prepare(scenario, ["time.stop=5"])
+    overrides = ["time.stop=5"] + [f"components.{name}.fmu={fmi3_file(c.path.stem)}"
+                                   for name, c in fmi2.fmus.items()]
+    fmi3 = prepare(scenario, overrides)
+    assert all(type(c) is Fmu3Component for c in fmi3.fmus.values())
+    a, b = fmi2.master.run(), fmi3.master.run()
+    assert a.error is None and b.error is None
+    assert np.max(np.abs(a.data - b.data)) <= TOLERANCE
