@@ -11,8 +11,10 @@ the FMU (for instance a parameter out of its domain) reaches the user.
 from __future__ import annotations
 
 import ctypes
+import functools
 import hashlib
 import math
+import os
 import shutil
 import zipfile
 from collections import deque
@@ -121,7 +123,7 @@ class FmuComponent:
         self.name = name
         self.path = Path(path)
         self.period = period
-        self.md = read_model_description(str(self.path)) if md is None else md
+        self.md = model_description(self.path) if md is None else md
         if not self.md.fmiVersion.startswith(str(self.fmi_version)) or self.md.coSimulation is None:
             raise ValueError(f"is not an FMI {self.fmi_version}.0 Co-Simulation FMU")
         self._check_binary()
@@ -329,6 +331,18 @@ class FmuComponent:
             self.unzipdir = None
 
 
+def model_description(path: str | Path):
+    """fmpy's reading of an FMU's modelDescription.xml, read once per file version in a
+    process (a campaign's runs open the same FMUs again and again). Not to be modified."""
+    stat = os.stat(path)
+    return _read_model_description(str(Path(path).resolve()), stat.st_mtime_ns, stat.st_size)
+
+
+@functools.lru_cache(maxsize=64)
+def _read_model_description(path: str, mtime_ns: int, size: int):
+    return read_model_description(path)
+
+
 def open_fmu(name: str, path: str | Path, period: int = 1):
     """The component of a Co-Simulation FMU, FMI 2.0 or 3.0 as its modelDescription.xml says.
 
@@ -337,7 +351,7 @@ def open_fmu(name: str, path: str | Path, period: int = 1):
     ValueError
         Not a Co-Simulation FMU of either version, or no binary for this platform.
     """
-    md = read_model_description(str(path))
+    md = model_description(path)
     if md.fmiVersion.startswith("3"):
         from .fmu3 import Fmu3Component
         return Fmu3Component(name, path, period, md)
