@@ -28,7 +28,9 @@ from conftest import ROOT
 from fmu_helpers import FMICallException, FmuDriver, model_description
 
 from cosim.engine.build import build
+from cosim.aftc.arm import NOMINAL
 from cosim.aftc.controllers import CONTROLLERS
+from cosim.aftc.controllers.common import NOMINAL_CHECKS
 from cosim.aftc.controllers.pd import design_gains
 from cosim.engine.fmu import expand_array
 from cosim.aftc.indexes import compute
@@ -334,6 +336,9 @@ def test_parameters_and_defaults_are_the_python_classes(model):
     if model == "Fibc":
         defaults["Delta"] = defaults["varsigma"]  # None means varsigma
     defaults.pop("poles", None)  # the PD's pole placement is not offered by the FMU
+    if "nominal" in defaults:  # one mapping in Python, its entries as the FMU's parameters
+        defaults.pop("nominal")
+        defaults.update({name: NOMINAL[name] for name in NOMINAL_CHECKS}, coriolis_as_printed=False)
     md = model_description(model)
     parameters = {v.name: v for v in md.modelVariables if v.causality == "parameter"}
     seen = set()
