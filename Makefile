@@ -21,9 +21,9 @@ FUZZERS := $(MODELS:%=$(BUILD)/asan/fuzz_%)
 # An FMU is one translation unit, fmus/common/fmu2.c, which includes the rest (fmus/README.md).
 COMMON  := fmus/common/fmu2.c fmus/common/fmi2_glue.c fmus/common/instance.c fmus/common/dp54.c fmus/common/model.h \
            fmus/common/fmi2Functions.h
+COMMON3 := fmus/common/fmu3.c fmus/common/fmi3_glue.c fmus/common/instance.c fmus/common/dp54.c fmus/common/model.h
 # What the controller FMUs share: the sample clock, the nominal arm, the ISM law (fmus/README.md).
 CONTROL := $(wildcard fmus/control/*.h)
-COMMON3 := fmus/common/fmu3.c fmus/common/fmi3_glue.c fmus/common/instance.c fmus/common/dp54.c fmus/common/model.h
 GEN      = $(BUILD)/$*/gen
 # generationDateAndTime: the last commit's date, so that a rebuild of a commit is reproducible.
 GEN_DATE := $(shell TZ=UTC git log -1 --format=%cd --date=format-local:%Y-%m-%dT%H:%M:%SZ 2>/dev/null)

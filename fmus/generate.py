@@ -610,10 +610,10 @@ def model_description_3(model: Model, date: str | None) -> str:
             version=model.metadata["version"], copyright=model.metadata["copyright"],
             license=model.metadata["license"], generationTool=GENERATION_TOOL,
             generationDateAndTime=date, variableNamingConvention="structured") + ">",
-        f"  <ModelExchange{attrs(modelIdentifier=model.identifier, needsCompletedIntegratorStep='false')}"
-        f"{capabilities}/>",
-        f"  <CoSimulation{attrs(modelIdentifier=model.identifier, canHandleVariableCommunicationStepSize='true', hasEventMode='false')}"
-        f"{capabilities}/>",
+        *([f"  <ModelExchange{attrs(modelIdentifier=model.identifier, needsCompletedIntegratorStep='false')}"
+           f"{capabilities}/>"] if "ModelExchange" in model.interfaces else []),
+        *([f"  <CoSimulation{attrs(modelIdentifier=model.identifier, canHandleVariableCommunicationStepSize='true', hasEventMode='false')}"
+           f"{capabilities}/>"] if "CoSimulation" in model.interfaces else []),
         *units,
         "  <LogCategories>",
         '    <Category name="logStatusError" description="Errors: the call, the variable and the value"/>',
