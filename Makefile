@@ -164,7 +164,7 @@ test: $(STAMP) fmus kernel asan drivers
 	$(VENV)/bin/pytest -q
 
 paper: $(STAMP) fmus kernel
-	$(PY) -m cosim.aftc.paper --out reports/paper --scenarios scenarios
+	$(PY) -m cosim.paper --out reports/paper
 
 benchmarks: $(STAMP) fmus kernel
 	$(PY) benchmarks/master_overhead.py

@@ -1,5 +1,6 @@
 /* The master's inner loop for FMU calls: a run of consecutive fmi2GetReal / fmi2SetReal /
- * fmi2DoStep calls of a compiled schedule, executed in one call from Python.
+ * fmi2DoStep calls of a compiled schedule executed in one call from Python (kernel_run), and
+ * whole steps, many at a time, when only FMUs are due (kernel_steps).
  *
  * A Python master pays about a microsecond of call overhead per FMI call; a Section 5 step has
  * ten of them. The schedule (python/cosim/engine/loop.py) fuses each run of FMU operations between two
@@ -22,8 +23,20 @@ typedef fmi2Status fmi2GetRealTYPE(fmi2Component, const fmi2ValueReference[], si
 typedef fmi2Status fmi2SetRealTYPE(fmi2Component, const fmi2ValueReference[], size_t, const fmi2Real[]);
 typedef fmi2Status fmi2DoStepTYPE(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean);
 
-enum { OP_GET = 0, OP_SET = 1, OP_STEP = 2, OP_SNAPSHOT = 3 };
-enum { KERNEL_OK = 0, KERNEL_STATUS = 1, KERNEL_NON_FINITE = 2 };
+/* Their FMI 3.0 counterparts, as fmi3FunctionTypes.h declares them (fmi3Status has the same
+ * values as fmi2Status up to fmi3Fatal, fmi3ValueReference is a uint32_t, fmi3Boolean a bool). */
+typedef void *fmi3Instance;
+typedef unsigned int fmi3ValueReference;
+typedef _Bool fmi3Boolean;
+typedef int fmi3Status;
+typedef fmi3Status fmi3GetFloat64TYPE(fmi3Instance, const fmi3ValueReference[], size_t, double[], size_t);
+typedef fmi3Status fmi3SetFloat64TYPE(fmi3Instance, const fmi3ValueReference[], size_t, const double[], size_t);
+typedef fmi3Status fmi3DoStepTYPE(fmi3Instance, double, double, fmi3Boolean, fmi3Boolean *,
+                                  fmi3Boolean *, fmi3Boolean *, double *);
+
+/* The FMI version of a call is the op's: the GET, SET and STEP kinds have FMI 3.0 twins. */
+enum { OP_GET = 0, OP_SET = 1, OP_STEP = 2, OP_SNAPSHOT = 3, OP_GET3 = 4, OP_SET3 = 5, OP_STEP3 = 6 };
+enum { KERNEL_OK = 0, KERNEL_STATUS = 1, KERNEL_NON_FINITE = 2, KERNEL_TERMINATE = 3 };
 
 typedef struct {
     int kind;
@@ -40,41 +53,65 @@ typedef struct {
     int fromSnapshot;    /* OP_SET: read the start-of-step values (Jacobi) */
     size_t check;        /* OP_GET: the first `check` values written must be finite */
     double h;            /* OP_STEP: communication step size */
+    fmi3GetFloat64TYPE *getFloat64;  /* OP_GET3 */
+    fmi3SetFloat64TYPE *setFloat64;  /* OP_SET3 */
+    fmi3DoStepTYPE *doStep3;         /* OP_STEP3 */
 } Op;
 
-static fmi2Status set_inputs(const Op *op, const double *values, const double *snapshot)
+/* The input values of an OP_SET / OP_SET3: in place when their slots are consecutive. */
+static const double *inputs_of(const Op *op, const double *values, const double *snapshot)
 {
     const double *source = op->fromSnapshot ? snapshot : values;
-    if (op->offset >= 0) return op->setReal(op->component, op->vr, op->n, source + op->offset);
+    if (op->offset >= 0) return source + op->offset;
     for (size_t j = 0; j < op->n; j++) op->buffer[j] = source[op->gather[j]];
-    return op->setReal(op->component, op->vr, op->n, op->buffer);
+    return op->buffer;
+}
+
+static int any_non_finite(const Op *op, const double *values)
+{
+    for (size_t j = 0; j < op->check; j++) {
+        if (!isfinite(values[op->offset + (long)j])) return 1;
+    }
+    return 0;
+}
+
+/* fmi3DoStep without event mode and early return: a request to terminate is a failure. */
+static int do_step3(const Op *op, double t, int *terminate)
+{
+    fmi3Boolean event = 0, stop = 0, early = 0;
+    double reached = t;
+    int s = op->doStep3(op->component, t, op->h, 1, &event, &stop, &early, &reached);
+    *terminate = s <= fmi2Warning && stop;
+    return s;
 }
 
 /* Executes ops[0..count-1] at time t. Returns KERNEL_OK, or KERNEL_STATUS with the FMU's
- * status in *status, or KERNEL_NON_FINITE; *failed is then the index of the failing op. */
-int kernel_run(const Op *ops, int count, double t, double *values, double *snapshot,
-               int *failed, int *status)
+ * status in *status, or KERNEL_NON_FINITE, or KERNEL_TERMINATE (fmi3DoStep asked to end the
+ * simulation); *failed is then the index of the failing op. */
+static int run_ops(const Op *ops, int count, double t, double *values, double *snapshot,
+                   int *failed, int *status)
 {
     for (int i = 0; i < count; i++) {
         const Op *op = &ops[i];
-        fmi2Status s = fmi2OK;
+        int s = fmi2OK, terminate = 0;
         switch (op->kind) {
         case OP_GET:
             s = op->getReal(op->component, op->vr, op->n, values + op->offset);
-            if (s <= fmi2Warning) {
-                for (size_t j = 0; j < op->check; j++) {
-                    if (!isfinite(values[op->offset + j])) {
-                        *failed = i;
-                        return KERNEL_NON_FINITE;
-                    }
-                }
-            }
+            break;
+        case OP_GET3:
+            s = op->getFloat64(op->component, op->vr, op->n, values + op->offset, op->n);
             break;
         case OP_SET:
-            s = set_inputs(op, values, snapshot);
+            s = op->setReal(op->component, op->vr, op->n, inputs_of(op, values, snapshot));
+            break;
+        case OP_SET3:
+            s = op->setFloat64(op->component, op->vr, op->n, inputs_of(op, values, snapshot), op->n);
             break;
         case OP_STEP:
             s = op->doStep(op->component, t, op->h, fmi2True);
+            break;
+        case OP_STEP3:
+            s = do_step3(op, t, &terminate);
             break;
         case OP_SNAPSHOT:
             memcpy(snapshot, values, (size_t)op->offset * sizeof *values);
@@ -82,11 +119,93 @@ int kernel_run(const Op *ops, int count, double t, double *values, double *snaps
         default:
             break;
         }
+        if ((op->kind == OP_GET || op->kind == OP_GET3) && s <= fmi2Warning
+            && any_non_finite(op, values)) {
+            *failed = i;
+            return KERNEL_NON_FINITE;
+        }
+        if (terminate) {
+            *failed = i;
+            return KERNEL_TERMINATE;
+        }
         if (s > fmi2Warning) {
             *failed = i;
             *status = (int)s;
             return KERNEL_STATUS;
         }
     }
+    return KERNEL_OK;
+}
+
+/* One run of ops from Python (a stretch of a step between two Python components). */
+int kernel_run(const Op *ops, int count, double t, double *values, double *snapshot,
+               int *failed, int *status)
+{
+    return run_ops(ops, count, t, values, snapshot, failed, status);
+}
+
+/* Whole steps: when no Python component is due at step k, the step is the ops of
+ * evaluate[k % cycle], the sample, then the ops of advance[k % cycle] (the fmi2DoStep calls and
+ * the reads that open step k + 1), exactly as python/cosim/engine/loop.py runs them one by one. */
+
+typedef struct {
+    const Op *ops;
+    int count;         /* evaluate: -1 when a Python component is due (the step is Python's) */
+} Table;
+
+typedef struct {
+    long cycle;                /* least common multiple of the periods, in base steps */
+    const Table *evaluate;     /* per residue of k modulo cycle: steps 1-2 */
+    const Table *advance;      /* per residue: step 4, then the next step's leading reads */
+    Table first;               /* the leading reads of step 0 */
+    double t0, h;              /* t_k = t0 + k h */
+    long n, every;             /* last step; record when k % every == 0 or k == n */
+    double *values, *snapshot; /* the slots, and the Jacobi start-of-step copy */
+    double *data;              /* the samples: rows of `width` slots */
+    long width;
+} Plan;
+
+typedef struct {
+    long k;        /* in: first step; out: the next step to run, or the failing step */
+    long row;      /* in/out: samples written */
+    int phase;     /* out, on failure: 0 first, 1 evaluate, 2 advance */
+    int failed;    /* out, on failure: the op's index in its table */
+    int status;    /* out, on KERNEL_STATUS: the FMU's status */
+} Progress;
+
+static int run_table(const Table *table, double t, const Plan *plan, Progress *at, int phase)
+{
+    if (table->count <= 0) return KERNEL_OK;
+    int code = run_ops(table->ops, table->count, t, plan->values, plan->snapshot,
+                       &at->failed, &at->status);
+    if (code != KERNEL_OK) at->phase = phase;
+    return code;
+}
+
+static void record(const Plan *plan, Progress *at)
+{
+    size_t width = (size_t)plan->width;
+    memcpy(plan->data + (size_t)at->row * width, plan->values, width * sizeof *plan->values);
+    at->row++;
+}
+
+/* Runs steps at->k .. end - 1, stopping early before a step at which a Python component is due
+ * or at a failure (returned as by kernel_run; at->k is then the failing step). */
+int kernel_steps(const Plan *plan, long end, Progress *at)
+{
+    for (long k = at->k; k < end; k++) {
+        long r = k % plan->cycle;
+        at->k = k;
+        if (plan->evaluate[r].count < 0) return KERNEL_OK;
+        double t = plan->t0 + (double)k * plan->h;
+        int code = k == 0 ? run_table(&plan->first, t, plan, at, 0) : KERNEL_OK;
+        if (code == KERNEL_OK) code = run_table(&plan->evaluate[r], t, plan, at, 1);
+        if (code != KERNEL_OK) return code;
+        if (k % plan->every == 0 || k == plan->n) record(plan, at);
+        if (k == plan->n) break;
+        code = run_table(&plan->advance[r], t, plan, at, 2);
+        if (code != KERNEL_OK) return code;
+    }
+    at->k = end;
     return KERNEL_OK;
 }

@@ -17,7 +17,10 @@ from operator import itemgetter
 import numpy as np
 
 from .errors import RunError
-from .kernel import OP_GET, OP_SET, OP_SNAPSHOT, OP_STEP, Op, Segment
+from .kernel import OP_FMI3, OP_GET, OP_SET, OP_SNAPSHOT, OP_STEP, Op, Segment, WholeSteps
+
+CHUNK = 1 << 16
+"""Most steps per call into ``kernel_steps`` (Python sees a Ctrl-C between two calls)."""
 
 
 @dataclass
@@ -133,6 +136,18 @@ class Schedule:
         """The C address of a ctypes function."""
         return ctypes.cast(function, ctypes.c_void_p).value
 
+    def _call(self, component, action: str) -> tuple[dict, str]:
+        """The op fields (kind and function pointer) and the call's name of an FMU's
+        ``get``, ``set`` or ``step``, in the FMI version of the FMU."""
+        fmi3 = component.fmi_version == 3
+        kind, function, fields = {
+            "get": (OP_GET, component.get_real, ("getReal", "getFloat64")),
+            "set": (OP_SET, component.set_real, ("setReal", "setFloat64")),
+            "step": (OP_STEP, component.do_step, ("doStep", "doStep3")),
+        }[action]
+        return ({"kind": kind + (OP_FMI3 if fmi3 else 0), fields[fmi3]: self._address(function)},
+                component.calls[action])
+
     def _connected_count(self, component, outputs) -> int:
         """How many of ``outputs`` are connected; _assign_slots puts them first."""
         connected = set(self.master.links.values())
@@ -141,11 +156,11 @@ class Schedule:
     def _fmu_read(self, component, outputs) -> Op:
         """fmi2GetReal of ``outputs`` straight into their slots; connected ones must be finite."""
         vrs = (ctypes.c_uint * len(outputs))(*[component.vr(o) for o in outputs])
-        fields = dict(kind=OP_GET, component=component.comp, getReal=self._address(component.get_real),
-                      vr=ctypes.addressof(vrs), n=len(outputs),
+        call, name = self._call(component, "get")
+        fields = dict(call, component=component.comp, vr=ctypes.addressof(vrs), n=len(outputs),
                       offset=self.slot[(component.name, outputs[0])],
                       check=self._connected_count(component, outputs))
-        return Op(component, "fmi2GetReal", fields, [vrs])
+        return Op(component, name, fields, [vrs])
 
     def _finite_check(self, component, outputs):
         """Gather of the connected ones among ``outputs`` (None when none is connected)."""
@@ -181,8 +196,9 @@ class Schedule:
             return reads
         vrs = (ctypes.c_uint * len(names))(*[component.vr(i) for i in names])
         keep = [vrs]
-        fields = dict(kind=OP_SET, component=component.comp, setReal=self._address(component.set_real),
-                      vr=ctypes.addressof(vrs), n=len(names), fromSnapshot=int(self.jacobi))
+        call, name = self._call(component, "set")
+        fields = dict(call, component=component.comp, vr=ctypes.addressof(vrs), n=len(names),
+                      fromSnapshot=int(self.jacobi))
         if indices == list(range(indices[0], indices[0] + len(indices))):
             fields["offset"] = indices[0]  # consecutive sources: fmi2SetReal reads them in place
         else:
@@ -190,7 +206,7 @@ class Schedule:
             buffer = (ctypes.c_double * len(indices))()
             keep += [gather, buffer]
             fields.update(offset=-1, gather=ctypes.addressof(gather), buffer=ctypes.addressof(buffer))
-        return [Op(component, "fmi2SetReal", fields, keep)] + reads
+        return [Op(component, name, fields, keep)] + reads
 
     def _python_step(self, component):
         """Closure: ``outputs = step(t, inputs)`` written into the component's slots."""
@@ -217,10 +233,10 @@ class Schedule:
         return evaluate
 
     def _fmu_advance(self, component) -> Op:
-        """fmi2DoStep(t, period)."""
-        fields = dict(kind=OP_STEP, component=component.comp, doStep=self._address(component.do_step),
-                      h=component.period * self.master.step)
-        return Op(component, "fmi2DoStep", fields)
+        """fmi2DoStep(t, period) (fmi3DoStep for an FMI 3.0 FMU)."""
+        call, name = self._call(component, "step")
+        fields = dict(call, component=component.comp, h=component.period * self.master.step)
+        return Op(component, name, fields)
 
     def _compile(self) -> None:
         """Per residue of k modulo the periods' least common multiple: the list of closures
@@ -248,11 +264,18 @@ class Schedule:
         lead = [self._leading_ops(group) for group in items]
         # The FMU reads that open step k + 1 run in the same kernel call as step k's
         # fmi2DoStep calls; their failures are reported at t_k + h.
-        self.first = self._fuse(lead[0])
-        self.evaluate = [self._fuse(group[len(lead[r]):]) for r, group in enumerate(items)]
-        self.advance = [self._fuse(self._due(advance, r) + [replace(op, time_offset=master.step)
-                                                           for op in lead[(r + 1) % self.cycle]])
-                        for r in residues]
+        first = self._fuse(lead[0])
+        evaluate = [self._fuse(group[len(lead[r]):]) for r, group in enumerate(items)]
+        advance = [self._fuse(self._due(advance, r) + [replace(op, time_offset=master.step)
+                                                      for op in lead[(r + 1) % self.cycle]])
+                   for r in residues]
+        self.first = _closures(first)
+        self.evaluate = [_closures(parts) for parts in evaluate]
+        self.advance = [_closures(parts) for parts in advance]
+        self.whole = WholeSteps(_only_segment(first), [_only_segment(p) for p in evaluate],
+                                [_only_segment(p) for p in advance], self.values,
+                                self.snapshot if self.jacobi else self.values, master.start,
+                                master.step, master.n_steps, master.record_every, self.n_slots)
         self._compile_checks()
 
     def _due(self, ops, r):
@@ -274,19 +297,20 @@ class Schedule:
         return Op(None, "snapshot", dict(kind=OP_SNAPSHOT, offset=self.n_slots))
 
     def _fuse(self, items) -> list:
-        """Closures for one residue: each run of consecutive FMU ops becomes one kernel call."""
-        closures, run = [], []
+        """One residue's parts: each run of consecutive FMU ops becomes one :class:`Segment`
+        (one kernel call); Python closures stay as they are."""
+        parts, run = [], []
         snapshot = self.snapshot if self.jacobi else self.values
         for item in items + [None]:
             if isinstance(item, Op):
                 run.append(item)
                 continue
             if run:
-                closures.append(Segment(run, self.values, snapshot, self._non_finite).closure())
+                parts.append(Segment(run, self.values, snapshot, self._non_finite))
                 run = []
             if item is not None:
-                closures.append(item)
-        return closures
+                parts.append(item)
+        return parts
 
     def _compile_checks(self) -> None:
         """The slot of each recorded variable."""
@@ -326,7 +350,31 @@ class Schedule:
         return Recording(times, master.record_names, rec, error, wall, min(self.k, n))
 
     def _steps(self, first: int, end: int) -> None:
-        """Base steps ``first`` .. ``end - 1`` (the last one, k = n, without fmi2DoStep)."""
+        """Base steps ``first`` .. ``end - 1`` (the last one, k = n, without fmi2DoStep):
+        in C where only FMUs are due, one by one in Python otherwise."""
+        if self.whole.any:
+            self._whole_steps(first, end)
+        else:
+            self._python_steps(first, end)
+
+    def _whole_steps(self, first: int, end: int) -> None:
+        """Stretches of FMU-only steps in ``kernel_steps``, each other step in Python."""
+        whole, base, evaluate = self.whole, self.data.ctypes.data, self.whole.segments[1]
+        k = first
+        while k < end:
+            try:
+                k, self.row = whole.run(base, k, self.row, min(end, k + CHUNK))
+            except RunError:
+                self.k, self.row = whole.at.k, whole.at.row
+                raise
+            self.k = k
+            if k < end and evaluate[k % self.cycle] is WholeSteps.PYTHON:
+                self._python_steps(k, k + 1)  # keeps self.k and self.row, also on a failure
+                k += 1
+        self.k = k
+
+    def _python_steps(self, first: int, end: int) -> None:
+        """Base steps ``first`` .. ``end - 1``, each through the Python closures."""
         master = self.master
         t0, h, n, every = master.start, master.step, master.n_steps, master.record_every
         evaluate, advance, cycle = self.evaluate, self.advance, self.cycle
@@ -355,6 +403,21 @@ class Schedule:
         finally:
             self.row = row
             self.k = k
+
+
+def _closures(parts) -> list:
+    """The per-step closures of a residue's parts."""
+    return [part.closure() if isinstance(part, Segment) else part for part in parts]
+
+
+def _only_segment(parts):
+    """The one Segment of FMU-only parts, None for no part, ``WholeSteps.PYTHON`` when a
+    Python closure is among them."""
+    if not parts:
+        return None
+    if len(parts) == 1 and isinstance(parts[0], Segment):
+        return parts[0]
+    return WholeSteps.PYTHON
 
 
 def _python_failure(name, t, err, n_out) -> RunError:
