@@ -31,6 +31,7 @@ from pathlib import Path
 import numpy as np
 
 from cosim.engine.errors import RunError, ScenarioError, exit_code, output_folder
+from cosim.engine.signals import window_mask
 from cosim.engine.tables import records_markdown, write_table
 
 from .indexes import TRANSIENT
@@ -115,7 +116,7 @@ class Run:
     @property
     def tracks(self) -> bool:
         """Ran to the end, finite, and |e_i| < LOST_TRACKING after the transient."""
-        late = self.t > TRANSIENT
+        late = window_mask(self.t, TRANSIENT)
         return (self.status == "ok" and bool(np.all(np.isfinite(self.e)))
                 and bool(np.all(np.isfinite(self.tau)))
                 and float(np.max(np.abs(self.e[late]), initial=0.0)) < LOST_TRACKING)
@@ -236,7 +237,7 @@ def index_rows(runs, table: str) -> list[dict]:
 
 def error_statistics(t, e, lo, hi) -> tuple[list[float], list[float]]:
     """Peak |e_i| and RMS e_i per joint over lo < t <= hi."""
-    mask = (t > lo) & (t <= hi)
+    mask = window_mask(t, lo, hi)
     if not mask.any():
         return [math.nan, math.nan], [math.nan, math.nan]
     seg = e[mask]
@@ -272,7 +273,7 @@ def saturation_rows(runs) -> list[dict]:
     for run in runs:
         if run.tau_max is None:
             continue
-        late = run.t > TRANSIENT
+        late = window_mask(run.t, TRANSIENT)
         for j in range(2):
             request = np.abs(run.tau[:, j]) > run.tau_max[j]
             flags = run.saturated[:, j] if run.saturated is not None else request.astype(float)

@@ -1,14 +1,21 @@
 """``make paper``: both of the AFTC-ISM paper's studies, end to end, into ``reports/paper/``.
 
-``python -m cosim.aftc.paper [--out reports/paper]`` runs every scenario of ``scenarios/section5/``
-and ``scenarios/section6/`` with the co-simulation master, then the measurements the
-comparison with the paper rests on (a torque decomposition, a sweep of the AFTC-ISM options the
-paper leaves open, and a Section 6 ablation), and writes:
+``python -m cosim.aftc.paper [--out reports/paper] [--members 16] [--map CAMPAIGN]`` runs every
+scenario of ``scenarios/section5/`` and ``scenarios/section6/`` with the co-simulation master,
+then the measurements the comparison with the paper rests on (a torque decomposition, a sweep of
+the AFTC-ISM options the paper leaves open, a Section 6 ablation). On a local Dask cluster, in
+campaigns written to ``reports/paper/campaigns/``, it measures which laws move by more than 1 %
+under a 1e-12 rad change of q(0) and runs those as ensembles (:mod:`cosim.aftc.ensembles`), with
+the sweep and the fault's 0.1 ms communication step (:mod:`cosim.aftc.spread_report`), and the
+Section 6 map (:mod:`cosim.aftc.section6_map`). It writes:
 
-- ``table2.csv`` / ``table2.md`` and ``table4.csv`` / ``table4.md`` (our indexes next to the
-  published ones), ``section5_fault.*``, ``section6_fault.*``, ``section6_saturation.*``,
-  ``section5_torque_split.*``, ``section5_sweep.*``, ``section6_ablation.*``;
-- the figures ``section5_*.png`` (Figs. 1-5) and ``section6_*.png`` (Figs. 7-9);
+- ``table2.csv`` / ``table2.md`` and ``table4.csv`` / ``table4.md`` (our indexes, as median and
+  min-max range where a law ran as an ensemble, next to the published ones),
+  ``ensembles.*``, ``ensemble_members_*.csv``, ``section5_fault.*``, ``section6_fault.*``,
+  ``section6_saturation.*``, ``section5_torque_split.*``, ``section5_sweep.*``,
+  ``section5_fault_step.*``, ``section6_ablation.*``, ``section6_map.*``;
+- the figures ``section5_*.png`` (Figs. 1-5), ``section6_*.png`` (Figs. 7-9) and
+  ``section6_map.png``;
 - ``README.md``: every reading and assumption the numbers rest on, and the comparison.
 """
 
@@ -23,9 +30,12 @@ from pathlib import Path
 import numpy as np
 
 from cosim.engine.errors import RunError, ScenarioError, exit_code, output_folder
+from cosim.engine.signals import window_mask, windowed_rms
 from cosim.engine.tables import records_markdown, write_table
 
+from . import spread_report
 from .compare import PUBLISHED, run_scenario, saturation_rows, write_study
+from .ensembles import MEMBERS, perturbations
 from .indexes import TRANSIENT
 
 PAPER_CONTROLLERS = ("AFTC-ISM", "ANFTSMC", "FIBC")
@@ -105,9 +115,8 @@ def moving_average(x: np.ndarray, n: int) -> np.ndarray:
 
 
 def rms(t, x, lo=TRANSIENT) -> float:
-    """sqrt(mean ||x||^2) over t > lo, as (66)-(67)."""
-    m = t > lo
-    return float(np.sqrt(np.mean(np.sum(x[m] ** 2, axis=1)))) if m.any() else math.nan
+    """sqrt(mean ||x||^2) over t > lo, as (66)-(67) (the engine's one window rule)."""
+    return windowed_rms(t, x, lo, None)
 
 
 def torque_split_rows(runs, smoothing: float = 0.01) -> list[dict]:
@@ -149,7 +158,7 @@ def ablation_rows(runs) -> list[dict]:
     """Section 6 variants: tracking, late peak error, indexes, share of saturated samples."""
     rows = []
     for r in runs:
-        late = r.t > TRANSIENT
+        late = window_mask(r.t, TRANSIENT)
         sat = saturation_rows([r])
         rows.append({
             "variant": r.extra.get("variant", r.name), "tracks": "yes" if r.tracks else "no",
@@ -205,7 +214,7 @@ def _section6_controller_verdicts(runs) -> list[str]:
     """One line per Section 6 run: tracks or not, with the late peak error."""
     lines = []
     for r in runs:
-        late = r.t > TRANSIENT
+        late = window_mask(r.t, TRANSIENT)
         peak = float(np.max(np.abs(r.e[late]))) if late.any() else math.nan
         lines.append(f"- {r.label}: {'tracks' if r.tracks else 'loses tracking'} "
                      f"(max |e_i| for t > 3 s = {peak:.3g} rad).")
@@ -229,9 +238,11 @@ Plant and study set-up
 - Indexes (66)-(67) over the samples with 3 s < t <= 20 s, computed on the controller's own
   e, de, S and requested tau. S is each law's own sliding variable ((21) for the ISM laws,
   (63) for ANFTSMC), so Es is not the same quantity across rows.
-- AFTC-ISM's and RFTC-ISM's Ep (a few 1e-6 rad) move by about 10 % under rounding-level
-  changes (integrator tolerance, the order of floating-point operations), which the switching of
-  b(S) amplifies: read their first digit only. The smooth laws agree with an independent
+- Rounding-level spread: every law and every sweep variant runs once as specified and once
+  with q(0) + 1e-12 rad; a law whose indexes move by more than 1 % runs again as an ensemble
+  (q(0) moved by a few spacings of doubles, seeded, `ensemble_members_*.csv`) and its indexes
+  are the median with the min-max range. A difference is called an effect only when it exceeds
+  the larger range of the two sides (`ensembles.csv`). The smooth laws agree with an independent
   Python/solve_ivp loop to 1e-5 (tests/test_compare.py).
 - Controller states (e_s, mu_I, estimates, varpi, chi_hat) are integrated by forward Euler at
   the sampling period, as a digital controller does; outputs at t_k use the states at t_k.
@@ -279,7 +290,8 @@ def _row(rows, key, value):
 
 def findings(results: dict) -> list[str]:
     """The report's conclusions, each sentence built from the measured numbers."""
-    return ["## Findings", ""] + findings_section5(results) + findings_section6(results) + [""]
+    return (["## Findings", ""] + results["ensemble_sentences"] + findings_section5(results)
+            + findings_section6(results) + [""])
 
 
 def findings_section5(results: dict) -> list[str]:
@@ -323,26 +335,27 @@ def findings_section5(results: dict) -> list[str]:
                 f"leaves open (vartheta in 0.1..10, solved or delayed coupling) Etau spans "
                 f"{lo:.3g}..{hi:.3g} N.m, so the published 19.78 N.m is "
                 + ("inside that range." if inside else "outside that range: no open choice alone explains it."))
-        ep_ratio = aftc.indexes["Ep"] / PUBLISHED["table2"]["AFTC-ISM"]["Ep"]
+        ep_ratio = _row(results["table2"], "controller", "AFTC-ISM")["Ep"] / PUBLISHED["table2"]["AFTC-ISM"]["Ep"]
         t5 = sweep.get("T=5 ms")
-        cor = sweep.get("Coriolis (53) as printed")
-        if cor:
-            lines.append(f"- With the Coriolis matrix (53) as printed (plant and nominal model) AFTC-ISM's Ep is "
-                         f"{cor['Ep']:.3g} rad against {aftc.indexes['Ep']:.3g} with the consistent form.")
+        if "Coriolis (53) as printed" in sweep:
+            lines.append(spread_report.coriolis_sentence(results["study5"].samples))
+        lines.append(spread_report.sweep_effects_sentence(results["sweep5"]))
+        ep = _row(results["table2"], "controller", "AFTC-ISM")["Ep"]
         lines.append(
-            f"- Position error: our AFTC-ISM Ep ({aftc.indexes['Ep']:.3g} rad) is "
+            f"- Position error: our AFTC-ISM Ep ({ep:.3g} rad, median) is "
             + (f"{1 / ep_ratio:.3g} times smaller than" if ep_ratio < 1 else f"{ep_ratio:.3g} times")
             + " the published 1.7e-3 rad"
             + ((f"; sampling at 5 ms still gives only {t5['Ep']:.2g} rad, so the sampling period does not "
-                f"explain the published value" if t5["Ep"] < PUBLISHED["table2"]["AFTC-ISM"]["Ep"] else
+                "explain the published value" if t5["Ep"] < PUBLISHED["table2"]["AFTC-ISM"]["Ep"] else
                 f"; sampling at 5 ms gives {t5['Ep']:.2g} rad") if t5 else "")
             + ". The paper's own text (steady-state errors of about 5e-3 and 10e-3 rad per joint) is "
             "larger again than its Table 2 Ep; we do not reproduce either magnitude.")
     if aftc is not None and aftc.S is not None:
-        late = aftc.t > TRANSIENT
+        late = window_mask(aftc.t, TRANSIENT)
         peak = np.max(np.abs(aftc.S[late]), axis=0)
         lines.append(f"- AFTC-ISM's sliding variable (21) starts at 0 and stays within {peak[0]:.2g} / {peak[1]:.2g} rad/s "
                      "(joints 1 / 2, t > 3 s); the paper states about 1e-3 and 4e-3.")
+    lines.append(spread_report.fault_step_sentence(results["fault_step5"]))
     fault = results["fault5"]
     for label in ("AFTC-ISM",) + tuple(lab for lab in ("FIBC", "ANFTSMC", "RFTC-ISM", "PD (computed torque)")):
         rows = [r for r in fault if r["controller"] == label]
@@ -384,6 +397,10 @@ def findings_section6(results: dict) -> list[str]:
                     f"- Without limits, with a 1e12-count encoder AFTC-ISM {does[fine['tracks']]} at 2 ms, "
                     f"and with a drive without friction it {does[smooth['tracks']]}: at 2 ms the encoder and "
                     "friction do not decide it, the sampling period does. " + ism_gain_note())
+    lines.append("- Where Section 6 works (`section6_map.*`, campaign `scenarios/campaigns/section6_map.yaml`: "
+                 "sampling period x joint-side inertia across the band (12) allows x torque limits x "
+                 "initial error; tracks = Ep < 1e-2 rad over 3 s < t <= 20 s and |e_i| < 0.5 rad after 3 s):")
+    lines += results["map_sentences"]
     sat = results["saturation6"]
     if sat:
         lines.append("- Saturation (share of samples with the request over the limit, joint 1 / joint 2): "
@@ -403,11 +420,19 @@ def readme(results: dict, wall: float) -> str:
     """The text of ``reports/paper/README.md``."""
     s5, s6 = results["section5"], results["section6"]
     lines = ["# The AFTC-ISM paper, rerun", "",
-             f"Produced by `python -m cosim.aftc.paper` (`make paper`) in {wall:.0f} s. Every number below is "
-             "computed by that run; the CSV files hold them at full precision.", ""]
+             f"Produced by `python -m cosim.aftc.paper` (`make paper`) in {wall:.0f} s "
+             f"({results['timing']['campaign runs']} campaign runs on Dask in "
+             f"{results['timing']['campaigns on Dask (s)']:.0f} s, alongside the runs with recorded signals "
+             f"and the figures, {results['timing']['runs with signals, here (s)']:.0f} s). Every number below "
+             "is computed by that run; the CSV files hold them at full precision.", ""]
     lines += findings(results)
-    lines += [READINGS, "## Section 5: simulation study (Table 2)", "",
-             "Our indexes next to the published Table 2 (`table2.csv`, `table2.md`):", "",
+    lines += [READINGS, "## Rounding-level spread", "",
+              "The largest relative change of each index under a 1e-12 rad change of q(0), and the laws "
+              "that therefore ran as ensembles (`ensembles.*`):", "", records_markdown(results["ensembles"]),
+              "## Section 5: simulation study (Table 2)", "",
+              "Our indexes next to the published Table 2 (`table2.csv`, `table2.md`); for an ensemble the "
+              "index is the median and min / max the range, otherwise the run as specified and the range "
+              "it spans with the 1e-12 rad perturbed run:", "",
              records_markdown(results["table2"]), "Index by index:", ""]
     lines += index_sentences(s5, "table2")
     lines += ["", "The paper's ranking among its three controllers:", "", records_markdown(results["rank2"])]
@@ -415,7 +440,11 @@ def readme(results: dict, wall: float) -> str:
               "10 ms) and the sample-rate switching of b(S), and the ISM parts (24) "
               "(`section5_torque_split.*`):", "", records_markdown(results["split5"]),
               "AFTC-ISM in Section 5 with one option the paper leaves open changed at a time, Table 1 "
-              "gains unchanged (`section5_sweep.*`):", "", records_markdown(results["sweep5"]),
+              "gains unchanged (`section5_sweep.*`); `difference` is the change of the median against "
+              "Table 1 as specified, an effect when it exceeds the larger min-max range:", "",
+              records_markdown(results["sweep5"]),
+              "The fault's gain held over the 1 ms step against a 0.1 ms communication step for the fault "
+              "and the arm (`section5_fault_step.*`):", "", records_markdown(results["fault_step5"]),
               "## Response to the fault at 8 s", "",
               "Position error before (3 s < t <= 8 s) and after (8 s < t <= 20 s) the fault, per joint "
               "(`section5_fault.*`):", "", records_markdown(results["fault5"]),
@@ -433,6 +462,10 @@ def readme(results: dict, wall: float) -> str:
               "time (`section6_ablation.*`):", "", records_markdown(results["ablation6"]),
               "Position error before and after the fault (`section6_fault.*`):", "",
               records_markdown(results["fault6"]),
+              "## Where Section 6 works: the map", "",
+              "`section6_map.png` and `section6_map.csv`, from the campaign "
+              "`scenarios/campaigns/section6_map.yaml` run on Dask:", ""] + results["map_sentences"] + [
+              "", records_markdown(results["map6"]),
               "## Figures", "",
               "- `section5_positions.png` (Fig. 1), `section5_sliding.png` (Fig. 2), "
               "`section5_position_errors.png` (Fig. 3), `section5_velocity_errors.png` (Fig. 4), "
@@ -444,32 +477,118 @@ def readme(results: dict, wall: float) -> str:
     return "\n".join(lines)
 
 
-def build_report(out: Path, scenarios: Path = Path("scenarios")) -> dict:
+def dask_client(workers: int | None = None):
+    """A client of a new LocalCluster (processes, one thread each) and the cluster."""
+    import logging
+    import os
+
+    from distributed import Client, LocalCluster
+
+    cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
+                           dashboard_address=":0", silence_logs=logging.ERROR)
+    return Client(cluster), cluster
+
+
+def run_campaigns(scenarios: Path, out: Path, client, members: int, map_campaign: Path, seed: int = 2026):
+    """On Dask: the ensembles of both studies (Section 5 with the sweep and the fault step) and the map."""
+    from cosim.verify.campaign import load_campaign
+
+    from .ensembles import run_rows, run_study
+    from .section6_map import map_rows
+
+    started = time.perf_counter()
+    folder = out / "campaigns"
+    files5, files6 = scenario_files(scenarios / "section5"), scenario_files(scenarios / "section6")
+    study5 = run_study(spread_report.section5_variants(files5, SWEEP5), START5, folder, "section5", client,
+                       members, seed)
+    study6 = run_study([spread_report.Variant(f.stem, f) for f in files6], START6, folder, "section6", client,
+                       members, seed)
+    campaign, _ = load_campaign(map_campaign)
+    table = map_rows(run_rows(map_campaign, folder / "section6_map", client), campaign)
+    return {"study5": study5, "study6": study6, "map6": table, "files5": files5, "files6": files6,
+            "wall": time.perf_counter() - started}
+
+
+START5, START6 = (1.0, 1.0), (0.0, 0.0)
+"""q(0) of the Section 5 and Section 6 scenarios, rad: the ensembles perturb these."""
+
+
+def build_report(out: Path, scenarios: Path = Path("scenarios"), members: int = MEMBERS,
+                 map_campaign: Path | None = None) -> dict:
     """Everything ``make paper`` produces from the studies in ``scenarios`` (``section5/``,
-    ``section6/``); returns the tables by name."""
+    ``section6/``, ``campaigns/section6_map.yaml``); returns the tables by name.
+
+    The runs with recorded signals (tables, figures, ablation) run here while the campaigns
+    (ensembles, sweep, fault step, map) run on a local Dask cluster.
+    """
+    from concurrent.futures import ThreadPoolExecutor
+
     from .compare import study_figures
+    from .section6_map import CAMPAIGN, map_figure, map_sentences
 
     out.mkdir(parents=True, exist_ok=True)
-    s5 = ordered([run_scenario(p) for p in scenario_files(scenarios / "section5")])
-    s6 = ordered([run_scenario(p) for p in scenario_files(scenarios / "section6")])
-    t5 = write_study(s5, out, "table2", prefix="section5_", figure_prefix="section5_all_")
-    t6 = write_study(s6, out, "table4", prefix="section6_", figure_prefix="section6_all_")
-    for runs, prefix in ((s5, "section5_"), (s6, "section6_")):
-        study_figures([r for r in runs if r.label in PAPER_CONTROLLERS], out, prefix)
-    sweep5 = variants(scenarios / "section5" / "aftc_ism.yaml", (("Table 1 as specified", []),) + SWEEP5)
-    ablation6 = variants(scenarios / "section6" / "aftc_ism.yaml", ABLATION6)
+    started = time.perf_counter()
+    client, cluster = dask_client()
+    try:
+        with ThreadPoolExecutor(1) as pool:
+            campaigns = pool.submit(run_campaigns, scenarios, out, client, members,
+                                    map_campaign or scenarios / CAMPAIGN)
+            s5 = ordered([run_scenario(p) for p in scenario_files(scenarios / "section5")])
+            s6 = ordered([run_scenario(p) for p in scenario_files(scenarios / "section6")])
+            t5 = write_study(s5, out, "table2", prefix="section5_", figure_prefix="section5_all_")
+            t6 = write_study(s6, out, "table4", prefix="section6_", figure_prefix="section6_all_")
+            for runs, prefix in ((s5, "section5_"), (s6, "section6_")):
+                study_figures([r for r in runs if r.label in PAPER_CONTROLLERS], out, prefix)
+            ablation6 = variants(scenarios / "section6" / "aftc_ism.yaml", ABLATION6)
+            local = time.perf_counter() - started
+            done = campaigns.result()
+    finally:
+        client.close()
+        cluster.close()
+    samples5, samples6 = done["study5"].samples, done["study6"].samples
     results = {
-        "section5": s5, "section6": s6, "table2": t5["table2"], "table4": t6["table4"],
+        "section5": s5, "section6": s6, "study5": done["study5"], "study6": done["study6"],
+        "table2": spread_report.table_rows(t5["table2"], s5, samples5, "table2"),
+        "table4": spread_report.table_rows(t6["table4"], s6, samples6, "table4"),
         "fault5": t5["section5_fault"], "fault6": t6["section6_fault"],
         "saturation6": t6.get("section6_saturation", []),
-        "rank2": ranking(s5, "table2"), "rank4": ranking(s6, "table4"),
-        "split5": torque_split_rows(s5), "sweep5": sweep_rows(sweep5), "ablation6": ablation_rows(ablation6),
+        "split5": torque_split_rows(s5), "sweep5": spread_report.sweep_rows(samples5, SWEEP5),
+        "ablation6": ablation_rows(ablation6),
+        "fault_step5": spread_report.fault_step_rows(samples5, done["files5"]),
+        "ensembles": (spread_report.sensitivity_rows("5", done["study5"], done["files5"])
+                      + spread_report.sensitivity_rows("6", done["study6"], done["files6"])),
+        "ensemble_sentences": [spread_report.ensemble_sentence("Section 5", done["study5"], done["files5"]),
+                               spread_report.ensemble_sentence("Section 6", done["study6"], done["files6"])],
+        "map6": done["map6"], "map_sentences": map_sentences(done["map6"]),
+        "timing": {"runs with signals, here (s)": local, "campaigns on Dask (s)": done["wall"],
+                   "campaign runs": sum(len(st.shift_rows) + len(st.member_rows)
+                                        for st in (done["study5"], done["study6"])) + len(done["map6"])},
     }
-    for stem, key in (("section5_torque_split", "split5"),
+    results["rank2"] = ranking(_with_centres(s5, samples5), "table2")
+    results["rank4"] = ranking(_with_centres(s6, samples6), "table4")
+    for stem, key in (("table2", "table2"), ("table4", "table4"), ("section5_torque_split", "split5"),
                       ("section5_sweep", "sweep5"), ("section6_ablation", "ablation6"),
-                      ("section5_ranking", "rank2"), ("section6_ranking", "rank4")):
+                      ("section5_ranking", "rank2"), ("section6_ranking", "rank4"),
+                      ("section5_fault_step", "fault_step5"), ("ensembles", "ensembles"),
+                      ("section6_map", "map6")):
         write_table(results[key], out, stem)
+    for section, study in (("section5", done["study5"]), ("section6", done["study6"])):
+        write_table(study.member_table(), out, f"ensemble_members_{section}")
+    map_figure(done["map6"], out / "section6_map.png")
     return results
+
+
+def _with_centres(runs, samples):
+    """Copies of the runs whose indexes are the centres of their samples (ensemble medians)."""
+    import copy
+
+    result = []
+    for run in runs:
+        sample = samples[Path(run.file).stem]
+        twin = copy.copy(run)
+        twin.indexes = {k: sample.center(k) for k in run.indexes}
+        result.append(twin)
+    return result
 
 
 def main(argv=None) -> int:
@@ -478,12 +597,21 @@ def main(argv=None) -> int:
                                 "AFTC-ISM paper and write the report.")
     p.add_argument("--out", type=Path, default=Path("reports/paper"), help="output folder (default reports/paper)")
     p.add_argument("--scenarios", type=Path, default=Path("scenarios"),
-                   help="folder holding section5/ and section6/ (default: scenarios)")
+                   help="folder holding section5/, section6/ and campaigns/ (default: scenarios)")
+    p.add_argument("--members", type=int, default=MEMBERS,
+                   help=f"members of each ensemble (default {MEMBERS})")
+    p.add_argument("--map", type=Path, default=None, metavar="CAMPAIGN",
+                   help="the Section 6 map's campaign (default: SCENARIOS/campaigns/section6_map.yaml)")
     args = p.parse_args(argv)
     start = time.perf_counter()
     try:
+        perturbations(START5, args.members)
+    except ValueError as err:
+        print(f"error: --members: {err}", file=sys.stderr)
+        return 2
+    try:
         output_folder(args.out)
-        results = build_report(args.out, args.scenarios)
+        results = build_report(args.out, args.scenarios, args.members, args.map)
     except (ScenarioError, RunError) as err:
         return exit_code(err)
     wall = time.perf_counter() - start
