@@ -151,8 +151,9 @@ def ensemble_sentence(section: str, study, files) -> str:
         text += f"no law's index moves by more than {100 * THRESHOLD:g} %: no ensemble"
     if others:
         worst = max(max_change(s.nominal, s.shifted) for s in others)
-        text += (f"; {', '.join(labels[s.name] for s in others)} move by at most {worst:.2g} (relative) and "
-                 "ran once (their range is the run as specified and the perturbed run)")
+        moved = f"move by at most {worst:.2g} (relative)" if worst else "do not move at all"
+        text += (f"; {', '.join(labels[s.name] for s in others)} {moved} and ran once (their range is the "
+                 "run as specified and the perturbed run)")
     return text + "."
 
 
