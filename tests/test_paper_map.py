@@ -78,4 +78,8 @@ def test_sentences_say_where_a_constructed_map_tracks(tmp_path):
     assert ("torque limits off, e(0) = ±pi/4: tracks at every inertia of the band for T = 1 ms; "
             "at T = 2 ms only for J = 10 kg.m2.") in lines[3]
     assert lines[-1].endswith("tracks at no inertia of the band.")
+    summary = section6_map.map_summary(table)
+    assert "limits off, e(0) = ±pi/4: 3 of 4" in summary[0] and "limits on, on the reference: 0 of 4" in summary[0]
+    assert summary[2] == "- With the torque limits off, the initial error changes the verdict at 0 of 4 points."
+    assert summary[3].endswith("AFTC-ISM J = 5: 1 ms, J = 10: 2 ms.")
     assert section6_map.map_figure(table, tmp_path / "map.png").stat().st_size > 0

@@ -325,14 +325,15 @@ def findings_section5(results: dict) -> list[str]:
             f"tau2 (RMS {split['AFTC-ISM']['RMS tau2 (N.m)']:.3g} N.m).")
         g1 = sweep.get("gamma0=1 (no tau2)")
         open_keys = ("Table 1 as specified", "coupling=delayed", "vartheta=0.1", "vartheta=10")
-        open_choices = [sweep[k]["Etau"] for k in open_keys if k in sweep]
-        lo, hi = min(open_choices), max(open_choices)
+        open_choices = [sweep[k] for k in open_keys if k in sweep]
+        lo = min(r.get("Etau min", r["Etau"]) for r in open_choices)
+        hi = max(r.get("Etau max", r["Etau"]) for r in open_choices)
         inside = lo <= PUBLISHED["table2"]["AFTC-ISM"]["Etau"] <= hi
         if g1:
             lines.append(
                 f"- The sweep measures where that torque comes from: without tau2 (gamma0 = 1, i.e. no "
                 f"fault margin, an ablation) Etau falls to {g1['Etau']:.3g} N.m. Over the choices the paper "
-                f"leaves open (vartheta in 0.1..10, solved or delayed coupling) Etau spans "
+                f"leaves open (vartheta in 0.1..10, solved or delayed coupling; every ensemble member) Etau spans "
                 f"{lo:.3g}..{hi:.3g} N.m, so the published 19.78 N.m is "
                 + ("inside that range." if inside else "outside that range: no open choice alone explains it."))
         ep_ratio = _row(results["table2"], "controller", "AFTC-ISM")["Ep"] / PUBLISHED["table2"]["AFTC-ISM"]["Ep"]
@@ -524,7 +525,7 @@ def build_report(out: Path, scenarios: Path = Path("scenarios"), members: int = 
     from concurrent.futures import ThreadPoolExecutor
 
     from .compare import study_figures
-    from .section6_map import CAMPAIGN, map_figure, map_sentences
+    from .section6_map import CAMPAIGN, map_figure, map_sentences, map_summary
 
     out.mkdir(parents=True, exist_ok=True)
     started = time.perf_counter()
@@ -559,7 +560,7 @@ def build_report(out: Path, scenarios: Path = Path("scenarios"), members: int = 
                       + spread_report.sensitivity_rows("6", done["study6"], done["files6"])),
         "ensemble_sentences": [spread_report.ensemble_sentence("Section 5", done["study5"], done["files5"]),
                                spread_report.ensemble_sentence("Section 6", done["study6"], done["files6"])],
-        "map6": done["map6"], "map_sentences": map_sentences(done["map6"]),
+        "map6": done["map6"], "map_sentences": map_sentences(done["map6"]) + map_summary(done["map6"]),
         "timing": {"runs with signals, here (s)": local, "campaigns on Dask (s)": done["wall"],
                    "campaign runs": sum(len(st.shift_rows) + len(st.member_rows)
                                         for st in (done["study5"], done["study6"])) + len(done["map6"])},

@@ -172,3 +172,41 @@ def map_sentences(table: list[dict]) -> list[str]:
                      + (f"tracks for J = {_listed(paper, 'kg.m2')}." if paper else
                         "tracks at no inertia of the band."))
     return lines
+
+
+def _verdicts(table, limits, start) -> dict:
+    """{(law, T, J): tracks} for one condition."""
+    return {(r["law"], r["T (ms)"], r["J1 = J2 (kg.m2)"]): r["tracks"] == "yes" for r in table
+            if r["torque limits"] == limits and r["start"] == start}
+
+
+def map_summary(table: list[dict]) -> list[str]:
+    """What decides tracking across the map: counts per condition and which factor changes the verdict."""
+    counts = []
+    for limits, start in CONDITIONS:
+        v = _verdicts(table, limits, start)
+        counts.append(f"limits {limits}, {start}: {sum(v.values())} of {len(v)}")
+    lines = ["- Points that track, all laws, periods and inertias: " + "; ".join(counts) + "."]
+    for limits in ("on", "off"):
+        spec, ref = _verdicts(table, limits, "e(0) = ±pi/4"), _verdicts(table, limits, "on the reference")
+        differ = sum(spec[k] != ref.get(k) for k in spec)
+        lines.append(f"- With the torque limits {limits}, the initial error changes the verdict at {differ} of "
+                     f"{len(spec)} points" + (": it decides." if differ == len(spec) and differ else "."))
+    lines.append("- Without the limits, from e(0) = ±pi/4, the longest sampling period that tracks at each "
+                 "inertia: " + "; ".join(
+                     f"{law} " + ", ".join(f"J = {J:g}: {_longest(table, law, J)}" for J in
+                                           sorted({r['J1 = J2 (kg.m2)'] for r in table if r['law'] == law}))
+                     for law in dict.fromkeys(r["law"] for r in table)) + ".")
+    return lines
+
+
+def _longest(table, law, J) -> str:
+    """The longest period at which ``law`` tracks at inertia J (no limits, e(0) = ±pi/4), every shorter one too."""
+    periods = sorted({r["T (ms)"] for r in table if r["law"] == law})
+    v = _verdicts(table, "off", "e(0) = ±pi/4")
+    longest = None
+    for T in periods:
+        if not v.get((law, T, J)):
+            break
+        longest = T
+    return "none" if longest is None else f"{longest:g} ms"
