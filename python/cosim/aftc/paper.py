@@ -357,6 +357,11 @@ def findings_section5(results: dict) -> list[str]:
         lines.append(f"- AFTC-ISM's sliding variable (21) starts at 0 and stays within {peak[0]:.2g} / {peak[1]:.2g} rad/s "
                      "(joints 1 / 2, t > 3 s); the paper states about 1e-3 and 4e-3.")
     lines.append(spread_report.fault_step_sentence(results["fault_step5"]))
+    if aftc is not None:
+        count = int(np.count_nonzero(window_mask(aftc.t, *aftc.window)))
+        lines.append(f"- The index window: the {count} samples with {aftc.window[0]:g} s < t <= {aftc.window[1]:g} s "
+                     "(t = 3 s excluded, t = 20 s included), the one rule `cosim.engine.signals.window_mask` "
+                     "that (66)-(67) use as docs/equations.md (R17) reads them.")
     fault = results["fault5"]
     for label in ("AFTC-ISM",) + tuple(lab for lab in ("FIBC", "ANFTSMC", "RFTC-ISM", "PD (computed torque)")):
         rows = [r for r in fault if r["controller"] == label]
