@@ -88,7 +88,7 @@ static void accelerations(const ModelData *d, double t, const double *x, double 
     double C11, C12, C21, C22, dGen[2], b1, b2, det;
     if (d->b[VB_coriolisAsPrinted]) {  /* (53) as printed */
         C11 = -s * dq1; C12 = -2.0 * s * dq1; C21 = 0.0; C22 = s * dq2;
-    } else {                           /* the passivity-consistent form (equations.md) */
+    } else {                           /* the passivity-consistent form (docs/equations.md, R1) */
         C11 = -s * dq2; C12 = -s * (dq1 + dq2); C21 = s * dq1; C22 = 0.0;
     }
     disturbance(d, t, dGen);
