@@ -502,15 +502,19 @@ def run_campaigns(scenarios: Path, out: Path, client, members: int, map_campaign
     from .ensembles import run_rows, run_study
     from .section6_map import map_rows
 
+    from concurrent.futures import ThreadPoolExecutor
+
     started = time.perf_counter()
     folder = out / "campaigns"
     files5, files6 = scenario_files(scenarios / "section5"), scenario_files(scenarios / "section6")
-    study5 = run_study(spread_report.section5_variants(files5, SWEEP5), START5, folder, "section5", client,
-                       members, seed)
-    study6 = run_study([spread_report.Variant(f.stem, f) for f in files6], START6, folder, "section6", client,
-                       members, seed)
     campaign, _ = load_campaign(map_campaign)
-    table = map_rows(run_rows(map_campaign, folder / "section6_map", client), campaign)
+    with ThreadPoolExecutor(1) as pool:   # the map's runs fill the workers between the ensembles' campaigns
+        map_runs = pool.submit(run_rows, map_campaign, folder / "section6_map", client)
+        study5 = run_study(spread_report.section5_variants(files5, SWEEP5), START5, folder, "section5", client,
+                           members, seed)
+        study6 = run_study([spread_report.Variant(f.stem, f) for f in files6], START6, folder, "section6",
+                           client, members, seed)
+        table = map_rows(map_runs.result(), campaign)
     return {"study5": study5, "study6": study6, "map6": table, "files5": files5, "files6": files6,
             "wall": time.perf_counter() - started}
 
