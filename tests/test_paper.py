@@ -163,7 +163,11 @@ def test_tables_say_which_laws_ran_as_ensembles(report):
     assert runs2["FIBC"] == runs2["PD (computed torque)"] == "1 (+1e-12 run)"
     decided = {(r["section"], r["variant"]): r for r in _csv(out / "ensembles.csv")}
     for (section, variant), row in decided.items():    # the decision is the measured change
-        assert row["ensemble"].startswith("yes") == (float(row["max relative change under 1e-12 rad"]) > 0.01)
+        own = float(row["max relative change under 1e-12 rad"]) > 0.01
+        law = {"aftc_ism_fault_0.1ms": "AFTC-ISM", "rftc_ism_fault_0.1ms": "RFTC-ISM"}.get(variant)
+        of_law = law is not None and float(decided[(section, law)]["max relative change under 1e-12 rad"]) > 0.01
+        assert row["ensemble"].startswith("yes") == (own or of_law), variant
+        assert row["ensemble"].endswith("as its law's scenario") == (of_law and not own), variant
     for row in _csv(out / "table2.csv") + _csv(out / "table4.csv"):
         for key in ("Ep", "Etau"):
             assert float(row[f"{key} min"]) <= float(row[key]) <= float(row[f"{key} max"]), row["controller"]

@@ -96,3 +96,12 @@ def test_index_window_is_3_s_excluded_to_20_s_included():
     for key, x in (("Ep", run.e), ("Ev", run.de), ("Etau", run.tau)):
         expected = math.sqrt(float(np.mean(np.sum(x[inside] ** 2, axis=1))))
         assert run.indexes[key] == pytest.approx(expected, rel=1e-12), key
+
+
+def test_variants_of_a_switching_law_follow_its_decision():
+    law = ensembles.Variant("rftc_ism", ROOT / "rftc_ism.yaml")
+    fine = ensembles.Variant("rftc_ism_fault_0.1ms", ROOT / "rftc_ism.yaml", {"time.step": 1e-4})
+    smooth = ensembles.Variant("fibc", ROOT / "fibc.yaml")
+    samples = {"rftc_ism": _single(1.0, 1.05), "rftc_ism_fault_0.1ms": _single(1.0, 1.005),
+               "fibc": _single(1.0, 1.0 + 1e-13)}
+    assert ensembles.ensemble_names([law, fine, smooth], samples) == {"rftc_ism", "rftc_ism_fault_0.1ms"}

@@ -254,12 +254,20 @@ class EnsembleStudy:
                 for p in self.perturbations]
 
 
+def ensemble_names(variants, samples: dict) -> set[str]:
+    """The variants to run as ensembles: those that moved by more than THRESHOLD, and every variant
+    of a law (a scenario file) that did, since one SHIFT run is a noisy measure of a switching law."""
+    moved = {v.name for v in variants if needs_ensemble(samples[v.name].nominal, samples[v.name].shifted)}
+    laws = {Path(v.file).stem for v in variants if v.name in moved}
+    return moved | {v.name for v in variants if Path(v.file).stem in laws}
+
+
 def run_study(variants, nominal_q0, folder: Path, name: str, client, members: int = MEMBERS,
               seed: int = 0) -> EnsembleStudy:
     """Measure which variants need an ensemble, run those as ensembles, return their samples.
 
     Two campaigns on ``client``: every variant from q(0) and from q(0) + SHIFT, then the
-    variants that moved by more than THRESHOLD from each of ``members`` perturbed q(0).
+    variants that :func:`ensemble_names` chooses from each of ``members`` perturbed q(0).
     """
     nominal_q0 = tuple(float(x) for x in nominal_q0)
     shifted_q0 = tuple(x + SHIFT for x in nominal_q0)
@@ -273,7 +281,7 @@ def run_study(variants, nominal_q0, folder: Path, name: str, client, members: in
         rows = sorted(by_variant[v.name], key=lambda r: r["grid_index"])
         samples[v.name] = Sample(v.name, rows[0]["metrics"], rows[1]["metrics"], [],
                                  all(row_tracks(r) for r in rows))
-    chosen = [v for v in variants if needs_ensemble(samples[v.name].nominal, samples[v.name].shifted)]
+    chosen = [v for v in variants if v.name in ensemble_names(variants, samples)]
     moves = perturbations(nominal_q0, members, seed)
     member_rows = []
     if chosen:

@@ -15,7 +15,8 @@ from pathlib import Path
 from cosim.engine.documents import parse_yaml
 
 from .compare import LABELS, PUBLISHED, TABLE_INDEXES
-from .ensembles import INDEXES, SHIFT, THRESHOLD, Variant, compare, effect_word, max_change, runs_text
+from .ensembles import (INDEXES, SHIFT, THRESHOLD, Variant, compare, effect_word, max_change, needs_ensemble,
+                        runs_text)
 
 FAULT_STEP = {"time.step": 0.0001, "components.reference.period": 0.001, "record.interval": 0.001}
 """The fault (58) and the arm it drives communicate every 0.1 ms, so that the arm's integrator
@@ -130,7 +131,9 @@ def sensitivity_rows(section: str, study, files) -> list[dict]:
         for key in INDEXES:
             present = s.nominal.get(key) is not None
             row[f"{key} change"] = max_change({key: s.nominal[key]}, {key: s.shifted.get(key)}) if present else None
-        row["ensemble"] = f"yes, {len(s.members)} members" if s.ensemble else "no"
+        own = needs_ensemble(s.nominal, s.shifted)
+        row["ensemble"] = (f"yes, {len(s.members)} members" + ("" if own else ", as its law's scenario")
+                           if s.ensemble else "no")
         rows.append(row)
     return rows
 
