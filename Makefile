@@ -164,7 +164,7 @@ test: $(STAMP) fmus kernel asan drivers
 	$(VENV)/bin/pytest -q
 
 paper: $(STAMP) fmus kernel
-	$(PY) -m cosim.paper --out reports/paper
+	$(PY) -m cosim.aftc.paper --out reports/paper --scenarios scenarios
 
 benchmarks: $(STAMP) fmus kernel
 	$(PY) benchmarks/master_overhead.py

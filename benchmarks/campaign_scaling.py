@@ -22,7 +22,9 @@ from pathlib import Path
 import yaml
 from distributed import Client, LocalCluster
 
-from cosim.campaign import ResultStore, run_campaign, run_scenario_document
+from cosim.verify.runs import run_scenario_document
+from cosim.verify.store import CampaignTable
+from cosim.verify.sweep import run_campaign
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -72,7 +74,7 @@ def measure(workers: int, campaign: Path, out: Path, scenario: str) -> tuple[flo
         elapsed = time.perf_counter() - started
     if summary.failed:
         print(f"warning: {summary.failed} runs failed", file=sys.stderr)
-    store = ResultStore(out / "campaign.sqlite")
+    store = CampaignTable(out / "campaign.sqlite")
     rows = store.rows()
     store.close()
     wall = sum(r["wall_time"] for r in rows) / len(rows)

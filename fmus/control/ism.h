@@ -1,5 +1,5 @@
 /* The integral sliding manifold (16)-(23) and the ISM law (24)-(29) shared by RFTC-ISM and
- * AFTC-ISM (python/cosim/controllers/ism.py, same operation order). Included by their model.c,
+ * AFTC-ISM (python/cosim/aftc/controllers/ism.py, same operation order). Included by their model.c,
  * which define, before including it:
  *   static double bound(const ModelData *d, const double dq[2]);   k0 + k1 ||dq||^2 of (30) or (46)
  *   static void adapt(ModelData *d, const double S[2], const double dq[2]);   estimates, one sample

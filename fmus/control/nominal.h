@@ -1,6 +1,6 @@
 /* What the paper's controllers share, in C: the nominal arm model (52)-(55) built from the
  * controller's own parameters, and the elementwise functions of (3)-(4). Each expression keeps
- * the operation order of the Python classes (python/cosim/arm.py, controllers/common.py), so
+ * the operation order of the Python classes (python/cosim/aftc/arm.py, controllers/common.py), so
  * that an FMU and its class agree to rounding. Included by the controllers' model.c. */
 #ifndef AFTC_NOMINAL_H
 #define AFTC_NOMINAL_H
