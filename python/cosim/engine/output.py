@@ -15,6 +15,7 @@ import math
 import os
 import platform
 import tempfile
+from functools import cache
 from importlib import metadata
 from pathlib import Path
 
@@ -25,12 +26,13 @@ from .fmu import sha256_of
 TOP_PACKAGE = __name__.split(".")[0]
 
 
+@cache
 def distribution() -> dict:
-    """The installed distribution that holds this package: name and version."""
-    names = metadata.packages_distributions().get(TOP_PACKAGE, [])
-    if not names:
-        return {"name": TOP_PACKAGE, "version": None}
-    return {"name": names[0], "version": metadata.version(names[0])}
+    """The installed distribution that holds this package: name and version (read once)."""
+    for dist in metadata.distributions():
+        if TOP_PACKAGE in (dist.read_text("top_level.txt") or "").split():
+            return {"name": dist.metadata["Name"], "version": dist.version}
+    return {"name": TOP_PACKAGE, "version": None}
 
 
 def write_atomic(path: Path, data: bytes) -> None:
