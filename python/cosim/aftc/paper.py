@@ -284,6 +284,11 @@ def _by_label(runs, label):
     return next((r for r in runs if r.label == label), None)
 
 
+def _row(rows, key, value):
+    """The first table row whose ``key`` is ``value``."""
+    return next((r for r in rows if r.get(key) == value), None)
+
+
 def findings(results: dict) -> list[str]:
     """The report's conclusions, each sentence built from the measured numbers."""
     return (["## Findings", ""] + results["ensemble_sentences"] + findings_section5(results)

@@ -337,8 +337,8 @@ class FmuComponent:
         """Terminate, free the instance and remove the extracted files (safe to call twice)."""
         if self.slave is not None:
             try:
-                self.slave.dll.fmi2Terminate(self.comp)
-                self.slave.dll.fmi2FreeInstance(self.comp)
+                getattr(self.slave.dll, f"fmi{self.fmi_version}Terminate")(self.comp)
+                getattr(self.slave.dll, f"fmi{self.fmi_version}FreeInstance")(self.comp)
                 self.slave.freeLibrary()
             finally:
                 self.slave = None

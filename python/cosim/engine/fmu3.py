@@ -122,14 +122,3 @@ class Fmu3Component(FmuComponent):
         if status > FMI_WARNING:
             reason = self.last_log() or f"fmi3Set{kind} returned {STATUS[status]}"
             raise ScenarioError(self.field_of.get(name, name), f"refused by the FMU: {reason}")
-
-    def close(self) -> None:
-        """Terminate, free the instance and remove the extracted files (safe to call twice)."""
-        if self.slave is not None:
-            try:
-                self.slave.dll.fmi3Terminate(self.comp)
-                self.slave.dll.fmi3FreeInstance(self.comp)
-                self.slave.freeLibrary()
-            finally:
-                self.slave = None
-        super().close()
