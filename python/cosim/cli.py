@@ -4,7 +4,8 @@
 ``compare`` is the paper's application (:mod:`cosim.aftc`); ``verify``, ``sweep`` and
 ``report`` are the verification layer's (:mod:`cosim.verify`).
 
-Exit codes: 0 success, 1 the run failed, 2 the scenario or the command line is wrong.
+Exit codes: 0 success, 1 the run failed (an interrupted loop included: its samples are
+written), 2 the scenario or the command line is wrong, 130 interrupted outside a run's loop.
 """
 
 from __future__ import annotations
@@ -17,7 +18,11 @@ import sys
 import warnings
 from pathlib import Path
 
-from .engine.errors import EXIT_OK, EXIT_RUN_FAILED, RunError, ScenarioError, exit_code, output_folder
+from .engine.errors import EXIT_OK, EXIT_RUN_FAILED, RunError, ScenarioError, exit_code
+from .engine.interrupts import held_signals, interruption, terminate_as_interrupt
+
+EXIT_INTERRUPTED = 130
+"""Exit code of a command stopped by Ctrl-C or SIGTERM before (or after) a run's loop."""
 
 SECONDS_PER_STEP = (1e-6, 3e-6)
 """Expected wall time of a base step: fixed part, and part per component (measured by
@@ -66,9 +71,13 @@ def _one_line_warning(message, category, filename, lineno, file=None, line=None)
 
 def main(argv=None) -> int:
     """Entry point of the ``cosim`` console script; returns the exit code."""
-    with warnings.catch_warnings():
+    with warnings.catch_warnings(), terminate_as_interrupt():
         warnings.showwarning = _one_line_warning
-        return _dispatch(sys.argv[1:] if argv is None else list(argv))
+        try:
+            return _dispatch(sys.argv[1:] if argv is None else list(argv))
+        except KeyboardInterrupt as err:  # Ctrl-C or SIGTERM outside a run's loop
+            print(f"error: {interruption(err)}", file=sys.stderr)
+            return EXIT_INTERRUPTED
 
 
 def _dispatch(argv: list) -> int:
@@ -132,15 +141,22 @@ def show_progress(stream, n_steps: int, n_components: int, disabled: bool = Fals
 
 
 def _run(args) -> int:
-    """``cosim run``: check, run, write the results, print the metrics."""
+    """``cosim run``: check, claim the output folder, run, write the results, print the
+    metrics."""
     from .engine import output
+    from .engine.claim import claim_folder
     from .engine.run import execute
     built = _prepare(args)
-    out = output_folder(args.out or Path("results") / built.scenario.name)
+    out = Path(args.out or Path("results") / built.scenario.name)
     master = built.master
     progress = show_progress(sys.stderr, master.n_steps, len(master.components), args.no_progress)
-    outcome = execute(built, progress)
-    output.write(out, outcome)
+    with claim_folder(out, replaces=output.FILES):
+        outcome = execute(built, progress)
+        with held_signals() as received:
+            _write(output, out, outcome)
+    if received:
+        print(f"error: interrupted after the run; its results are written to {out}", file=sys.stderr)
+        return EXIT_INTERRUPTED
     recording = outcome.recording
     if recording.error is not None:
         print(f"error: run failed: {recording.error}", file=sys.stderr)
@@ -151,6 +167,15 @@ def _run(args) -> int:
     for name, value in outcome.metrics.items():
         print(f"  {name:5s} = {value:.6g}")
     return EXIT_OK
+
+
+def _write(output, out: Path, outcome) -> None:
+    """Write the run's files; a write that fails (a full disk) leaves none of them."""
+    try:
+        output.write(out, outcome)
+    except OSError as err:
+        raise ScenarioError("--out", f"{out}: cannot write the results: {err.strerror or err} "
+                                     "(nothing of this run is kept)", "command line") from None
 
 
 def _info(args) -> int:

@@ -22,7 +22,7 @@ from pathlib import Path
 from .component import StepFunction
 from .errors import ScenarioError
 from .fmu import FmuComponent, array_elements
-from .master import Master, split_name
+from .master import MAX_STEPS, Master, split_name
 from . import plugins
 from .python_component import PythonComponent
 from .scenario import CONNECTION, Scenario
@@ -60,7 +60,10 @@ class Built:
 
 def multiple_of_step(field_name: str, value: float, step: float) -> int:
     """``value / step`` as an integer >= 1, or a :class:`ScenarioError`."""
-    m = round(value / step)
+    ratio = value / step
+    if not ratio <= MAX_STEPS:  # also an infinite ratio (1e308 / 1e-3)
+        raise ScenarioError(field_name, f"{value} s is more than {MAX_STEPS:.0e} base steps of {step} s")
+    m = round(ratio)
     if m < 1 or abs(m * step - value) > 1e-9 * max(value, step):
         raise ScenarioError(field_name, f"{value} s is not a multiple of the base step {step} s")
     return m
@@ -113,7 +116,7 @@ def _fmu(where: str, name: str, spec, folder: Path, period: int) -> FmuComponent
     try:
         component = FmuComponent(name, path, period)
     except Exception as err:  # fmpy raises plain exceptions on a malformed FMU
-        raise ScenarioError(f"{where}.fmu", f"not a usable FMU: {err}") from None
+        raise ScenarioError(f"{where}.fmu", f"{path.name} is not a usable FMU: {err}") from None
     for kind in ("parameters", "start"):
         for variable, value in getattr(spec, kind).items():
             component.add_setting(f"{where}.{kind}", variable, value, kind)

@@ -14,6 +14,8 @@ import ctypes
 import hashlib
 import math
 import shutil
+import sys
+import tempfile
 import zipfile
 from collections import deque
 from pathlib import Path
@@ -134,13 +136,22 @@ class FmuComponent:
         self.unzipdir = None
 
     def _check_binary(self) -> None:
-        """The FMU must carry a binary for this platform (its sources are not built here)."""
+        """The FMU must carry a binary for this platform (its sources are not built here), and
+        every entry must extract inside its folder."""
         binary = (f"binaries/{fmpy.platform}/{self.md.coSimulation.modelIdentifier}"
                   f"{fmpy.sharedLibraryExtension}")
         with zipfile.ZipFile(self.path) as archive:
-            if binary not in archive.namelist():
+            names = archive.namelist()
+            for entry in names:
+                if not _inside(entry):
+                    raise ValueError(f"has the entry '{entry}', which would extract outside its folder")
+            if binary not in names:
                 raise ValueError(f"has no binary for this platform ({binary}); rebuild it from "
                                  "its sources/ (see fmus/README.md)")
+            header = archive.open(binary).read(64)
+        problem = native_library_problem(header)
+        if problem:
+            raise ValueError(f"{binary} {problem}")
 
     def _dependencies(self) -> dict[str, frozenset[str]]:
         """Output -> inputs it depends on, from ModelStructure."""
@@ -216,10 +227,7 @@ class FmuComponent:
         RunError
             Any other FMI call failed.
         """
-        self.unzipdir = extract(str(self.path))
-        self.slave = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzipdir,
-                               modelIdentifier=self.md.coSimulation.modelIdentifier,
-                               instanceName=self.name)
+        self._load()
         self._callbacks = self._make_callbacks()
         dll = self.slave.dll
         self.comp = self.slave.fmi2Instantiate(
@@ -238,6 +246,21 @@ class FmuComponent:
                 raise ScenarioError(f"components.{self.name}",
                                     f"{call} refused the parameters or start values: "
                                     f"{self.last_log() or 'no message'}")
+
+    def _load(self) -> None:
+        """Extract the FMU into a folder of its own and load its binary; a failure is a
+        :class:`ScenarioError` naming the component and the file."""
+        self.unzipdir = tempfile.mkdtemp(prefix=f"cosim-fmu-{self.name}-")
+        try:
+            extract(str(self.path), unzipdir=self.unzipdir)
+            self.slave = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzipdir,
+                                   modelIdentifier=self.md.coSimulation.modelIdentifier,
+                                   instanceName=self.name)
+        except Exception as err:  # fmpy and ctypes raise plain exceptions
+            self.slave = None
+            text = str(err).splitlines()[0] if str(err) else type(err).__name__
+            raise ScenarioError(f"components.{self.name}.fmu",
+                                f"{self.path.name}: cannot load the FMU: {text}") from None
 
     def _bind_raw_functions(self) -> None:
         """The per-step functions without ctypes argument conversion (half the call cost).
@@ -317,6 +340,30 @@ class FmuComponent:
         if self.unzipdir is not None:
             shutil.rmtree(self.unzipdir, ignore_errors=True)
             self.unzipdir = None
+
+
+ELF_CLASS = {4: 1, 8: 2}
+"""Pointer size -> the ELF class (EI_CLASS) of a library this process can load."""
+
+
+def native_library_problem(header: bytes) -> str:
+    """Why a shared library (its first bytes) cannot be loaded into this process, or ``""``:
+    on Linux an ELF file of this process's word size; other platforms are left to the loader."""
+    if not sys.platform.startswith("linux"):
+        return ""
+    if header[:4] != b"\x7fELF":
+        return "is not an ELF shared library"
+    bits = ctypes.sizeof(ctypes.c_void_p) * 8
+    if header[4] != ELF_CLASS.get(bits // 8):
+        return f"is a {64 if header[4] == 2 else 32}-bit library; this process is {bits}-bit"
+    return ""
+
+
+def _inside(entry: str) -> bool:
+    """True when a zip entry names a path inside the extraction folder."""
+    if "\\" in entry or ":" in entry or entry.startswith("/"):
+        return False
+    return ".." not in entry.split("/")
 
 
 def _unit(variable) -> str:

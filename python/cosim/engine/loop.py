@@ -17,6 +17,7 @@ from operator import itemgetter
 import numpy as np
 
 from .errors import RunError
+from .interrupts import interruption
 from .kernel import OP_GET, OP_SET, OP_SNAPSHOT, OP_STEP, Op, Segment
 
 
@@ -209,7 +210,9 @@ class Schedule:
         def evaluate(t):
             try:
                 values[first:last] = step(t, gather(source))
-            except Exception as err:  # a user's component may raise anything
+            except KeyboardInterrupt:  # Ctrl-C or SIGTERM: the loop keeps the samples
+                raise
+            except BaseException as err:  # a user's component may raise anything, SystemExit too
                 raise _python_failure(name, t, err, n_out) from err
             total = sum(checked(values))
             if total - total != 0.0:
@@ -313,9 +316,9 @@ class Schedule:
                     bar.update(min(first + chunk, n + 1) - first)
         except RunError as err:
             error = err
-        except KeyboardInterrupt:
+        except KeyboardInterrupt as err:
             t = master.start + self.k * master.step
-            error = RunError("master", "run", t, "interrupted by the user")
+            error = RunError("master", "run", t, interruption(err))
         finally:
             if bar is not None:
                 bar.close()

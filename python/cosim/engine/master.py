@@ -33,6 +33,7 @@ import math
 import numpy as np
 
 from .errors import RunError, ScenarioError
+from .interrupts import interruption
 from .loop import Recording, Schedule
 
 __all__ = ["ALGORITHMS", "Master", "Recording", "count_steps", "split_name"]
@@ -40,6 +41,9 @@ __all__ = ["ALGORITHMS", "Master", "Recording", "count_steps", "split_name"]
 ALGORITHMS = ("gauss-seidel", "jacobi")
 MAX_STEPS = 10**9
 """Most base steps in a run (about three hours at the Section 5 loop's cost per step)."""
+TIME_RESOLUTION = 1e-6
+"""Largest spacing of doubles near the run's times, as a share of the base step (so that
+t_k = start + k step is exact to a millionth of a step)."""
 MAX_RECORD_BYTES = 4 * 2**30
 """Largest sample array a run may keep in memory."""
 
@@ -60,10 +64,16 @@ def count_steps(start: float, stop: float, step: float) -> int:
         raise ScenarioError("time.step", f"must be > 0, got {step}")
     if stop <= start:
         raise ScenarioError("time.stop", f"must be after start ({start}), got {stop}")
-    n = round((stop - start) / step)
-    if n > MAX_STEPS:
-        raise ScenarioError("time.step", f"{step:g} s gives {n:.3g} steps from {start:g} to "
+    ratio = (stop - start) / step
+    if not ratio <= MAX_STEPS:  # also an infinite ratio (stop 1e308, step 5e-324)
+        raise ScenarioError("time.step", f"{step:g} s gives {ratio:.3g} steps from {start:g} to "
                                          f"{stop:g} s, more than {MAX_STEPS:.0e}")
+    resolution = math.ulp(max(abs(start), abs(stop)))
+    if resolution > TIME_RESOLUTION * step:
+        raise ScenarioError("time.step", f"{step:g} s is too small for times near {max(abs(start), abs(stop)):g} s, "
+                                         f"where a double resolves {resolution:.3g} s (at most "
+                                         f"{TIME_RESOLUTION:g} of the step): shift the time span towards 0")
+    n = round(ratio)
     if abs(n * step - (stop - start)) > 1e-9 * max(1.0, abs(stop - start)):
         raise ScenarioError("time.stop", f"stop - start = {stop - start} is not a multiple of "
                                          f"the step {step}")
@@ -281,6 +291,13 @@ class Master:
         except RunError as err:
             self.close()
             return Recording(np.zeros(0), self.record_names, np.zeros((0, len(self.record))), err)
+        except KeyboardInterrupt as err:  # Ctrl-C or SIGTERM while the FMUs load
+            self.close()
+            failure = RunError("master", "start", self.start, interruption(err))
+            return Recording(np.zeros(0), self.record_names, np.zeros((0, len(self.record))), failure)
+        except BaseException:
+            self.close()
+            raise
         try:
             return plan.execute(progress)
         finally:

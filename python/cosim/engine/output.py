@@ -23,6 +23,8 @@ import numpy as np
 from .fmu import sha256_of
 
 TOP_PACKAGE = __name__.split(".")[0]
+FILES = ("summary.json", "timeseries.csv")
+"""A run's files, in the order an older run's are removed (summary first)."""
 
 
 def distribution() -> dict:
@@ -38,6 +40,7 @@ def write_atomic(path: Path, data: bytes) -> None:
     path = Path(path)
     handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     try:
+        os.fchmod(handle, 0o666 & ~_umask())  # as an open() would create it, not mkstemp's 0600
         with os.fdopen(handle, "wb") as stream:
             stream.write(data)
             stream.flush()
@@ -47,6 +50,13 @@ def write_atomic(path: Path, data: bytes) -> None:
         with _quiet():
             os.unlink(temporary)
         raise
+
+
+def _umask() -> int:
+    """The process's file creation mask."""
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
 
 
 class _quiet:

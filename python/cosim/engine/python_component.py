@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from .component import StepFunction
 from .errors import RunError
+from .interrupts import interruption
 
 
 class PythonComponent:
@@ -40,7 +41,9 @@ class PythonComponent:
         """Call ``start(t0, period)``; an exception becomes a :class:`RunError`."""
         try:
             self.function.start(t0, period_seconds)
-        except Exception as err:  # a user's component may raise anything
+        except KeyboardInterrupt as err:  # Ctrl-C or SIGTERM during start: a failed run
+            raise RunError(self.name, "start", t0, interruption(err)) from err
+        except BaseException as err:  # a user's component may raise anything, SystemExit too
             raise RunError(self.name, "start", t0, f"{type(err).__name__}: {err}") from err
 
     def close(self) -> None:

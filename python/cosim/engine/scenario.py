@@ -21,6 +21,7 @@ from typing import Annotated, Any, Literal, Optional, Union
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field, PrivateAttr, field_validator, model_validator
 
 from . import plugins
+from .claim import plain_name
 from .documents import apply_override, read_yaml, validate
 from .errors import ScenarioError
 
@@ -137,6 +138,12 @@ class Scenario(Strict):
     def sections(self) -> dict[str, Any]:
         """The parsed sections that plug-ins interpret, by name (``metrics``, ...)."""
         return self._sections
+
+    @field_validator("name")
+    @classmethod
+    def _plain_name(cls, name):
+        """The name is a folder name: results/<name>."""
+        return plain_name(name)
 
     @field_validator("components")
     @classmethod

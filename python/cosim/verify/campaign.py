@@ -44,8 +44,9 @@ from pathlib import Path
 from typing import Annotated, Any, Literal, Union
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
+from cosim.engine.claim import plain_name
 from cosim.engine.documents import read_mapping, validate
 from cosim.engine.errors import ScenarioError
 from cosim.engine.paths import PathError, split_path
@@ -155,6 +156,12 @@ class Campaign(_Strict):
     requirements: list[Requirement] = Field(default_factory=list)
     pass_rate_goal: float = Field(1.0, ge=0.0, le=1.0)
     retries: int = Field(2, ge=0)
+
+    @field_validator("name")
+    @classmethod
+    def _plain_name(cls, name):
+        """The name is a folder name: results/<name>."""
+        return plain_name(name)
 
     @model_validator(mode="before")
     @classmethod
