@@ -110,27 +110,13 @@ def _prepare(args):
 
 def _validate(args) -> int:
     """``cosim validate``: every check of ``run``, without stepping."""
+    from .engine.run import check_settings
     built = _prepare(args)
     check_settings(built)
     master = built.master
     print(f"{args.scenario}: ok ({len(master.components)} components, {len(master.links)} "
           f"scalar connections, {master.n_steps} steps, order: {' -> '.join(master.order) or '-'})")
     return EXIT_OK
-
-
-def check_settings(built) -> None:
-    """Instantiate each FMU with its parameters and start values, then release it: the FMU
-    itself checks their domains."""
-    for component in built.fmus.values():
-        try:
-            component.instantiate(built.scenario.time.start)
-        except RunError as err:
-            raise ScenarioError(f"components.{component.name}", err.message, str(built.file)) from None
-        except ScenarioError as err:
-            err.file = str(built.file)
-            raise
-        finally:
-            component.close()
 
 
 def show_progress(stream, n_steps: int, n_components: int, disabled: bool = False) -> bool:

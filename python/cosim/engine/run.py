@@ -20,7 +20,7 @@ from pathlib import Path
 
 from .build import Built, build
 from .documents import apply_override
-from .errors import ScenarioError
+from .errors import RunError, ScenarioError
 from .loop import Recording
 from .scenario import load_document, parse
 
@@ -114,3 +114,18 @@ def execute(built: Built, progress: bool = False) -> Outcome:
 def run(source, overrides=(), file=None, progress: bool = False) -> Outcome:
     """:func:`prepare` then :func:`execute`."""
     return execute(prepare(source, overrides, file), progress)
+
+
+def check_settings(built) -> None:
+    """Instantiate each FMU with its parameters and start values, then release it: the FMU
+    itself checks their domains."""
+    for component in built.fmus.values():
+        try:
+            component.instantiate(built.scenario.time.start)
+        except RunError as err:
+            raise ScenarioError(f"components.{component.name}", err.message, str(built.file)) from None
+        except ScenarioError as err:
+            err.file = str(built.file)
+            raise
+        finally:
+            component.close()

@@ -46,6 +46,11 @@ def load_table(folder: Path) -> tuple[list[dict], dict]:
         if not isinstance(campaign, dict):
             raise CampaignError("", "cannot read the campaign table: its stored campaign is not "
                                     "a campaign definition", str(path))
+        try:
+            campaign["fmus"] = json.loads(store.meta("fmus") or "{}")
+        except ValueError:
+            raise CampaignError("", "cannot read the campaign table: its stored FMU digests are "
+                                    "not JSON", str(path)) from None
         return store.rows(), campaign
     finally:
         store.close()
@@ -198,6 +203,7 @@ def _write_report_files(folder: Path, rows: list[dict], campaign: dict) -> Path:
     lines += _requirement_plots(folder, groups, names, limits)
     lines += _worst_section(groups, names)
     lines += _warnings_section(groups)
+    lines += _fmu_section(campaign.get("fmus") or {})
     failures = [r for r in rows if r["status"] != "ok"]
     if failures:
         lines += ["## Failed runs", "", markdown_table(
@@ -206,12 +212,21 @@ def _write_report_files(folder: Path, rows: list[dict], campaign: dict) -> Path:
     report.write_text("\n".join(lines))
     _write_csv(folder / "runs.csv", rows)
     (folder / "summary.json").write_text(json.dumps({"runs": len(rows), "pass_rate_goal": goal,
-                                                     "pass_rates": rates}, indent=2) + "\n")
+                                                     "pass_rates": rates,
+                                                     "fmus": campaign.get("fmus") or {}}, indent=2) + "\n")
     suites = [(f"campaign.{v}", [(n, "pass" if rates[v][n] >= goal else "fail",
                                   f"pass rate {rates[v][n]:.1%} below the goal {goal:.0%}") for n in names])
               for v in groups]
     (folder / "junit.xml").write_bytes(junit_xml(suites))
     return report
+
+
+def _fmu_section(fmus: dict) -> list[str]:
+    """The FMUs the runs used: variant, file, sha256 (as stored by cosim sweep)."""
+    cells = [[variant, name, sha] for variant, files in fmus.items() for name, sha in sorted(files.items())]
+    if not cells:
+        return []
+    return ["## FMUs", "", markdown_table(["variant", "FMU", "sha256"], cells), ""]
 
 
 def _errors(group: list[dict], name: str) -> int:

@@ -95,3 +95,13 @@ def run_scenario_document(document: dict, file: Path) -> RunDigest:
     outcome = run(document, file=file)
     reason = "" if outcome.error is None else str(outcome.error)
     return RunDigest(outcome.recording.time, outcome.signals(), outcome.metrics, outcome.status, reason)
+
+
+def check_scenario_document(document: dict, file: Path) -> None:
+    """Every check of ``cosim validate`` on a variant's scenario, on the client before a
+    campaign runs: a broken FMU (an entry outside its folder, a binary that does not load) is
+    one line naming the component and the file, not a failed row per run."""
+    from cosim.engine.run import check_settings, prepare
+
+    document = {k: v for k, v in document.items() if k != "requirements"}
+    check_settings(prepare(document, file=file))

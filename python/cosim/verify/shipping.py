@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import hashlib
 import os
+import stat
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -32,6 +33,12 @@ class VariantSetup:
     document: dict
     requirements: list
     fmus: dict[str, tuple[str, bytes]] = field(default_factory=dict)
+    source: dict = field(default_factory=dict)
+    """The document as read, FMU paths not rewritten (checked on the client before the runs)."""
+
+    def fmu_digests(self) -> dict[str, str]:
+        """Each FMU's file name -> sha256."""
+        return {name: sha for sha, (name, _) in self.fmus.items()}
 
 
 def _fmu_strings(node, found: list) -> None:
@@ -81,16 +88,45 @@ def pack_fmus(document: dict, folder: Path, where: str) -> tuple[dict, dict[str,
 
 
 def fmu_cache() -> Path:
-    """The local folder where a worker keeps the FMUs shipped to it."""
-    return Path(tempfile.gettempdir()) / f"cosim-fmu-cache-{os.getuid()}"
+    """The local folder where a worker keeps the FMUs shipped to it: private to the user
+    (mode 0700, owned by them; another user's or a wider folder is refused), each FMU under
+    its content's sha256."""
+    folder = Path(tempfile.gettempdir()) / f"cosim-fmu-cache-{os.getuid()}"
+    try:
+        folder.mkdir(mode=0o700)
+    except FileExistsError:
+        pass
+    info = os.lstat(folder)
+    if not stat.S_ISDIR(info.st_mode) or info.st_uid != os.getuid() or info.st_mode & 0o077:
+        raise RuntimeError(f"the FMU cache {folder} is not a private folder of this user "
+                           f"(owner uid {info.st_uid}, mode {stat.S_IMODE(info.st_mode):o}): remove it")
+    return folder
+
+
+def sha256_bytes(data: bytes) -> str:
+    """Hex sha256 of some bytes."""
+    return hashlib.sha256(data).hexdigest()
+
+
+def cached_fmu(sha: str, name: str) -> Path | None:
+    """The cached FMU whose content has the sha256 ``sha``, or None (missing or different)."""
+    path = fmu_cache() / sha / name
+    try:
+        return path if sha256_bytes(path.read_bytes()) == sha else None
+    except OSError:
+        return None
 
 
 def store_fmu(sha: str, name: str, data: bytes) -> Path:
-    """Write a shipped FMU into the local cache (atomically) and return its path."""
+    """Write a shipped FMU into the local cache (atomically) and return its path; a cached
+    file is reused only when its content hashes to ``sha``."""
+    if sha256_bytes(data) != sha:
+        raise RuntimeError(f"FMU {name}: the shipped bytes do not hash to {sha}")
+    cached = cached_fmu(sha, name)
+    if cached is not None:
+        return cached
     target = fmu_cache() / sha / name
-    if target.is_file() and target.stat().st_size == len(data):
-        return target
-    target.parent.mkdir(parents=True, exist_ok=True)
+    target.parent.mkdir(mode=0o700, exist_ok=True)
     partial = target.with_suffix(f".{os.getpid()}.part")
     partial.write_bytes(data)
     os.replace(partial, target)
@@ -114,9 +150,11 @@ def unpack_fmus(document: dict) -> dict:
     collect(document)
     mapping = {}
     for text in found:
-        local = fmu_cache() / text[len(FMU_SCHEME):]
-        if not local.is_file():
-            raise RuntimeError(f"FMU {text} was not shipped to this worker ({local} is missing)")
+        sha, _, name = text[len(FMU_SCHEME):].partition("/")
+        local = cached_fmu(sha, name)
+        if local is None:
+            raise RuntimeError(f"FMU {text} was not shipped to this worker (no file with that "
+                               f"sha256 in {fmu_cache()})")
         mapping[text] = str(local)
     return _replace_strings(document, mapping)
 
@@ -165,5 +203,5 @@ def prepare_variants(campaign: Campaign, campaign_file: Path) -> list[VariantSet
             raise CampaignError("requirements", f"named both in {file.name} and in the campaign: "
                                                 f"{', '.join(duplicated)}", str(campaign_file))
         packed, blobs = pack_fmus(document, file.parent, f"variants[{i}] ({variant.name})")
-        setups.append(VariantSetup(variant.name, file, packed, requirements, blobs))
+        setups.append(VariantSetup(variant.name, file, packed, requirements, blobs, document))
     return setups

@@ -16,12 +16,13 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable
 
-from cosim.engine.errors import ScenarioError, exit_code, output_folder
+from cosim.engine.claim import claim_folder
+from cosim.engine.errors import ScenarioError, exit_code
 from cosim.engine.output import json_safe
 
 from .campaign import Campaign, CampaignError, load_campaign
 from .plan import RunSpec, plan_runs
-from .runs import RunFunction, execute_run, run_scenario_document
+from .runs import RunFunction, check_scenario_document, execute_run, run_scenario_document
 from .shipping import FmuShipment, VariantSetup, prepare_variants
 from .store import CampaignTable
 
@@ -66,28 +67,35 @@ def fingerprint(campaign: Campaign, setups: list[VariantSetup], specs: list[RunS
     return hashlib.sha256(content.encode()).hexdigest()
 
 
-def open_store(out: Path, key: str, campaign: Campaign, resume: bool) -> CampaignTable:
-    """The output folder's table, checked against the campaign and ``--resume``."""
+def open_store(out: Path, key: str, campaign: Campaign, resume: bool, fmus: dict | None = None) -> CampaignTable:
+    """The output folder's table, checked against the campaign and ``--resume``; ``fmus``
+    (variant -> FMU file name -> sha256) is stored with it."""
     store = CampaignTable(out / "campaign.sqlite")
     try:
         stored_key = store.meta("fingerprint")
         count = store.count()
+        if stored_key is None and count:
+            raise CampaignError("--out", f"{out} holds {count} runs without a campaign fingerprint "
+                                         "(not written by cosim sweep): choose another --out")
         if stored_key is not None and stored_key != key and count:
             raise CampaignError("--out", f"{out} holds {count} runs of a different campaign (or of a "
                                          "changed one): choose another --out")
         if count and not resume:
             raise CampaignError("--out", f"{out} already holds {count} finished runs: pass --resume "
                                          "to continue, or choose another --out")
+        store.rows()  # every stored row must read back (no bad JSON) before it is relied on
         store.set_meta("fingerprint", key)
         store.set_meta("campaign", json.dumps(campaign.model_dump(mode="json")))
+        store.set_meta("fmus", json.dumps(fmus or {}))
     except BaseException:
         store.close()
         raise
     return store
 
 
-def _client(workers: int, scheduler: str | None):
-    """A client of the given scheduler, or of a new LocalCluster; returns (client, cluster)."""
+def _client(workers: int, scheduler: str | None, dashboard: bool = False):
+    """A client of the given scheduler, or of a new LocalCluster on 127.0.0.1 (its dashboard
+    only when asked for, on 127.0.0.1 too); returns (client, cluster)."""
     from distributed import Client, LocalCluster
 
     if scheduler:
@@ -96,7 +104,7 @@ def _client(workers: int, scheduler: str | None):
         except (OSError, ValueError) as err:
             raise CampaignError("--scheduler", f"cannot reach {scheduler}: {err}") from None
     cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                           dashboard_address=":0")
+                           host="127.0.0.1", dashboard_address="127.0.0.1:0" if dashboard else None)
     return Client(cluster), cluster
 
 
@@ -110,7 +118,8 @@ def _progress(total: int, initial: int, enabled: bool, label: str):
 
 def run_campaign(campaign_file: str | Path, out: str | Path, run: RunFunction = run_scenario_document,
                  workers: int = 2, scheduler: str | None = None, client=None, resume: bool = False,
-                 progress: bool = True, on_row: Callable[[dict, Any], None] | None = None) -> Summary:
+                 progress: bool = True, on_row: Callable[[dict, Any], None] | None = None,
+                 check: Callable[[dict, Path], None] | None = None, dashboard: bool = False) -> Summary:
     """Run (or resume) a campaign and store each run's row as it finishes.
 
     Parameters
@@ -133,6 +142,11 @@ def run_campaign(campaign_file: str | Path, out: str | Path, run: RunFunction = 
         Show the progress bar (done, failed, left).
     on_row : callable, optional
         Called as ``on_row(row, client)`` after each row is stored.
+    check : callable, optional
+        Called as ``check(document, file)`` on each variant's scenario before any run (``cosim
+        sweep``: :func:`~cosim.verify.runs.check_scenario_document`, which loads its FMUs).
+    dashboard : bool
+        Serve the LocalCluster's Dask dashboard on 127.0.0.1 (its address is printed).
 
     Raises
     ------
@@ -149,29 +163,36 @@ def run_campaign(campaign_file: str | Path, out: str | Path, run: RunFunction = 
     except CampaignError as err:
         err.file = err.file or str(campaign_file)
         raise
+    for setup in setups if check is not None else ():
+        check(setup.source, setup.file)
     try:
-        out = output_folder(out)
+        claim = claim_folder(out)
     except ScenarioError as err:
         raise CampaignError(err.field, err.message, err.file) from None
-    store = open_store(out, fingerprint(campaign, setups, specs), campaign, resume)
-    try:
-        done = store.finished()
-        pending = [s for s in specs if s.run_id not in done]
-        summary = Summary(total=len(specs), skipped=len(specs) - len(pending), out=out)
-        if pending:
-            _execute(campaign, by_name, pending, store, summary, run, workers, scheduler, client,
-                     progress, on_row)
-        return summary
-    finally:
-        store.close()
+    with claim:
+        out = claim.folder
+        fmus = {s.name: s.fmu_digests() for s in setups}
+        store = open_store(out, fingerprint(campaign, setups, specs), campaign, resume, fmus)
+        try:
+            done = store.finished()
+            pending = [s for s in specs if s.run_id not in done]
+            summary = Summary(total=len(specs), skipped=len(specs) - len(pending), out=out)
+            if pending:
+                _execute(campaign, by_name, pending, store, summary, run, workers, scheduler, client,
+                         progress, on_row, dashboard)
+            return summary
+        finally:
+            store.close()
 
 
 def _execute(campaign, by_name, pending, store, summary, run, workers, scheduler, client,
-             progress, on_row) -> None:
+             progress, on_row, dashboard=False) -> None:
     """Submit the pending runs and store each row as its future completes."""
     from distributed import as_completed
 
-    own_client, cluster = (client, None) if client is not None else _client(workers, scheduler)
+    own_client, cluster = (client, None) if client is not None else _client(workers, scheduler, dashboard)
+    if cluster is not None and dashboard:
+        print(f"Dask dashboard: {cluster.dashboard_link}", file=sys.stderr)
     futures = {}
     token = os.urandom(4).hex()
     bar = _progress(summary.total, summary.skipped, progress, campaign.name)
@@ -185,11 +206,15 @@ def _execute(campaign, by_name, pending, store, summary, run, workers, scheduler
                                        setup.requirements, run, key=f"cosim-run-{spec.run_id}-{token}",
                                        retries=campaign.retries, pure=False)
             futures[future] = spec
-        for future in as_completed(list(futures)):
+        completed = as_completed(list(futures))
+        for future in completed:
+            spec = futures.pop(future)  # released once stored: a lost worker recomputes only the rest
             if future.status == "cancelled":  # not run: left for --resume, never stored
                 continue
-            row = _row_of(future, futures[future])
+            row = _row_of(future, spec)
             store.insert(row)
+            future.release()
+            del future
             summary.executed += 1
             summary.failed += row["status"] != "ok"
             bar.update(1)
@@ -239,6 +264,8 @@ def sweep_parser() -> argparse.ArgumentParser:
                    help="use an existing Dask scheduler, e.g. tcp://10.0.0.5:8786")
     p.add_argument("--resume", action="store_true", help="skip the runs already stored in --out")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--dashboard", action="store_true",
+                   help="serve the local cluster's Dask dashboard on 127.0.0.1 (default: none)")
     return p
 
 
@@ -251,7 +278,8 @@ def main_sweep(argv=None) -> int:
             campaign, _ = load_campaign(args.campaign)
             out = Path("results") / campaign.name
         summary = run_campaign(args.campaign, out, workers=args.workers, scheduler=args.scheduler,
-                               resume=args.resume, progress=not args.no_progress and sys.stderr.isatty())
+                               resume=args.resume, progress=not args.no_progress and sys.stderr.isatty(),
+                               check=check_scenario_document, dashboard=args.dashboard)
     except ScenarioError as err:
         return exit_code(err)
     except KeyboardInterrupt:
