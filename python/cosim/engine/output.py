@@ -80,13 +80,24 @@ def timeseries_bytes(recording) -> bytes:
     return (header.getvalue() + body.getvalue()).encode()
 
 
-def json_safe(value):
+MAX_JSON_DEPTH = 64
+"""Deepest nesting kept in summary.json; deeper values (and a value that contains itself) are
+written as a marker string."""
+
+
+def json_safe(value, _within: tuple = ()):
     """A strict-JSON copy: numpy scalars to Python, non-finite floats to None, other objects
-    to their text."""
-    if isinstance(value, dict):
-        return {str(k): json_safe(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [json_safe(v) for v in value]
+    to their text; a container inside itself becomes ``"<cycle>"``, nesting beyond
+    :data:`MAX_JSON_DEPTH` ``"<nested too deep>"``."""
+    if isinstance(value, (dict, list, tuple)):
+        if id(value) in _within:
+            return "<cycle>"
+        if len(_within) >= MAX_JSON_DEPTH:
+            return "<nested too deep>"
+        within = _within + (id(value),)
+        if isinstance(value, dict):
+            return {str(k): json_safe(v, within) for k, v in value.items()}
+        return [json_safe(v, within) for v in value]
     if isinstance(value, np.generic):
         value = value.item()
     if isinstance(value, float):
@@ -108,7 +119,10 @@ def _python_summaries(built) -> dict:
     for name, component in built.master.components.items():
         report = getattr(getattr(component, "function", None), "summary", None)
         if component.kind == "python" and callable(report):
-            out[name] = report()
+            try:
+                out[name] = report()
+            except Exception as err:  # a user's component: its summary must not cost the run's
+                out[name] = {"error": f"summary() raised {type(err).__name__}: {err}"}
     return out
 
 

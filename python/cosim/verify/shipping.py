@@ -89,7 +89,7 @@ def pack_fmus(document: dict, folder: Path, where: str) -> tuple[dict, dict[str,
 
 def fmu_cache() -> Path:
     """The local folder where a worker keeps the FMUs shipped to it: private to the user
-    (mode 0700, owned by them; another user's or a wider folder is refused), each FMU under
+    (mode 0700, owned by them; a symbolic link or another user's folder is refused), each FMU under
     its content's sha256."""
     folder = Path(tempfile.gettempdir()) / f"cosim-fmu-cache-{os.getuid()}"
     try:
@@ -97,6 +97,9 @@ def fmu_cache() -> Path:
     except FileExistsError:
         pass
     info = os.lstat(folder)
+    if stat.S_ISDIR(info.st_mode) and info.st_uid == os.getuid() and info.st_mode & 0o077:
+        os.chmod(folder, 0o700)  # ours but open to others (an older version's): close it
+        info = os.lstat(folder)
     if not stat.S_ISDIR(info.st_mode) or info.st_uid != os.getuid() or info.st_mode & 0o077:
         raise RuntimeError(f"the FMU cache {folder} is not a private folder of this user "
                            f"(owner uid {info.st_uid}, mode {stat.S_IMODE(info.st_mode):o}): remove it")

@@ -163,8 +163,6 @@ def run_campaign(campaign_file: str | Path, out: str | Path, run: RunFunction = 
     except CampaignError as err:
         err.file = err.file or str(campaign_file)
         raise
-    for setup in setups if check is not None else ():
-        check(setup.source, setup.file)
     try:
         claim = claim_folder(out)
     except ScenarioError as err:
@@ -179,15 +177,16 @@ def run_campaign(campaign_file: str | Path, out: str | Path, run: RunFunction = 
             summary = Summary(total=len(specs), skipped=len(specs) - len(pending), out=out)
             if pending:
                 _execute(campaign, by_name, pending, store, summary, run, workers, scheduler, client,
-                         progress, on_row, dashboard)
+                         progress, on_row, dashboard, check)
             return summary
         finally:
             store.close()
 
 
 def _execute(campaign, by_name, pending, store, summary, run, workers, scheduler, client,
-             progress, on_row, dashboard=False) -> None:
-    """Submit the pending runs and store each row as its future completes."""
+             progress, on_row, dashboard=False, check=None) -> None:
+    """Check each variant's scenario (``check``), submit the pending runs and store each row
+    as its future completes."""
     from distributed import as_completed
 
     own_client, cluster = (client, None) if client is not None else _client(workers, scheduler, dashboard)
@@ -197,6 +196,8 @@ def _execute(campaign, by_name, pending, store, summary, run, workers, scheduler
     token = os.urandom(4).hex()
     bar = _progress(summary.total, summary.skipped, progress, campaign.name)
     try:
+        for setup in by_name.values() if check is not None else ():
+            check(setup.source, setup.file)
         blobs = {sha: blob for s in by_name.values() for sha, blob in s.fmus.items()}
         if blobs:
             own_client.register_plugin(FmuShipment(blobs), name=f"cosim-fmus-{_blob_key(blobs)}")
