@@ -62,9 +62,9 @@ def _count_nodes(document, where: str) -> None:
         node, depth = stack.pop()
         count += 1
         if count > MAX_NODES:
-            raise ScenarioError("", f"expands to more than {MAX_NODES} values (aliases?)", where)
+            raise ScenarioError("", f"too large: it expands to more than {MAX_NODES} values (aliases?)", where)
         if depth > MAX_DEPTH:
-            raise ScenarioError("", f"nested deeper than {MAX_DEPTH} levels", where)
+            raise ScenarioError("", f"too deep: nested deeper than {MAX_DEPTH} levels", where)
         if isinstance(node, dict):
             stack.extend((v, depth + 1) for v in node.values())
         elif isinstance(node, list):

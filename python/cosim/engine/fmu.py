@@ -13,6 +13,7 @@ from __future__ import annotations
 import ctypes
 import hashlib
 import math
+import os
 import shutil
 import sys
 import tempfile
@@ -259,8 +260,9 @@ class FmuComponent:
         except Exception as err:  # fmpy and ctypes raise plain exceptions
             self.slave = None
             text = str(err).splitlines()[0] if str(err) else type(err).__name__
+            text = text.replace(f"{self.unzipdir}{os.sep}", "")  # paths as in the archive
             raise ScenarioError(f"components.{self.name}.fmu",
-                                f"{self.path.name}: cannot load the FMU: {text}") from None
+                                f"{self.path.name} is not a usable FMU: it does not load: {text}") from None
 
     def _bind_raw_functions(self) -> None:
         """The per-step functions without ctypes argument conversion (half the call cost).
