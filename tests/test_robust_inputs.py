@@ -179,3 +179,18 @@ def test_a_campaign_name_must_be_a_plain_name(tmp_path, name):
     path.write_text(f"name: '{name}'\nbase: {PD}\n")
     with pytest.raises(CampaignError, match="name: .* must be a plain name"):
         load_campaign(path)
+
+
+# -- 17. the StepFunction check before the file runs --------------------------------------------
+
+def test_a_python_file_without_the_class_is_refused_before_it_runs(tmp_path, capsys):
+    marker = tmp_path / "ran"
+    (tmp_path / "other.py").write_text(f"open({str(marker)!r}, 'w').close()\n\nclass Other:\n    pass\n")
+    scenario = gated_scenario(tmp_path / "s")
+    text = scenario.read_text().replace("python: gate.py:Gate", f"python: {tmp_path / 'other.py'}:Gate")
+    scenario.write_text(text)
+    assert cli.main(["validate", str(scenario)]) == 2
+    line = one_line(capsys.readouterr().err)
+    assert line.endswith("components.gate.python: " + str(tmp_path / "other.py") +
+                         " defines no class 'Gate' (nothing of it was run)")
+    assert not marker.exists()

@@ -132,6 +132,8 @@ def load_entry_point(where: str, entry: str, folder: Path) -> type:
         path = (folder / target).resolve()
         if not path.is_file():
             raise ScenarioError(where, f"no such file: {path}")
+        if not _defines(path, class_name):  # checked before the file runs
+            raise ScenarioError(where, f"{target} defines no class '{class_name}' (nothing of it was run)")
         module_name = f"cosim_scenario_{path.stem}_{abs(hash(str(path)))}"
         spec = importlib.util.spec_from_file_location(module_name, path)
         module = importlib.util.module_from_spec(spec)
@@ -149,6 +151,28 @@ def load_entry_point(where: str, entry: str, folder: Path) -> type:
     if not (inspect.isclass(cls) and issubclass(cls, StepFunction)):
         raise ScenarioError(where, f"{target} has no StepFunction subclass '{class_name}'")
     return cls
+
+
+def _defines(path: Path, name: str) -> bool:
+    """Whether a Python file defines (or imports, or assigns) ``name`` at its top level, read
+    without running it; a file that does not parse is left to the import to report."""
+    import ast
+    try:
+        tree = ast.parse(path.read_bytes(), filename=str(path))
+    except (SyntaxError, ValueError, OSError):
+        return True
+    for node in tree.body:
+        if isinstance(node, ast.ClassDef) and node.name == name:
+            return True
+        if isinstance(node, (ast.Import, ast.ImportFrom)) and any(
+                (a.asname or a.name.split(".")[0]) == name for a in node.names):
+            return True
+        if isinstance(node, (ast.Assign, ast.AnnAssign)):
+            targets = node.targets if isinstance(node, ast.Assign) else [node.target]
+            if any(isinstance(t, ast.Name) and t.id == name for t in targets):
+                return True
+    return not all(isinstance(n, (ast.ClassDef, ast.FunctionDef, ast.Import, ast.ImportFrom,
+                                  ast.Assign, ast.AnnAssign, ast.Expr)) for n in tree.body)
 
 
 def check_keywords(where: str, cls: type, parameters: dict) -> None:
