@@ -275,3 +275,46 @@ def test_in_process_interrupt_during_loading_is_one_line(tmp_path, capsys, monke
     assert cli.main(["run", str(ROOT / "scenarios" / "section5.yaml"), "--out", str(tmp_path / "o")]) == 130
     assert capsys.readouterr().err == "error: interrupted by the user\n"
     assert not (tmp_path / "o").exists()
+
+
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
+def test_a_signal_while_the_results_are_written_is_held_until_they_are(tmp_path, capsys, monkeypatch, sig):
+    """A real signal sent to this process between the two files: both are written whole, then
+    the command stops with one line and exit 130."""
+    from cosim.engine import output
+    scenario = gated_scenario(tmp_path / "s")
+    out = tmp_path / "out"
+    real = output.write_atomic
+    sent = []
+
+    def write_then_signal(path, data):
+        real(path, data)
+        if not sent:
+            sent.append(path.name)
+            os.kill(os.getpid(), sig)
+    monkeypatch.setattr(output, "write_atomic", write_then_signal)
+    assert cli.main(["run", str(scenario), "--out", str(out), "--set", "time.stop=0.2"]) == 130
+    assert sent == ["timeseries.csv"]
+    assert capsys.readouterr().err == f"error: interrupted after the run; its results are written to {out}\n"
+    assert strict_json(out / "summary.json")["status"] == "ok"
+    assert rows(out / "timeseries.csv")[1].shape[0] == 201
+
+
+def test_sigterm_stops_a_sweep_like_ctrl_c_and_closes_its_workers(tmp_path):
+    import psutil
+    scenario = gated_scenario(tmp_path / "s", action="wait", at=0.05, stop=0.1)
+    campaign = tmp_path / "campaign.yaml"
+    campaign.write_text(f"name: stopped\nbase: {scenario}\nruns: 2\nretries: 0\n")
+    out = tmp_path / "out"
+    sweep = start_cosim("sweep", campaign, "--out", out, "--workers", "1", "--no-progress",
+                        env=environment(tmp_path / "tmp"))
+    wait_for(tmp_path / "s" / "started", sweep)
+    children = psutil.Process(sweep.pid).children(recursive=True)
+    assert children   # the local cluster's processes
+    sweep.send_signal(signal.SIGTERM)
+    _, err = sweep.communicate(timeout=120)
+    assert sweep.returncode == 130 and "Traceback" not in err
+    assert err.splitlines()[-1] == (f"interrupted: the finished runs are stored in {out}; run again "
+                                    "with --resume")
+    gone, alive = psutil.wait_procs(children, timeout=60)
+    assert not alive
