@@ -17,11 +17,8 @@ import subprocess
 import sys
 import tempfile
 import time
-import urllib.error
-import urllib.request
 from pathlib import Path
 
-import psutil
 import pytest
 from distributed import Client, LocalCluster
 
@@ -32,7 +29,7 @@ from cosim.verify.plan import sample_seed
 from cosim.verify.report import write_campaign_report
 from cosim.verify.shipping import cached_fmu, fmu_cache, store_fmu
 from cosim.verify.store import CampaignTable
-from cosim.verify.sweep import _client, run_campaign
+from cosim.verify.sweep import run_campaign
 
 SHA = hashlib.sha256(FMU_BYTES).hexdigest()
 TESTS = Path(__file__).resolve().parent
@@ -162,31 +159,35 @@ def test_a_lost_worker_does_not_recompute_stored_runs(tmp_path, workers):
 
 # -- 16. the dashboard ----------------------------------------------------------------------------
 
-def listening(process: psutil.Process) -> list[str]:
-    """The addresses the process and its children listen on."""
-    found = []
-    for p in [process] + process.children(recursive=True):
-        for c in p.net_connections(kind="inet"):
-            if c.status == psutil.CONN_LISTEN:
-                found.append(c.laddr.ip)
-    return found
+PROBE_CLUSTER = """
+import json, sys, urllib.error, urllib.request
+import psutil
+from cosim.verify.sweep import _client
+
+client, cluster = _client(1, None, {dashboard})
+me = psutil.Process()
+addresses = sorted({{c.laddr.ip for p in [me] + me.children(recursive=True)
+                    for c in p.net_connections(kind="inet") if c.status == psutil.CONN_LISTEN}})
+(host, port), = [s.getsockname()[:2] for s in cluster.scheduler.http_server._sockets.values()]
+try:
+    status = urllib.request.urlopen(f"http://{{host}}:{{port}}/status", timeout=10).status
+except urllib.error.HTTPError as err:
+    status = err.code
+print(json.dumps({{"addresses": addresses, "status": status}}))
+client.close()
+cluster.close()
+"""
 
 
 @pytest.mark.parametrize("dashboard", [False, True])
 def test_the_local_cluster_listens_on_loopback_only(private_tmp, dashboard):
-    client, cluster = _client(1, None, dashboard)
-    try:
-        addresses = listening(psutil.Process())
-        assert addresses and set(addresses) == {"127.0.0.1"}, addresses
-        (host, port), = [s.getsockname()[:2] for s in cluster.scheduler.http_server._sockets.values()]
-        try:
-            status = urllib.request.urlopen(f"http://{host}:{port}/status", timeout=10).status
-        except urllib.error.HTTPError as err:
-            status = err.code
-        assert status == (200 if dashboard else 404)   # the dashboard only when asked for
-    finally:
-        client.close()
-        cluster.close()
+    """In a process of its own, so that only this cluster's sockets are seen."""
+    done = subprocess.run([sys.executable, "-c", PROBE_CLUSTER.format(dashboard=dashboard)],
+                          capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    found = json.loads(done.stdout.strip().splitlines()[-1])
+    assert found["addresses"] == ["127.0.0.1"], found
+    assert found["status"] == (200 if dashboard else 404)   # the dashboard only when asked for
 
 
 # -- 1. two sweeps into one folder --------------------------------------------------------------
