@@ -126,6 +126,15 @@ def show_progress(stream, n_steps: int, n_components: int, disabled: bool = Fals
     return not disabled and bool(isatty and isatty()) and expected > 1.0
 
 
+def _write(output, out: Path, outcome) -> None:
+    """Write the run's files; a write that fails (a full disk) leaves none of them."""
+    try:
+        output.write(out, outcome)
+    except OSError as err:
+        raise ScenarioError("--out", f"{out}: cannot write the results: {err.strerror or err} "
+                                     "(nothing of this run is kept)", "command line") from None
+
+
 def _run(args) -> int:
     """``cosim run``: check, claim the output folder, run, write the results, print the
     metrics."""
@@ -153,15 +162,6 @@ def _run(args) -> int:
     for name, value in outcome.metrics.items():
         print(f"  {name:5s} = {value:.6g}")
     return EXIT_OK
-
-
-def _write(output, out: Path, outcome) -> None:
-    """Write the run's files; a write that fails (a full disk) leaves none of them."""
-    try:
-        output.write(out, outcome)
-    except OSError as err:
-        raise ScenarioError("--out", f"{out}: cannot write the results: {err.strerror or err} "
-                                     "(nothing of this run is kept)", "command line") from None
 
 
 def _info(args) -> int:
