@@ -166,11 +166,16 @@ def test_an_alias_bomb_in_set_is_refused(capsys):
 
 # -- 12. names used as folders --------------------------------------------------------------------
 
-@pytest.mark.parametrize("name", ["../../x", "/abs", ".hidden", "a/b", ""])
+@pytest.mark.parametrize("name", ["../../x", "/abs", ".hidden", "a/b", "a\\\\b", ""])
 def test_a_scenario_name_must_be_a_plain_name(tmp_path, capsys, name):
     assert cli.main(["run", str(SECTION5), "--set", f"name='{name}'", "--set", "time.stop=0.01"]) == 2
     line = one_line(capsys.readouterr().err)
     assert line.startswith(f"error: {SECTION5}: name: ") and "must be a plain name" in line
+
+
+def test_a_name_with_blanks_and_dots_inside_is_plain(capsys):
+    """An SSP system's name ("Arm loop 1.2") stays usable."""
+    assert cli.main(["validate", str(SECTION5), "--set", "name='Arm loop 1.2'"]) == 0
 
 
 @pytest.mark.parametrize("name", ["../../x", "/abs"])

@@ -38,8 +38,9 @@ from pathlib import Path
 
 from .errors import ScenarioError, output_folder
 
-PLAIN_NAME = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.-]*$")
-"""A name that may be used as a folder: letters, digits, ``_ . -``, not starting with a dot."""
+PLAIN_NAME = re.compile(r"^[^./\\\x00-\x1f][^/\\\x00-\x1f]{0,199}$")
+"""A name that may be used as one folder: no ``/`` or ``\\``, no control character, not
+starting with a dot (so neither ``..`` nor a hidden folder), at most 200 characters."""
 
 LOCK_NAME = ".cosim.lock"
 """The lock file of a claimed folder (left in place: it is only a lock while held)."""
@@ -67,9 +68,9 @@ class Claim:
 
 def plain_name(name: str) -> str:
     """``name`` when it may be a folder name (the default ``results/<name>``), else ValueError."""
-    if not PLAIN_NAME.match(name) or len(name) > 200:
-        raise ValueError(f"{name!r} must be a plain name (letters, digits, _ . -; not starting "
-                         "with a dot): it names the default output folder results/<name>")
+    if not PLAIN_NAME.match(name):
+        raise ValueError(f"{name!r} must be a plain name (no / or \\, not starting with a dot): "
+                         "it names the default output folder results/<name>")
     return name
 
 

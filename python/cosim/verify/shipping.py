@@ -8,12 +8,10 @@ cache (present and future workers); no shared disk is assumed.
 from __future__ import annotations
 
 import hashlib
-import os
-import stat
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from cosim.engine import cache
 from cosim.engine.documents import read_mapping
 from cosim.engine.paths import PathError, set_path
 
@@ -88,52 +86,20 @@ def pack_fmus(document: dict, folder: Path, where: str) -> tuple[dict, dict[str,
 
 
 def fmu_cache() -> Path:
-    """The local folder where a worker keeps the FMUs shipped to it: private to the user
-    (mode 0700, owned by them; a symbolic link or another user's folder is refused), each FMU under
-    its content's sha256."""
-    folder = Path(tempfile.gettempdir()) / f"cosim-fmu-cache-{os.getuid()}"
-    try:
-        folder.mkdir(mode=0o700)
-    except FileExistsError:
-        pass
-    info = os.lstat(folder)
-    if stat.S_ISDIR(info.st_mode) and info.st_uid == os.getuid() and info.st_mode & 0o077:
-        os.chmod(folder, 0o700)  # ours but open to others (an older version's): close it
-        info = os.lstat(folder)
-    if not stat.S_ISDIR(info.st_mode) or info.st_uid != os.getuid() or info.st_mode & 0o077:
-        raise RuntimeError(f"the FMU cache {folder} is not a private folder of this user "
-                           f"(owner uid {info.st_uid}, mode {stat.S_IMODE(info.st_mode):o}): remove it")
-    return folder
-
-
-def sha256_bytes(data: bytes) -> str:
-    """Hex sha256 of some bytes."""
-    return hashlib.sha256(data).hexdigest()
+    """The local folder where a worker keeps the FMUs shipped to it: private to the user, each
+    FMU under its content's sha256 (:mod:`cosim.engine.cache`)."""
+    return cache.private_folder("cosim-fmu-cache")
 
 
 def cached_fmu(sha: str, name: str) -> Path | None:
     """The cached FMU whose content has the sha256 ``sha``, or None (missing or different)."""
-    path = fmu_cache() / sha / name
-    try:
-        return path if sha256_bytes(path.read_bytes()) == sha else None
-    except OSError:
-        return None
+    return cache.cached(fmu_cache(), sha, name)
 
 
 def store_fmu(sha: str, name: str, data: bytes) -> Path:
     """Write a shipped FMU into the local cache (atomically) and return its path; a cached
     file is reused only when its content hashes to ``sha``."""
-    if sha256_bytes(data) != sha:
-        raise RuntimeError(f"FMU {name}: the shipped bytes do not hash to {sha}")
-    cached = cached_fmu(sha, name)
-    if cached is not None:
-        return cached
-    target = fmu_cache() / sha / name
-    target.parent.mkdir(mode=0o700, exist_ok=True)
-    partial = target.with_suffix(f".{os.getpid()}.part")
-    partial.write_bytes(data)
-    os.replace(partial, target)
-    return target
+    return cache.keep(fmu_cache(), name, data, sha)
 
 
 def unpack_fmus(document: dict) -> dict:
