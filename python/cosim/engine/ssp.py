@@ -25,15 +25,14 @@ refused with one line naming the element.
 
 from __future__ import annotations
 
-import hashlib
 import json
 import os
 import re
-import tempfile
 import xml.etree.ElementTree as ET
 import zipfile
 from pathlib import Path, PurePosixPath
 
+from . import cache
 from .errors import ScenarioError
 
 SSD = "http://ssp-standard.org/SSP1/SystemStructureDescription"
@@ -302,20 +301,7 @@ class _Source:
         except KeyError:
             raise ScenarioError("", f"{where} source='{source}': no such file in the archive",
                                 str(self.path)) from None
-        return _cached(relative.name, data)
-
-
-def _cached(name: str, data: bytes) -> Path:
-    """An FMU of an archive in the user's cache folder, by content (written atomically)."""
-    digest = hashlib.sha256(data).hexdigest()
-    target = Path(tempfile.gettempdir()) / f"cosim-ssp-{os.getuid()}" / digest / name
-    if target.is_file() and target.stat().st_size == len(data):
-        return target
-    target.parent.mkdir(parents=True, exist_ok=True)
-    partial = target.with_name(f".{name}.{os.getpid()}.part")
-    partial.write_bytes(data)
-    os.replace(partial, target)
-    return target
+        return cache.keep(cache.private_folder("cosim-ssp"), relative.name, data)
 
 
 def _tag(element) -> str:

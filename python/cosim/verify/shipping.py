@@ -8,11 +8,10 @@ cache (present and future workers); no shared disk is assumed.
 from __future__ import annotations
 
 import hashlib
-import os
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from cosim.engine import cache
 from cosim.engine.documents import read_mapping
 from cosim.engine.paths import PathError, set_path
 from cosim.engine.ssp import is_ssp, read_document
@@ -33,6 +32,12 @@ class VariantSetup:
     document: dict
     requirements: list
     fmus: dict[str, tuple[str, bytes]] = field(default_factory=dict)
+    source: dict = field(default_factory=dict)
+    """The document as read, FMU paths not rewritten (checked on the client before the runs)."""
+
+    def fmu_digests(self) -> dict[str, str]:
+        """Each FMU's file name -> sha256."""
+        return {name: sha for sha, (name, _) in self.fmus.items()}
 
 
 def _fmu_strings(node, found: list) -> None:
@@ -82,20 +87,20 @@ def pack_fmus(document: dict, folder: Path, where: str) -> tuple[dict, dict[str,
 
 
 def fmu_cache() -> Path:
-    """The local folder where a worker keeps the FMUs shipped to it."""
-    return Path(tempfile.gettempdir()) / f"cosim-fmu-cache-{os.getuid()}"
+    """The local folder where a worker keeps the FMUs shipped to it: private to the user, each
+    FMU under its content's sha256 (:mod:`cosim.engine.cache`)."""
+    return cache.private_folder("cosim-fmu-cache")
+
+
+def cached_fmu(sha: str, name: str) -> Path | None:
+    """The cached FMU whose content has the sha256 ``sha``, or None (missing or different)."""
+    return cache.cached(fmu_cache(), sha, name)
 
 
 def store_fmu(sha: str, name: str, data: bytes) -> Path:
-    """Write a shipped FMU into the local cache (atomically) and return its path."""
-    target = fmu_cache() / sha / name
-    if target.is_file() and target.stat().st_size == len(data):
-        return target
-    target.parent.mkdir(parents=True, exist_ok=True)
-    partial = target.with_suffix(f".{os.getpid()}.part")
-    partial.write_bytes(data)
-    os.replace(partial, target)
-    return target
+    """Write a shipped FMU into the local cache (atomically) and return its path; a cached
+    file is reused only when its content hashes to ``sha``."""
+    return cache.keep(fmu_cache(), name, data, sha)
 
 
 def unpack_fmus(document: dict) -> dict:
@@ -115,9 +120,11 @@ def unpack_fmus(document: dict) -> dict:
     collect(document)
     mapping = {}
     for text in found:
-        local = fmu_cache() / text[len(FMU_SCHEME):]
-        if not local.is_file():
-            raise RuntimeError(f"FMU {text} was not shipped to this worker ({local} is missing)")
+        sha, _, name = text[len(FMU_SCHEME):].partition("/")
+        local = cached_fmu(sha, name)
+        if local is None:
+            raise RuntimeError(f"FMU {text} was not shipped to this worker (no file with that "
+                               f"sha256 in {fmu_cache()})")
         mapping[text] = str(local)
     return _replace_strings(document, mapping)
 
@@ -166,5 +173,5 @@ def prepare_variants(campaign: Campaign, campaign_file: Path) -> list[VariantSet
             raise CampaignError("requirements", f"named both in {file.name} and in the campaign: "
                                                 f"{', '.join(duplicated)}", str(campaign_file))
         packed, blobs = pack_fmus(document, file.parent, f"variants[{i}] ({variant.name})")
-        setups.append(VariantSetup(variant.name, file, packed, requirements, blobs))
+        setups.append(VariantSetup(variant.name, file, packed, requirements, blobs, document))
     return setups
