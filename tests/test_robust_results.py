@@ -54,6 +54,23 @@ def test_a_second_run_into_a_folder_in_use_is_refused_naming_the_holder(tmp_path
     np.testing.assert_allclose(data[:, header.index("gate.y[2]")], 2.0 * data[:, 0], rtol=1e-15)
 
 
+@pytest.mark.parametrize("command", ["verify", "compare"])
+def test_verify_and_compare_into_a_folder_held_by_a_run_are_refused(tmp_path, command):
+    """Every command that writes a folder claims it: cosim verify and cosim compare too."""
+    scenario = gated_scenario(tmp_path / "s", action="wait", at=0.1)
+    out = tmp_path / "out"
+    env = environment(tmp_path / "tmp")
+    run = start_cosim("run", scenario, "--out", out, "--no-progress", env=env)
+    wait_for(tmp_path / "s" / "started", run)
+    requirement = 'requirements=[{name: r, kind: bound, signal: "gate.y[1]", max: 100.0}]'
+    other = cosim(command, scenario, "--out", out, "--set", requirement, env=env)
+    (tmp_path / "s" / "release").touch()
+    assert other.returncode == 2
+    assert one_line(other.stderr).startswith(f"error: command line: --out: {out}: is in use by pid {run.pid}")
+    assert run.wait(timeout=120) == 0
+    assert not (out / "junit.xml").exists() and not (out / "table2.csv").exists()
+
+
 def test_a_sweep_into_a_folder_held_by_a_run_is_refused(tmp_path):
     scenario = gated_scenario(tmp_path / "s", action="wait", at=0.1)
     campaign = tmp_path / "campaign.yaml"

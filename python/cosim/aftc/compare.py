@@ -30,7 +30,8 @@ from pathlib import Path
 
 import numpy as np
 
-from cosim.engine.errors import RunError, ScenarioError, exit_code, output_folder
+from cosim.engine.claim import claim_folder
+from cosim.engine.errors import RunError, ScenarioError, exit_code
 from cosim.engine.signals import window_mask
 from cosim.engine.tables import records_markdown, write_table
 
@@ -470,7 +471,16 @@ def main_compare(argv=None) -> int:
     """Entry point of ``cosim compare``; returns the exit code (0 ok, 1 a run failed, 2 bad input)."""
     args = parser().parse_args(argv)
     try:
-        output_folder(args.out)
+        claim = claim_folder(args.out)
+    except ScenarioError as err:
+        return exit_code(err)
+    with claim:
+        return _compare(args)
+
+
+def _compare(args) -> int:
+    """Run the scenarios and write the study into the claimed ``--out``."""
+    try:
         runs = [run_scenario(path, args.overrides) for path in args.scenarios]
     except (ScenarioError, RunError) as err:
         return exit_code(err)

@@ -29,7 +29,9 @@ from pathlib import Path
 
 import numpy as np
 
-from cosim.engine.errors import RunError, ScenarioError, exit_code, output_folder
+from cosim.engine.claim import claim_folder
+from cosim.engine.errors import RunError, ScenarioError, exit_code
+from cosim.engine.output import write_atomic
 from cosim.engine.signals import window_mask, windowed_rms
 from cosim.engine.tables import records_markdown, write_table
 
@@ -621,12 +623,16 @@ def main(argv=None) -> int:
         print(f"error: --members: {err}", file=sys.stderr)
         return 2
     try:
-        output_folder(args.out)
-        results = build_report(args.out, args.scenarios, args.members, args.map)
-    except (ScenarioError, RunError) as err:
+        claim = claim_folder(args.out)
+    except ScenarioError as err:
         return exit_code(err)
-    wall = time.perf_counter() - start
-    (args.out / "README.md").write_text(readme(results, wall))
+    with claim:
+        try:
+            results = build_report(args.out, args.scenarios, args.members, args.map)
+        except (ScenarioError, RunError) as err:
+            return exit_code(err)
+        wall = time.perf_counter() - start
+        write_atomic(args.out / "README.md", readme(results, wall).encode())
     print(f"report in {args.out} ({wall:.0f} s)")
     return 0
 

@@ -11,7 +11,8 @@ import argparse
 from dataclasses import dataclass
 from pathlib import Path
 
-from cosim.engine.errors import RunError, ScenarioError, exit_code, output_folder
+from cosim.engine.claim import claim_folder
+from cosim.engine.errors import RunError, ScenarioError, exit_code
 from cosim.engine.scenario import load_document
 from cosim.engine.tables import cell, markdown_table, text_table
 
@@ -125,10 +126,19 @@ def verify_parser() -> argparse.ArgumentParser:
 def main_verify(argv=None, run=None) -> int:
     """``cosim verify``: 0 all checks pass, 1 a check or a run fails, 2 bad input."""
     args = verify_parser().parse_args(argv)
-    results = []
     try:
         read = [read_verified(path, args.overrides) for path in args.scenarios]  # every file first
-        out = output_folder(args.out)  # then the folder, before anything runs
+        claim = claim_folder(args.out)  # then the folder, before anything runs
+    except ScenarioError as err:
+        return exit_code(err)
+    with claim:
+        return _verify(args, read, claim.folder, run)
+
+
+def _verify(args, read, out: Path, run) -> int:
+    """Run the read scenarios, print and write the verdicts, in the claimed folder ``out``."""
+    results = []
+    try:
         for path, known in zip(args.scenarios, read):
             results.append(verify_scenario(path, args.overrides, run, read=known))
     except ScenarioError as err:
