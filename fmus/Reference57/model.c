@@ -8,6 +8,7 @@
 #include <math.h>
 
 #include "model.h"
+#include "source.h"
 
 void model_outputs(ModelData *d)
 {
@@ -19,16 +20,4 @@ void model_outputs(ModelData *d)
     r[VR_dqRef2] = -a + b;
     r[VR_ddqRef1] = -1.4 * a + 5.6 * b;
     r[VR_ddqRef2] = a - 4.0 * b;
-}
-
-bool model_check(const ModelData *d, char *msg, size_t n) { (void)d; (void)msg; (void)n; return true; }
-void model_initialize(ModelData *d) { (void)d; }
-void model_event(ModelData *d) { d->nextEventTime = INFINITY; }
-void model_derivatives(const ModelData *d, double t, const double *x, double *dx) { (void)d; (void)t; (void)x; (void)dx; }
-
-bool model_do_step(ModelData *d, double h, char *msg, size_t n)
-{
-    (void)msg; (void)n;
-    d->time += h;
-    return true;
 }

@@ -9,6 +9,7 @@
 #include <math.h>
 
 #include "model.h"
+#include "source.h"
 
 void model_outputs(ModelData *d)
 {
@@ -21,16 +22,4 @@ void model_outputs(ModelData *d)
     r[VR_dqRef2] = a2 * w * c;
     r[VR_ddqRef1] = -a1 * w * w * s;
     r[VR_ddqRef2] = -a2 * w * w * s;
-}
-
-bool model_check(const ModelData *d, char *msg, size_t n) { (void)d; (void)msg; (void)n; return true; }
-void model_initialize(ModelData *d) { (void)d; }
-void model_event(ModelData *d) { d->nextEventTime = INFINITY; }
-void model_derivatives(const ModelData *d, double t, const double *x, double *dx) { (void)d; (void)t; (void)x; (void)dx; }
-
-bool model_do_step(ModelData *d, double h, char *msg, size_t n)
-{
-    (void)msg; (void)n;
-    d->time += h;
-    return true;
 }
