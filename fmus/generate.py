@@ -128,6 +128,11 @@ class Model:
     def states(self) -> list[Scalar]:
         return [s for s in self.scalars if s.state]
 
+    def discrete_states(self) -> list[Scalar]:
+        """The local Reals of discrete variability: a sampled model's states."""
+        return [s for s in self.by_type("Real")
+                if s.causality == "local" and s.variability == "discrete"]
+
     def derivative_of(self, state: Scalar) -> Scalar:
         return next(s for s in self.scalars if s.der == state.name)
 
@@ -397,6 +402,9 @@ def config_h(model: Model) -> str:
         f"#define N_REALS {max((s.vr for s in reals), default=-1) + 1}",
         f"#define N_BOOLEANS {max((s.vr for s in booleans), default=-1) + 1}",
         f"#define N_STATES {len(model.states())}",
+        f"#define N_DISCRETE {len(model.discrete_states())}",
+        "/* the discrete states' value references, as an initializer (fmus/control/sampled.h) */",
+        f"#define DISCRETE_VRS {{{', '.join(f'VR_{s.c_name}' for s in model.discrete_states()) or '0'}}}",
         f"#define N_EVENT_INDICATORS {model.event_indicators}",
         f"#define N_AUX {model.aux}", "",
         "/* FMI 3.0: value references are unique across types, so the Booleans and the independent",

@@ -201,7 +201,7 @@ def metrics_of(section: str, law: str, overrides: tuple = ()) -> dict[str, float
     return compute(result, binding.signals, binding.window)
 
 
-def ulp_runs(section: str, law: str, steps=(-4, -3, -2, -1, 1, 2, 3, 4)) -> list[dict[str, float]]:
+def ulp_runs(section: str, law: str, steps=tuple(n for n in range(-8, 9) if n)) -> list[dict[str, float]]:
     """The Python scenario with q(0) moved by a few ulp: the loop's own rounding spread."""
     built, _, _ = python_run(section, law)
     q0 = [float(v) for v in built.scenario.components["arm"].start["q"]]
@@ -216,7 +216,8 @@ def ulp_runs(section: str, law: str, steps=(-4, -3, -2, -1, 1, 2, 3, 4)) -> list
 @pytest.mark.parametrize("law", LAWS)
 def test_all_fmu_scenario_metrics_match_the_python_scenario(section, law):
     """Smooth laws: the metrics to 1e-3. AFTC-ISM, RFTC-ISM: within twice the largest deviation
-    from the Python run that moving q(0)[1] by 1 to 4 ulp causes in the Python loop itself."""
+    from the Python run that moving q(0)[1] by 1 to 8 ulp causes in the Python loop itself (the FMU
+    loop's first differences are of that size: its clock is t + h, the Python sources' t0 + k h)."""
     python = metrics_of(section, law)
     fmu = metrics_of(f"{section}_fmu", law)
     assert set(fmu) == set(python)
@@ -227,7 +228,7 @@ def test_all_fmu_scenario_metrics_match_the_python_scenario(section, law):
         return
     runs = ulp_runs(section, law)
     spread = {k: max(abs(r[k] - python[k]) for r in runs) / abs(python[k]) for k in python}
-    print(f"  rounding spread (q(0)[1] moved by -4..4 ulp): {spread}")
+    print(f"  rounding spread (q(0)[1] moved by -8..8 ulp): {spread}")
     for k in python:
         assert difference[k] <= max(2.0 * spread[k], 1e-9), (k, difference[k], spread[k])
 

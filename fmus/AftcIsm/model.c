@@ -17,7 +17,7 @@ static double bound(const ModelData *d, const double dq[2])
 static void adapt(ModelData *d, const double S[2], const double dq[2])
 {
     double *r = d->r;
-    const double T = r[VR_samplingPeriod], nS = pow(pow(S[0], 2.0) + pow(S[1], 2.0), 0.5);
+    const double T = r[VR_samplingPeriod], nS = sqrt(pow(S[0], 2.0) + pow(S[1], 2.0));  /* = x^0.5 */
     r[VR_k0_hat_state] += T * r[VR_vartheta0] * nS;
     r[VR_k1_hat_state] += T * r[VR_vartheta1] * (pow(dq[0], 2.0) + pow(dq[1], 2.0)) * nS;
 }

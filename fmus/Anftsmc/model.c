@@ -32,7 +32,7 @@ static void law(ModelData *d, bool advance)
     nominal_M(&model, x.q, M);
     nominal_h(&model, x.q, x.dq, h0);
     mat_vec(M, acc, Ma);
-    nq = hypot(x.q[0], x.q[1]);
+    nq = norm2(x.q[0], x.q[1]);
     ndq2 = pow(x.dq[0], 2.0) + pow(x.dq[1], 2.0);
     gain = c0 + c1 * nq + c2 * ndq2 + r[VR_eta];
     for (int i = 0; i < 2; i++) v[i] = r[J(VR_Lambda1, i)] * S[i] + gain * sign(S[i]);
@@ -51,7 +51,7 @@ static void law(ModelData *d, bool advance)
     r[VR_c2_hat] = c2;
     r[VR_ab_condition] = a > b ? 1.0 : 0.0;
     if (!advance) return;
-    common = r[VR_samplingPeriod] * hypot(S[0], S[1]) * pow(hypot(x.de[0], x.de[1]), b - 1.0);
+    common = r[VR_samplingPeriod] * norm2(S[0], S[1]) * pow(norm2(x.de[0], x.de[1]), b - 1.0);
     r[VR_c0_hat_state] = c0 + r[VR_lambda0] * common;                                       /* (65) */
     r[VR_c1_hat_state] = c1 + r[VR_lambda1] * common * nq;
     r[VR_c2_hat_state] = c2 + r[VR_lambda2] * common * ndq2;

@@ -34,22 +34,24 @@ static void disturbance(const ModelData *d, double t, double dGen[2])
     dGen[1] = r[VR_dAmp2] * cos(r[VR_dOmega2] * t) + hf;
 }
 
-/* ddq = M(q)^-1 (tau + d + dGen - C(q, dq) dq - G(q)), from (1) with (52)-(54). */
-static void accelerations(const ModelData *d, double t, const double *x, double ddq[2])
+/* ddq = M(q)^-1 (tau + d + dGen - C(q, dq) dq - G(q)), from (1) with (52)-(54); also dGen (56).
+ * cos(q1 + q2) is c1 c2 - s1 s2: two sincos instead of four trigonometric calls. */
+static void accelerations(const ModelData *d, double t, const double *x, double ddq[2], double dGen[2])
 {
     const double *r = d->r;
     const Coefficients w = coefficients(r);
     const double q1 = x[0], q2 = x[1], dq1 = x[2], dq2 = x[3];
-    const double c2 = cos(q2), s = w.W2 * sin(q2), c12 = cos(q1 + q2);
+    const double c1 = cos(q1), s1 = sin(q1), c2 = cos(q2), s2 = sin(q2);
+    const double s = w.W2 * s2, c12 = c1 * c2 - s1 * s2;
     const double M11 = w.W1 + 2.0 * w.W2 * c2, M12 = w.W3 + w.W2 * c2, M22 = w.W4;  /* (52) */
-    double C11, C12, C21, C22, dGen[2], b1, b2, det;
+    double C11, C12, C21, C22, b1, b2, det;
     if (d->b[VB_coriolisAsPrinted]) {  /* (53) as printed */
         C11 = -s * dq1; C12 = -2.0 * s * dq1; C21 = 0.0; C22 = s * dq2;
     } else {                           /* the passivity-consistent form (docs/equations.md, R1) */
         C11 = -s * dq2; C12 = -s * (dq1 + dq2); C21 = s * dq1; C22 = 0.0;
     }
     disturbance(d, t, dGen);
-    b1 = r[VR_tau1] + r[VR_d1] + dGen[0] - (C11 * dq1 + C12 * dq2) - (w.W5 * cos(q1) + w.W6 * c12);  /* (54) */
+    b1 = r[VR_tau1] + r[VR_d1] + dGen[0] - (C11 * dq1 + C12 * dq2) - (w.W5 * c1 + w.W6 * c12);  /* (54) */
     b2 = r[VR_tau2] + r[VR_d2] + dGen[1] - (C21 * dq1 + C22 * dq2) - w.W6 * c12;
     det = M11 * M22 - M12 * M12;
     ddq[0] = (M22 * b1 - M12 * b2) / det;
@@ -66,9 +68,10 @@ void model_initialize(ModelData *d) { (void)d; }
 
 void model_derivatives(const ModelData *d, double t, const double *x, double *dx)
 {
+    double dGen[2];
     dx[0] = x[2];
     dx[1] = x[3];
-    accelerations(d, t, x, dx + 2);
+    accelerations(d, t, x, dx + 2, dGen);
 }
 
 void model_outputs(ModelData *d)
@@ -78,8 +81,7 @@ void model_outputs(ModelData *d)
     const Coefficients w = coefficients(r);
     const double c2 = cos(x[1]);
     double ddq[2], dGen[2];
-    accelerations(d, d->time, x, ddq);
-    disturbance(d, d->time, dGen);
+    accelerations(d, d->time, x, ddq, dGen);
     r[VR_ddq1] = ddq[0];
     r[VR_ddq2] = ddq[1];
     r[VR_Ekin] = 0.5 * ((w.W1 + 2.0 * w.W2 * c2) * x[2] * x[2] + 2.0 * (w.W3 + w.W2 * c2) * x[2] * x[3] + w.W4 * x[3] * x[3]);

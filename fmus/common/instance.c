@@ -226,8 +226,7 @@ static bool do_step(ModelData *d, const char *fn, double t, double h, char *msg,
         return false;
     }
     d->time = t + h;
-    d->outputsValid = false;
-    refresh_outputs(d);
+    d->outputsValid = false;  /* computed when next read */
     return true;
 }
 

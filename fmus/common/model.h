@@ -69,6 +69,8 @@ typedef struct {
     double r[N_REALS];
     int b[DIM(N_BOOLEANS)];         /* Booleans, 0 or 1 */
     double aux[DIM(N_AUX)];       /* model-private discrete state */
+    double pending[DIM(N_DISCRETE)]; /* a sampled model's states after the sample whose outputs
+                                        were computed (fmus/control/sampled.h) */
     double time;
     double startTime;
     double stopTime;

@@ -1,5 +1,6 @@
 /* The integral sliding manifold (16)-(23) and the ISM law (24)-(29) shared by RFTC-ISM and
- * AFTC-ISM (python/cosim/aftc/controllers/ism.py, same operation order). Included by their model.c,
+ * AFTC-ISM (python/cosim/aftc/controllers/ism.py, same operation order; math.hypot is norm2 of
+ * nominal.h). Included by their model.c,
  * which define, before including it:
  *   static double bound(const ModelData *d, const double dq[2]);   k0 + k1 ||dq||^2 of (30) or (46)
  *   static void adapt(ModelData *d, const double S[2], const double dq[2]);   estimates, one sample
@@ -54,10 +55,10 @@ static double g_manifold(const ModelData *d, const IsmConstants *k, double x)
 static double solve_coupling(const double tau0[2], const double b[2], double k, double sigma, double c)
 {
     const double tol = 1e-15, p = tau0[0] * b[0] + tau0[1] * b[1], gain = sigma / (1.0 - sigma);
-    double w = (k + sigma * hypot(tau0[0], tau0[1])) / (1.0 - sigma);
+    double w = (k + sigma * norm2(tau0[0], tau0[1])) / (1.0 - sigma);
     for (int iteration = 1; iteration <= 50; iteration++) {
-        const double n1 = hypot(tau0[0] - w * b[0], tau0[1] - w * b[1]);
-        const double m = hypot(tau0[0] - c * n1 * b[0], tau0[1] - c * n1 * b[1]);
+        const double n1 = norm2(tau0[0] - w * b[0], tau0[1] - w * b[1]);
+        const double m = norm2(tau0[0] - c * n1 * b[0], tau0[1] - c * n1 * b[1]);
         const double F = (k + sigma * m) / (1.0 - sigma);
         double w_new = F;
         if (n1 > 0.0 && m > 0.0) {
@@ -99,7 +100,7 @@ static void law(ModelData *d, bool advance)
         dmu_I[i] = sig(mu[i], r[VR_gamma1]) + sig(dmu[i], k.gamma2);         /* (22) */
         S[i] = dmu[i] + r[J(VR_beta1, i)] * r[J(VR_mu_I1, i)];              /* (21) */
     }
-    nS = hypot(S[0], S[1]);
+    nS = norm2(S[0], S[1]);
     if (nS != 0.0) { b[0] = S[0] / nS; b[1] = S[1] / nS; }                  /* (29) */
     nominal_h(&model, x.q, x.dq, h0);
     for (int i = 0; i < 2; i++) {                                            /* (25) */
@@ -108,13 +109,13 @@ static void law(ModelData *d, bool advance)
     }
     bnd = bound(d, x.dq);
     if (d->b[VB_coupling_delayed])
-        w = (bnd + sigma * hypot(tau0[0] + r[VR_tau2_prev1], tau0[1] + r[VR_tau2_prev2])) / (1.0 - sigma);
+        w = (bnd + sigma * norm2(tau0[0] + r[VR_tau2_prev1], tau0[1] + r[VR_tau2_prev2])) / (1.0 - sigma);
     else
         w = solve_coupling(tau0, b, bnd, sigma, k.c);
     tau1[0] = -b[0] * w; tau1[1] = -b[1] * w;                                /* (26) / (45) */
-    n01 = hypot(tau0[0] + tau1[0], tau0[1] + tau1[1]);
+    n01 = norm2(tau0[0] + tau1[0], tau0[1] + tau1[1]);
     tau2[0] = -k.c * b[0] * n01; tau2[1] = -k.c * b[1] * n01;               /* (27) */
-    w_check = (bnd + sigma * hypot(tau0[0] + tau2[0], tau0[1] + tau2[1])) / (1.0 - sigma);
+    w_check = (bnd + sigma * norm2(tau0[0] + tau2[0], tau0[1] + tau2[1])) / (1.0 - sigma);
     tau[0] = tau0[0] + tau1[0] + tau2[0];                                    /* (24) */
     tau[1] = tau0[1] + tau1[1] + tau2[1];
     tracking_outputs(d, &x, tau);
@@ -126,7 +127,7 @@ static void law(ModelData *d, bool advance)
         r[J(VR_tau21, i)] = tau2[i];
     }
     r[VR_w] = w;
-    r[VR_coupling_residual] = (w_check - w) * hypot(b[0], b[1]);
+    r[VR_coupling_residual] = (w_check - w) * norm2(b[0], b[1]);
     estimate_outputs(d);
     if (!advance) return;
     for (int i = 0; i < 2; i++) {

@@ -65,6 +65,10 @@ static inline double sig(double x, double a)
     return 0.0;
 }
 
+/* ||(x, y)|| as sqrt(x^2 + y^2): the classes' math.hypot to within an ulp, several times faster
+ * than the C library's hypot (its care against overflow is not needed by torques and errors). */
+static inline double norm2(double x, double y) { return sqrt(x * x + y * y); }
+
 /* sign(x) with sign(0) = 0. */
 static inline double sign(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
 

@@ -11,8 +11,14 @@
  *     last sample taken (zero-order hold) and setting inputs does not change them.
  * Instants within the rounding of a communication grid (same_instant) count as equal.
  *
- * The model's config.h defines VR_samplingPeriod and N_AUX >= 1 (aux[AUX_SAMPLE] is n of the next
- * sample); its model.c includes this file and defines law() and reset_states() declared below. */
+ * A sample is computed once: reading the outputs at a sample evaluates the law with the advance,
+ * keeps the next sample's states in d->pending and shows this sample's states until fmi2DoStep
+ * takes the sample by swapping them in, provided nothing was set in between (d->outputsValid);
+ * otherwise fmi2DoStep evaluates the law again from the inputs it holds.
+ *
+ * The model's config.h defines VR_samplingPeriod, DISCRETE_VRS and N_AUX >= 2 (aux[AUX_SAMPLE] is n
+ * of the next sample, aux[AUX_PENDING] the n whose next states d->pending holds, or -1); its model.c
+ * includes this file and defines law() and reset_states() declared below. */
 #ifndef AFTC_SAMPLED_H
 #define AFTC_SAMPLED_H
 
@@ -21,7 +27,7 @@
 
 #include "model.h"
 
-enum { AUX_SAMPLE = 0 };
+enum { AUX_SAMPLE = 0, AUX_PENDING = 1 };
 
 /* The outputs at the current sample from the inputs; with advance, then the states for the
  * next sample (one forward Euler step). */
@@ -44,12 +50,37 @@ static inline bool first_sample(const ModelData *d) { return d->aux[AUX_SAMPLE] 
 void model_initialize(ModelData *d)
 {
     d->aux[AUX_SAMPLE] = 0.0;
+    d->aux[AUX_PENDING] = -1.0;
     reset_states(d);
 }
 
+/* The discrete states in d->r and those in d->pending change places. */
+static inline void swap_pending(ModelData *d)
+{
+    static const unsigned vrs[DIM(N_DISCRETE)] = DISCRETE_VRS;
+    for (int i = 0; i < N_DISCRETE; i++) {
+        const double x = d->r[vrs[i]];
+        d->r[vrs[i]] = d->pending[i];
+        d->pending[i] = x;
+    }
+}
+
+/* At a sample: the outputs, and the next sample's states kept in d->pending. */
 void model_outputs(ModelData *d)
 {
-    if (same_instant(d->time, next_sample_time(d))) law(d, false);
+    static const unsigned vrs[DIM(N_DISCRETE)] = DISCRETE_VRS;
+    if (!same_instant(d->time, next_sample_time(d))) return;
+    for (int i = 0; i < N_DISCRETE; i++) d->pending[i] = d->r[vrs[i]];
+    law(d, true);
+    swap_pending(d);
+    d->aux[AUX_PENDING] = d->aux[AUX_SAMPLE];
+}
+
+/* True when d->pending holds the states after the sample at d->time from the inputs set now. */
+static inline bool sample_pending(const ModelData *d)
+{
+    return d->outputsValid && d->aux[AUX_PENDING] == d->aux[AUX_SAMPLE]
+           && same_instant(d->time, next_sample_time(d));
 }
 
 void model_derivatives(const ModelData *d, double t, const double *x, double *dx)
@@ -79,8 +110,12 @@ bool model_do_step(ModelData *d, double h, char *msg, size_t n)
         const double tn = next_sample_time(d);
         int bad;
         if (!(tn < tEnd) || same_instant(tn, tEnd)) break;
-        if (!same_instant(tn, d->time)) d->time = tn;
-        law(d, true);
+        if (sample_pending(d)) {
+            swap_pending(d);
+        } else {
+            if (!same_instant(tn, d->time)) d->time = tn;
+            law(d, true);
+        }
         d->aux[AUX_SAMPLE] += 1.0;
         if ((bad = non_finite_state(d)) >= 0) {
             snprintf(msg, n, "%s = %g at the sample t = %.17g", REAL_VARS[bad].name, d->r[bad], d->time);

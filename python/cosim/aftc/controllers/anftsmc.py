@@ -22,12 +22,11 @@ a = 1.1). They are run as printed; the violation is recorded in the ``warnings``
 
 from __future__ import annotations
 
-import math
 import warnings as _warnings
 
 from .common import (
     TRACKING_INPUTS, TRACKING_UNITS, ControllerError, TrackingController, check_nonnegative,
-    check_real, joint_pair, mat_vec, nominal_model, sig, sign,
+    check_real, joint_pair, mat_vec, nominal_model, norm2, sig, sign,
 )
 
 
@@ -116,13 +115,13 @@ class Anftsmc(TrackingController):
         de = (dq[0] - dq_ref[0], dq[1] - dq_ref[1])
         S = self.sliding_variable(e, de)
         ueq = self.equivalent_control(q, dq, e, de, ddq_ref)
-        nq, ndq2 = math.hypot(q[0], q[1]), dq[0] ** 2 + dq[1] ** 2
+        nq, ndq2 = norm2(q[0], q[1]), dq[0] ** 2 + dq[1] ** 2
         c0, c1, c2 = self.c_hat
         gain = c0 + c1 * nq + c2 * ndq2 + self.eta
         v = tuple(self.Lambda[i] * S[i] + gain * sign(S[i]) for i in range(2))
         Mv = mat_vec(self.model.M(q), v)
         uasw = (-Mv[0], -Mv[1])
-        common = self.period * math.hypot(S[0], S[1]) * math.hypot(de[0], de[1]) ** (self.b - 1.0)
+        common = self.period * norm2(S[0], S[1]) * norm2(de[0], de[1]) ** (self.b - 1.0)
         out = (ueq[0] + uasw[0], ueq[1] + uasw[1], e[0], e[1], de[0], de[1], S[0], S[1],
                ueq[0], ueq[1], uasw[0], uasw[1], c0, c1, c2, 0.0 if self.warnings else 1.0)
         l0, l1, l2 = self.lambdas

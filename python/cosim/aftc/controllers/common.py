@@ -135,9 +135,16 @@ def nominal_model(owner: str, nominal=None) -> ArmModel:
     return ArmModel(**values, coriolis_as_printed=printed)
 
 
+def norm2(x: float, y: float) -> float:
+    """Euclidean norm of (x, y) as ``sqrt(x*x + y*y)``, the expression of the controller FMUs
+    (``norm2`` of fmus/control/nominal.h), so that both round alike; ``math.hypot`` is within an
+    ulp of it and its care against overflow is not needed here."""
+    return math.sqrt(x * x + y * y)
+
+
 def norm(x) -> float:
-    """Euclidean norm of a 2-vector."""
-    return math.hypot(x[0], x[1])
+    """Euclidean norm of a 2-vector (:func:`norm2`)."""
+    return norm2(x[0], x[1])
 
 
 def sig(x: float, a: float) -> float:

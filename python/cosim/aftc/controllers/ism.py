@@ -29,7 +29,7 @@ import math
 
 from .common import (
     TRACKING_INPUTS, TRACKING_UNITS, ControllerError, TrackingController, check_open_interval,
-    check_positive, joint_pair, nominal_model, norm, sig, unit_vector,
+    check_positive, joint_pair, nominal_model, norm, norm2, sig, unit_vector,
 )
 
 COUPLINGS = ("solve", "delayed")
@@ -130,10 +130,10 @@ def solve_coupling(tau0, b, k, sigma, c, tol=1e-15, max_iter=50):
     """
     p = tau0[0] * b[0] + tau0[1] * b[1]
     gain = sigma / (1.0 - sigma)
-    w = (k + sigma * math.hypot(tau0[0], tau0[1])) / (1.0 - sigma)
+    w = (k + sigma * norm2(tau0[0], tau0[1])) / (1.0 - sigma)
     for iteration in range(1, max_iter + 1):
-        n1 = math.hypot(tau0[0] - w * b[0], tau0[1] - w * b[1])
-        m = math.hypot(tau0[0] - c * n1 * b[0], tau0[1] - c * n1 * b[1])
+        n1 = norm2(tau0[0] - w * b[0], tau0[1] - w * b[1])
+        m = norm2(tau0[0] - c * n1 * b[0], tau0[1] - c * n1 * b[1])
         F = (k + sigma * m) / (1.0 - sigma)
         if n1 > 0.0 and m > 0.0:
             dF = gain * (c * c * n1 - c * p) / m * (w - p) / n1
@@ -261,11 +261,11 @@ class IsmController(TrackingController):
             w, _ = solve_coupling(tau0, b, k, self.sigma, self.c)
         else:
             t2p = self._tau2_prev                      # previous sample's tau2 in (30)/(46)
-            w = (k + self.sigma * math.hypot(tau0[0] + t2p[0], tau0[1] + t2p[1])) / (1.0 - self.sigma)
+            w = (k + self.sigma * norm2(tau0[0] + t2p[0], tau0[1] + t2p[1])) / (1.0 - self.sigma)
         tau1 = (-b[0] * w, -b[1] * w)                  # (26) / (45)
-        n01 = math.hypot(tau0[0] + tau1[0], tau0[1] + tau1[1])
+        n01 = norm2(tau0[0] + tau1[0], tau0[1] + tau1[1])
         tau2 = (-self.c * b[0] * n01, -self.c * b[1] * n01)   # (27)
-        w_check = (k + self.sigma * math.hypot(tau0[0] + tau2[0], tau0[1] + tau2[1])) / (1.0 - self.sigma)
+        w_check = (k + self.sigma * norm2(tau0[0] + tau2[0], tau0[1] + tau2[1])) / (1.0 - self.sigma)
         tau = (tau0[0] + tau1[0] + tau2[0], tau0[1] + tau1[1] + tau2[1])
         self._tau2_prev = tau2
         self.manifold.advance(self.period, Fe, dmu_I)
