@@ -71,7 +71,7 @@ docs: $(STAMP)
 # package's build backend (setup.py) as pip installs the package; rebuilt here when it changes.
 kernel: $(KERNEL)
 
-$(KERNEL): python/cosim/engine/kernel.c setup.py $(STAMP)
+$(KERNEL): python/cosim/engine/kernel.c python/cosim/engine/text.c setup.py $(STAMP)
 	$(PY) setup.py --quiet build_ext --inplace
 
 # config.h, variables.c and modelDescription.xml, written from the model's table.

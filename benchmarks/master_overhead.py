@@ -49,7 +49,7 @@ from fmpy import simulate_fmu
 from cosim.engine.build import build
 from cosim.engine.fmu import FmuComponent
 from cosim.engine.master import Master
-from cosim.engine.output import timeseries_bytes
+from cosim.engine.output import timeseries_chunks
 from cosim.engine.run import prepare
 from cosim.engine.scenario import load
 
@@ -126,7 +126,7 @@ def cosim_run(scenario: Path, stop: float) -> tuple[float, float, float]:
     outcome = prepare(scenario, [stop_at])
     recording = outcome.master.run()
     began = time.perf_counter()
-    timeseries_bytes(recording)
+    b"".join(timeseries_chunks(recording))
     return run - start_up, loop, time.perf_counter() - began
 
 

@@ -95,6 +95,33 @@ def _function(name: str):
     return _functions[name]
 
 
+TEXT_MAX = 24
+"""Longest text of one number in ``text.c`` (``-1.2345678901234567e-308``)."""
+
+
+def csv_rows(time, data, rows: int = 2048):
+    """CSV text of ``time`` and the rows of ``data`` (C-contiguous float64 arrays), ``rows``
+    rows at a time, as bytes: each number as ``"%.17g"`` writes it (``text.c``).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> b"".join(csv_rows(np.array([0.0, 0.001]), np.array([[1.0, 1e-05], [-0.1, float("nan")]])))
+    b'0,1,1.0000000000000001e-05\\n0.001,-0.10000000000000001,nan\\n'
+    """
+    function = _function("text_csv_rows")
+    function.restype = ctypes.c_size_t
+    n, columns = data.shape
+    buffer = ctypes.create_string_buffer(max(1, rows * (columns + 1) * (TEXT_MAX + 1)))
+    _function("text_init")()
+    for first in range(0, n, rows):
+        count = min(rows, n - first)
+        size = function(ctypes.c_void_p(time.ctypes.data + 8 * first),
+                        ctypes.c_void_p(data.ctypes.data + 8 * columns * first),
+                        ctypes.c_long(count), ctypes.c_long(columns), buffer)
+        yield ctypes.string_at(buffer, size)
+
+
 def kernel_run():
     """The C function ``kernel_run``: one run of ops."""
     return _function("kernel_run")

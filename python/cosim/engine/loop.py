@@ -347,7 +347,9 @@ class Schedule:
             if bar is not None:
                 bar.close()
         wall = wallclock.perf_counter() - began
-        rec = self.data[: self.row][:, self.record_columns]
+        rec = self.data[: self.row]
+        if self.record_columns != list(range(self.n_slots)):
+            rec = rec[:, self.record_columns]
         sample_k = np.append(np.arange(0, n + 1, every), [n] if n % every else [])
         times = master.start + sample_k[: self.row] * master.step
         return Recording(times, master.record_names, rec, error, wall, min(self.k, n))

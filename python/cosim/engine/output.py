@@ -22,6 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from .fmu import sha256_of
+from .kernel import csv_rows
 
 TOP_PACKAGE = __name__.split(".")[0]
 FILES = ("summary.json", "timeseries.csv")
@@ -37,14 +38,16 @@ def distribution() -> dict:
     return {"name": TOP_PACKAGE, "version": None}
 
 
-def write_atomic(path: Path, data: bytes) -> None:
-    """Write ``data`` to ``path`` whole or not at all (temporary file, fsync, rename)."""
+def write_atomic(path: Path, data) -> None:
+    """Write ``data`` (bytes, or an iterable of bytes written one after the other) to ``path``
+    whole or not at all (temporary file, fsync, rename)."""
     path = Path(path)
     handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     try:
         os.fchmod(handle, 0o666 & ~_umask())  # as an open() would create it, not mkstemp's 0600
         with os.fdopen(handle, "wb") as stream:
-            stream.write(data)
+            for piece in (data,) if isinstance(data, (bytes, bytearray)) else data:
+                stream.write(piece)
             stream.flush()
             os.fsync(stream.fileno())
         os.replace(temporary, path)
@@ -71,15 +74,15 @@ class _quiet:
         return kind is not None and issubclass(kind, OSError)
 
 
-def timeseries_bytes(recording) -> bytes:
-    """CSV: ``time`` then the recorded variables, named as in the scenario (quoted where a name
-    needs it), full double precision."""
+def timeseries_chunks(recording):
+    """CSV, in pieces of bytes: ``time`` then the recorded variables, named as in the scenario
+    (quoted where a name needs it), each number as ``"%.17g"`` writes it (full precision)."""
     header = io.StringIO()
     csv.writer(header, lineterminator="\n").writerow(["time"] + list(recording.names))
-    table = np.hstack([np.asarray(recording.time).reshape(-1, 1), recording.data])
-    body = io.StringIO()
-    np.savetxt(body, table, delimiter=",", fmt="%.17g")
-    return (header.getvalue() + body.getvalue()).encode()
+    yield header.getvalue().encode()
+    time = np.ascontiguousarray(recording.time, dtype=np.float64)
+    data = np.ascontiguousarray(recording.data, dtype=np.float64)
+    yield from csv_rows(time, data)
 
 
 MAX_JSON_DEPTH = 64
@@ -163,5 +166,5 @@ def write(out: Path, outcome) -> None:
     """
     out = Path(out)
     summary_data = json_bytes(summary(outcome))
-    write_atomic(out / "timeseries.csv", timeseries_bytes(outcome.recording))
+    write_atomic(out / "timeseries.csv", timeseries_chunks(outcome.recording))
     write_atomic(out / "summary.json", summary_data)
