@@ -161,8 +161,9 @@ typedef struct {
     double t0, h;              /* t_k = t0 + k h */
     long n, every;             /* last step; record when k % every == 0 or k == n */
     double *values, *snapshot; /* the slots, and the Jacobi start-of-step copy */
-    double *data;              /* the samples: rows of `width` slots */
+    double *data;              /* the samples: rows of `width` values */
     long width;
+    const long *record;        /* the slot of each of the `width` recorded values */
 } Plan;
 
 typedef struct {
@@ -182,10 +183,15 @@ static int run_table(const Table *table, double t, const Plan *plan, Progress *a
     return code;
 }
 
+/* One sample: the recorded slots of `values`, in the recording's order, into `row`. */
+void kernel_record(const double *values, const long *slots, long width, double *row)
+{
+    for (long j = 0; j < width; j++) row[j] = values[slots[j]];
+}
+
 static void record(const Plan *plan, Progress *at)
 {
-    size_t width = (size_t)plan->width;
-    memcpy(plan->data + (size_t)at->row * width, plan->values, width * sizeof *plan->values);
+    kernel_record(plan->values, plan->record, plan->width, plan->data + (size_t)at->row * (size_t)plan->width);
     at->row++;
 }
 

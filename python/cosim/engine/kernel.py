@@ -122,6 +122,15 @@ def csv_rows(time, data, rows: int = 2048):
         yield ctypes.string_at(buffer, size)
 
 
+def kernel_record():
+    """The C function ``kernel_record(values, slots, width, row)``: one sample, the recorded
+    slots gathered into a row."""
+    function = _function("kernel_record")
+    function.restype = None
+    function.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_long, ctypes.c_void_p]
+    return function
+
+
 def kernel_run():
     """The C function ``kernel_run``: one run of ops."""
     return _function("kernel_run")
@@ -197,6 +206,7 @@ class PlanStruct(ctypes.Structure):
         ("snapshot", ctypes.c_void_p),
         ("data", ctypes.c_void_p),
         ("width", ctypes.c_long),
+        ("record", ctypes.c_void_p),
     ]
 
 
@@ -233,13 +243,13 @@ class WholeSteps:
     t0, h : float
     n, every : int
         The last step; the recording interval in steps.
-    width : int
-        Slots per sample (the first ``width`` of ``values``).
+    record : ctypes array of long
+        The slot of each recorded value, in the recording's order.
     """
 
     PYTHON = object()
 
-    def __init__(self, first, evaluate, advance, values, snapshot, t0, h, n, every, width):
+    def __init__(self, first, evaluate, advance, values, snapshot, t0, h, n, every, record):
         self.segments = (first, evaluate, advance)
         cycle = len(evaluate)
         self.evaluate = (TableStruct * cycle)(*[PYTHON_STEP if s is self.PYTHON else _table(s)
@@ -248,7 +258,9 @@ class WholeSteps:
         self.plan = PlanStruct(cycle=cycle, evaluate=ctypes.addressof(self.evaluate),
                                advance=ctypes.addressof(self.advance), first=_table(first),
                                t0=t0, h=h, n=n, every=every, values=ctypes.addressof(values),
-                               snapshot=ctypes.addressof(snapshot), width=width)
+                               snapshot=ctypes.addressof(snapshot), width=len(record),
+                               record=ctypes.addressof(record))
+        self.record = record
         self.at = ProgressStruct()
         self.t0, self.h = t0, h
         self.steps = _function("kernel_steps")

@@ -18,7 +18,9 @@ import numpy as np
 
 from .errors import RunError
 from .interrupts import interruption
-from .kernel import OP_FMI3, OP_GET, OP_SET, OP_SNAPSHOT, OP_STEP, Op, Segment, WholeSteps
+from .kernel import (
+    OP_FMI3, OP_GET, OP_SET, OP_SNAPSHOT, OP_STEP, Op, Segment, WholeSteps, kernel_record,
+)
 
 CHUNK = 1 << 16
 """Most steps per call into ``kernel_steps`` (Python sees a Ctrl-C between two calls)."""
@@ -87,6 +89,9 @@ class Schedule:
         self.master = master
         self.jacobi = master.algorithm == "jacobi"
         self._assign_slots()
+        slots = [self.slot[key] for key in master.record]
+        self.record = (ctypes.c_long * max(1, len(slots)))(*slots)  # the slot of each column
+        self.width = len(slots)
         self.values = (ctypes.c_double * max(1, self.n_slots))()
         self.snapshot = (ctypes.c_double * max(1, self.n_slots))() if self.jacobi else None
         self._compile()
@@ -278,8 +283,7 @@ class Schedule:
         self.whole = WholeSteps(_only_segment(first), [_only_segment(p) for p in evaluate],
                                 [_only_segment(p) for p in advance], self.values,
                                 self.snapshot if self.jacobi else self.values, master.start,
-                                master.step, master.n_steps, master.record_every, self.n_slots)
-        self._compile_checks()
+                                master.step, master.n_steps, master.record_every, self.record)
 
     def _due(self, ops, r):
         """The ops and closures of components due at residue ``r`` (None marks the snapshot)."""
@@ -315,10 +319,6 @@ class Schedule:
                 parts.append(item)
         return parts
 
-    def _compile_checks(self) -> None:
-        """The slot of each recorded variable."""
-        self.record_columns = [self.slot[key] for key in self.master.record]
-
     # -- the loop ---------------------------------------------------------------------------
 
     def execute(self, progress: bool) -> Recording:
@@ -326,7 +326,7 @@ class Schedule:
         master = self.master
         n, every = master.n_steps, master.record_every
         rows = n // every + 1 + (1 if n % every else 0)
-        self.data = np.empty((rows, self.n_slots))
+        self.data = np.empty((rows, self.width))
         self.row = 0
         self.k = 0
         bar = _progress_bar(n, progress)
@@ -348,8 +348,6 @@ class Schedule:
                 bar.close()
         wall = wallclock.perf_counter() - began
         rec = self.data[: self.row]
-        if self.record_columns != list(range(self.n_slots)):
-            rec = rec[:, self.record_columns]
         sample_k = np.append(np.arange(0, n + 1, every), [n] if n % every else [])
         times = master.start + sample_k[: self.row] * master.step
         return Recording(times, master.record_names, rec, error, wall, min(self.k, n))
@@ -383,9 +381,9 @@ class Schedule:
         master = self.master
         t0, h, n, every = master.start, master.step, master.n_steps, master.record_every
         evaluate, advance, cycle = self.evaluate, self.advance, self.cycle
-        row_bytes = 8 * self.n_slots
-        base, source = self.data.ctypes.data, ctypes.addressof(self.values)
-        memmove = ctypes.memmove
+        row_bytes, width = 8 * self.width, self.width
+        base, source, slots = self.data.ctypes.data, ctypes.addressof(self.values), self.record
+        record = kernel_record()
         row = self.row
         k = first
         try:
@@ -397,7 +395,7 @@ class Schedule:
                 for op in evaluate[k % cycle]:
                     op(t)
                 if k % every == 0 or k == n:
-                    memmove(base + row * row_bytes, source, row_bytes)  # one sample into self.data
+                    record(source, slots, width, base + row * row_bytes)  # a row of self.data
                     row += 1
                 if k == n:
                     break
