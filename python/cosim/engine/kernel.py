@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import ctypes
 import importlib.machinery
+from collections import deque
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -99,9 +101,10 @@ TEXT_MAX = 24
 """Longest text of one number in ``text.c`` (``-1.2345678901234567e-308``)."""
 
 
-def csv_rows(time, data, rows: int = 2048):
+def csv_rows(time, data, rows: int = 2048, threads: int = 2):
     """CSV text of ``time`` and the rows of ``data`` (C-contiguous float64 arrays), ``rows``
-    rows at a time, as bytes: each number as ``"%.17g"`` writes it (``text.c``).
+    rows at a time, as bytes: each number as ``"%.17g"`` writes it (``text.c``). ``threads``
+    format pieces side by side (the C function runs without the GIL); they come in order.
 
     Examples
     --------
@@ -112,14 +115,29 @@ def csv_rows(time, data, rows: int = 2048):
     function = _function("text_csv_rows")
     function.restype = ctypes.c_size_t
     n, columns = data.shape
-    buffer = ctypes.create_string_buffer(max(1, rows * (columns + 1) * (TEXT_MAX + 1)))
     _function("text_init")()
-    for first in range(0, n, rows):
-        count = min(rows, n - first)
+    buffers = [ctypes.create_string_buffer(max(1, rows * (columns + 1) * (TEXT_MAX + 1)))
+               for _ in range(2 * threads)]
+
+    def piece(index: int) -> bytes:
+        first, buffer = index * rows, buffers[index % len(buffers)]
         size = function(ctypes.c_void_p(time.ctypes.data + 8 * first),
                         ctypes.c_void_p(data.ctypes.data + 8 * columns * first),
-                        ctypes.c_long(count), ctypes.c_long(columns), buffer)
-        yield ctypes.string_at(buffer, size)
+                        ctypes.c_long(min(rows, n - first)), ctypes.c_long(columns), buffer)
+        return ctypes.string_at(buffer, size)
+
+    pieces = range(-(-n // rows))
+    if threads < 2 or len(pieces) < 2:
+        yield from map(piece, pieces)
+        return
+    with ThreadPoolExecutor(threads) as pool:  # at most len(buffers) pieces in flight
+        pending = deque(pool.submit(piece, i) for i in pieces[:len(buffers)])
+        for index in pieces[len(buffers):]:
+            done = pending.popleft().result()
+            pending.append(pool.submit(piece, index))  # reuses the buffer of the piece done
+            yield done
+        while pending:
+            yield pending.popleft().result()
 
 
 def kernel_record():
