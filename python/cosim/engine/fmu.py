@@ -10,14 +10,17 @@ the FMU (for instance a parameter out of its domain) reaches the user.
 
 from __future__ import annotations
 
+import atexit
 import ctypes
 import functools
 import hashlib
 import math
 import os
+import re
 import shutil
 import sys
 import tempfile
+import threading
 import zipfile
 from collections import deque
 from pathlib import Path
@@ -39,6 +42,58 @@ STATUS = ("ok", "warning", "discard", "error", "fatal", "pending")
 """Names of the fmi2Status values."""
 
 FMI_WARNING = 1
+
+
+class Library:
+    """One FMU file's extraction and loaded binary, shared by its instances in this process
+    (a campaign's worker runs the same FMUs hundreds of times). FMI lets one loaded binary
+    have several instances unless the FMU says ``canBeInstantiatedOnlyOncePerProcess``; such
+    an FMU gets a library of its own per instance. The shared ones are removed at exit."""
+
+    _shared: dict[tuple, "Library"] = {}
+    _lock = threading.Lock()
+
+    def __init__(self, component):
+        self.unzipdir = tempfile.mkdtemp(prefix=f"cosim-fmu-{component.path.stem}-")
+        try:
+            extract(str(component.path), unzipdir=self.unzipdir)
+            self.slave = component.slave_class(
+                guid=component.md.guid, unzipDirectory=self.unzipdir,
+                modelIdentifier=component.md.coSimulation.modelIdentifier,
+                instanceName=component.name)
+        except BaseException:
+            self.remove()
+            raise
+
+    @classmethod
+    def of(cls, component) -> "Library":
+        """The shared library of a component's FMU file (loaded now if it is not yet), or a new
+        one of its own when the FMU may be instantiated only once per process."""
+        if component.md.coSimulation.canBeInstantiatedOnlyOncePerProcess:
+            return cls(component)
+        stat = os.stat(component.path)
+        key = (str(component.path.resolve()), stat.st_mtime_ns, stat.st_size, component.fmi_version)
+        with cls._lock:
+            if key not in cls._shared:
+                if not cls._shared:
+                    atexit.register(cls.remove_shared)
+                cls._shared[key] = cls(component)
+            return cls._shared[key]
+
+    @property
+    def shared(self) -> bool:
+        return any(library is self for library in self._shared.values())
+
+    def remove(self) -> None:
+        """Remove the extracted files (the binary stays loaded until the process ends)."""
+        shutil.rmtree(self.unzipdir, ignore_errors=True)
+
+    @classmethod
+    def remove_shared(cls) -> None:
+        with cls._lock:
+            for library in cls._shared.values():
+                library.remove()
+            cls._shared.clear()
 
 
 def sha256_of(path: str | Path) -> str:
@@ -137,6 +192,8 @@ class FmuComponent:
     """The names of the per-step calls, as failures name them."""
     REAL = "Real"
     """The type of the variables the master connects and records."""
+    slave_class = FMU2Slave
+    """fmpy's class that loads the binary."""
 
     def __init__(self, name: str, path: str | Path, period: int = 1, md=None):
         self.name = name
@@ -157,6 +214,8 @@ class FmuComponent:
         self.field_of: dict[str, str] = {}
         self.log: deque[str] = deque(maxlen=20)
         self.slave = None
+        self.comp = None
+        self.library = None
         self.unzipdir = None
 
     def _check_binary(self) -> None:
@@ -277,20 +336,16 @@ class FmuComponent:
                                     f"{self.last_log() or 'no message'}")
 
     def _load(self) -> None:
-        """Extract the FMU into a folder of its own and load its binary; a failure is a
+        """The FMU's :class:`Library` (extracted and loaded once per process); a failure is a
         :class:`ScenarioError` naming the component and the file."""
-        self.unzipdir = tempfile.mkdtemp(prefix=f"cosim-fmu-{self.name}-")
         try:
-            extract(str(self.path), unzipdir=self.unzipdir)
-            self.slave = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzipdir,
-                                   modelIdentifier=self.md.coSimulation.modelIdentifier,
-                                   instanceName=self.name)
+            self.library = Library.of(self)
         except Exception as err:  # fmpy and ctypes raise plain exceptions
-            self.slave = None
             text = str(err).splitlines()[0] if str(err) else type(err).__name__
-            text = text.replace(f"{self.unzipdir}{os.sep}", "")  # paths as in the archive
+            text = re.sub(r"\S*cosim-fmu-[^/\\]*[/\\]", "", text)  # paths as in the archive
             raise ScenarioError(f"components.{self.name}.fmu",
                                 f"{self.path.name} is not a usable FMU: it does not load: {text}") from None
+        self.slave, self.unzipdir = self.library.slave, self.library.unzipdir
 
     def _bind_raw_functions(self) -> None:
         """The per-step functions without ctypes argument conversion (half the call cost).
@@ -358,17 +413,20 @@ class FmuComponent:
         return RunError(self.name, call, t, self.last_log() or f"returned {label}")
 
     def close(self) -> None:
-        """Terminate, free the instance and remove the extracted files (safe to call twice)."""
+        """Terminate and free the instance, and its library when it is its own (safe to call
+        twice)."""
         if self.slave is not None:
             try:
-                getattr(self.slave.dll, f"fmi{self.fmi_version}Terminate")(self.comp)
-                getattr(self.slave.dll, f"fmi{self.fmi_version}FreeInstance")(self.comp)
-                self.slave.freeLibrary()
+                if self.comp:
+                    getattr(self.slave.dll, f"fmi{self.fmi_version}Terminate")(self.comp)
+                    getattr(self.slave.dll, f"fmi{self.fmi_version}FreeInstance")(self.comp)
+                if not self.library.shared:
+                    self.slave.freeLibrary()
             finally:
-                self.slave = None
-        if self.unzipdir is not None:
-            shutil.rmtree(self.unzipdir, ignore_errors=True)
-            self.unzipdir = None
+                self.slave, self.comp = None, None
+        if self.library is not None and not self.library.shared:
+            self.library.remove()
+        self.library, self.unzipdir = None, None
 
 
 def model_description(path: str | Path):

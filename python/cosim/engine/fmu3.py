@@ -16,7 +16,6 @@ import ctypes
 from pathlib import Path
 
 import fmpy
-from fmpy import extract
 from fmpy.fmi3 import FMU3Slave, fmi3IntermediateUpdateCallback, fmi3LogMessageCallback
 
 from .errors import RunError, ScenarioError
@@ -34,6 +33,7 @@ class Fmu3Component(FmuComponent):
     fmi_version = 3
     calls = {"get": "fmi3GetFloat64", "set": "fmi3SetFloat64", "step": "fmi3DoStep"}
     REAL = "Float64"
+    slave_class = FMU3Slave
 
     def __init__(self, name: str, path: str | Path, period: int = 1, md=None):
         super().__init__(name, path, period, md)
@@ -57,10 +57,7 @@ class Fmu3Component(FmuComponent):
         RunError
             Instantiation failed.
         """
-        self.unzipdir = extract(str(self.path))
-        self.slave = FMU3Slave(guid=self.md.guid, unzipDirectory=self.unzipdir,
-                               modelIdentifier=self.md.coSimulation.modelIdentifier,
-                               instanceName=self.name)
+        self._load()
         dll = self.slave.dll
         self._logger = self._make_logger()
         self._no_update = fmi3IntermediateUpdateCallback()
