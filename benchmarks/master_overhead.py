@@ -23,7 +23,8 @@ Then, over 200 s of 1 ms steps (``--long``):
    AFTC-ISM (scenarios/section5_fmu/aftc_ism.yaml: every step in the C kernel) and on the
    Python AFTC-ISM loop (scenarios/section5/aftc_ism.yaml), each minus ``cosim validate`` of
    the same scenario (the start-up: imports, reading, instantiating); the loop alone is the
-   ``wall_time`` of summary.json, and the time series' writing is timed apart;
+   ``wall_time`` of summary.json, and writing the time series (its text, the write and the
+   fsync of timeseries.csv, as ``cosim run`` does) is timed apart;
 6. where the time of the all-FMU loop goes: each of its FMUs stepped alone in the C kernel
    (inputs held at their start values, one sample a second), and the cost of one recorded
    sample (the loop recording every step against once a second).
@@ -49,7 +50,7 @@ from fmpy import simulate_fmu
 from cosim.engine.build import build
 from cosim.engine.fmu import FmuComponent
 from cosim.engine.master import Master
-from cosim.engine.output import timeseries_chunks
+from cosim.engine.output import timeseries_chunks, write_atomic
 from cosim.engine.run import prepare
 from cosim.engine.scenario import load
 
@@ -125,9 +126,10 @@ def cosim_run(scenario: Path, stop: float) -> tuple[float, float, float]:
     start_up = wall([COSIM, "validate", scenario, "--set", stop_at])
     outcome = prepare(scenario, [stop_at])
     recording = outcome.master.run()
-    began = time.perf_counter()
-    b"".join(timeseries_chunks(recording))
-    return run - start_up, loop, time.perf_counter() - began
+    with tempfile.TemporaryDirectory() as out:
+        began = time.perf_counter()
+        write_atomic(Path(out, "timeseries.csv"), timeseries_chunks(recording))
+        return run - start_up, loop, time.perf_counter() - began
 
 
 def loop_alone(scenario: Path, overrides) -> float:
@@ -176,7 +178,8 @@ def long_runs(repeat: int, stop: float) -> None:
               f"ratio to fmpy {run / fmpy_m:.2f}")
         print(f"    its loop                                       : {loop * us:7.2f} us/step  "
               f"ratio {loop / fmpy_m:.2f}")
-        print(f"    its timeseries.csv text                        : {csv * us:7.2f} us/step")
+        print(f"    its timeseries.csv alone (text, write, fsync)  : {csv * us:7.2f} us/step  "
+              f"ratio {csv / fmpy_m:.2f}")
     print("  where the all-FMU loop's time goes:")
     for name in alone[0]:
         print(f"    {name:10s} stepped alone in the C kernel     : "

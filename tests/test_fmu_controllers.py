@@ -284,6 +284,28 @@ def test_outputs_hold_between_samples():
             fmu.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=2.5e-4)
 
 
+@pytest.mark.parametrize("model, law", [("AftcIsm", "aftc_ism"), ("Fibc", "fibc"),
+                                        ("Anftsmc", "anftsmc")])
+def test_inputs_set_after_the_outputs_were_read_are_the_samples_inputs(model, law):
+    """Each sample computed once (fmus/control/sampled.h): the outputs read at a sample carry
+    the next states along; inputs set again before fmi2DoStep replace them. Against the class
+    fed with the inputs set last, every other sample read twice with different inputs."""
+    outputs = CONTROLLERS[law].outputs
+    python = CONTROLLERS[law]()
+    python.start(0.0, 1e-3)
+    with FmuDriver(model) as fmu:
+        fmu.initialize({"samplingPeriod": 1e-3})
+        for k in range(40):
+            if k % 2:
+                fmu.set(dict(zip(AFTC_INPUTS, aftc_inputs(k + 1000))))
+                fmu.get(outputs)   # evaluated with inputs that are then replaced
+            fmu.set(dict(zip(AFTC_INPUTS, aftc_inputs(k))))
+            got = fmu.get(outputs)
+            expected = python.step(k * 1e-3, aftc_inputs(k))
+            assert np.allclose(got, expected, rtol=REPLAY, atol=1e-300), k
+            fmu.fmu.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
+
+
 def test_state_round_trip_repeats_the_samples():
     """fmi2GetFMUstate before 50 samples, restore, the same 50 samples: bit for bit."""
     outputs = CONTROLLERS["aftc_ism"].outputs

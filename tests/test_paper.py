@@ -164,7 +164,8 @@ def test_tables_say_which_laws_ran_as_ensembles(report):
     decided = {(r["section"], r["variant"]): r for r in _csv(out / "ensembles.csv")}
     for (section, variant), row in decided.items():    # the decision is the measured change
         own = float(row["max relative change under 1e-12 rad"]) > 0.01
-        law = {"aftc_ism_fault_0.1ms": "AFTC-ISM", "rftc_ism_fault_0.1ms": "RFTC-ISM"}.get(variant)
+        law = {"aftc_ism_fault_0.1ms": "AFTC-ISM", "rftc_ism_fault_0.1ms": "RFTC-ISM"}.get(
+            variant, "AFTC-ISM" if variant.startswith("sweep_") else None)  # SWEEP5: AFTC-ISM's
         of_law = law is not None and float(decided[(section, law)]["max relative change under 1e-12 rad"]) > 0.01
         assert row["ensemble"].startswith("yes") == (own or of_law), variant
         assert row["ensemble"].endswith("as its law's scenario") == (of_law and not own), variant

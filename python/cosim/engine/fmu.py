@@ -220,21 +220,13 @@ class FmuComponent:
 
     def _check_binary(self) -> None:
         """The FMU must carry a binary for this platform (its sources are not built here), and
-        every entry must extract inside its folder."""
+        every entry must extract inside its folder (checked once per file version)."""
         binary = (f"binaries/{self.platform()}/{self.md.coSimulation.modelIdentifier}"
                   f"{fmpy.sharedLibraryExtension}")
-        with zipfile.ZipFile(self.path) as archive:
-            names = archive.namelist()
-            for entry in names:
-                if not _inside(entry):
-                    raise ValueError(f"has the entry '{entry}', which would extract outside its folder")
-            if binary not in names:
-                raise ValueError(f"has no binary for this platform ({binary}); rebuild it from "
-                                 "its sources/ (see fmus/README.md)")
-            header = archive.open(binary).read(64)
-        problem = native_library_problem(header)
+        stat = os.stat(self.path)
+        problem = _archive_problem(str(self.path.resolve()), stat.st_mtime_ns, stat.st_size, binary)
         if problem:
-            raise ValueError(f"{binary} {problem}")
+            raise ValueError(problem)
 
     @staticmethod
     def platform() -> str:
@@ -439,6 +431,22 @@ def model_description(path: str | Path):
 @functools.lru_cache(maxsize=64)
 def _read_model_description(path: str, mtime_ns: int, size: int):
     return read_model_description(path)
+
+
+@functools.lru_cache(maxsize=64)
+def _archive_problem(path: str, mtime_ns: int, size: int, binary: str) -> str:
+    """What makes an FMU archive unusable here (see FmuComponent._check_binary), or ''."""
+    with zipfile.ZipFile(path) as archive:
+        names = archive.namelist()
+        for entry in names:
+            if not _inside(entry):
+                return f"has the entry '{entry}', which would extract outside its folder"
+        if binary not in names:
+            return (f"has no binary for this platform ({binary}); rebuild it from its sources/ "
+                    "(see fmus/README.md)")
+        header = archive.open(binary).read(64)
+    problem = native_library_problem(header)
+    return f"{binary} {problem}" if problem else ""
 
 
 def open_fmu(name: str, path: str | Path, period: int = 1):
