@@ -183,15 +183,17 @@ static int run_table(const Table *table, double t, const Plan *plan, Progress *a
     return code;
 }
 
-/* One sample: the recorded slots of `values`, in the recording's order, into `row`. */
-void kernel_record(const double *values, const long *slots, long width, double *row)
+/* One sample: the recorded slots of `values`, in the recording's order, into row `row` of
+ * `data` (rows of `width` values). */
+void kernel_record(const double *values, const long *slots, long width, double *data, int row)
 {
-    for (long j = 0; j < width; j++) row[j] = values[slots[j]];
+    double *into = data + (size_t)row * (size_t)width;
+    for (long j = 0; j < width; j++) into[j] = values[slots[j]];
 }
 
 static void record(const Plan *plan, Progress *at)
 {
-    kernel_record(plan->values, plan->record, plan->width, plan->data + (size_t)at->row * (size_t)plan->width);
+    kernel_record(plan->values, plan->record, plan->width, plan->data, (int)at->row);
     at->row++;
 }
 

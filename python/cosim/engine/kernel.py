@@ -141,12 +141,10 @@ def csv_rows(time, data, rows: int = 2048, threads: int = 2):
 
 
 def kernel_record():
-    """The C function ``kernel_record(values, slots, width, row)``: one sample, the recorded
-    slots gathered into a row."""
-    function = _function("kernel_record")
-    function.restype = None
-    function.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_long, ctypes.c_void_p]
-    return function
+    """The C function ``kernel_record(values, slots, width, data, row)``: one sample, the
+    recorded slots gathered into row ``row`` (a Python int) of ``data``; the other arguments
+    as ctypes objects."""
+    return _function("kernel_record")
 
 
 def kernel_run():

@@ -381,9 +381,8 @@ class Schedule:
         master = self.master
         t0, h, n, every = master.start, master.step, master.n_steps, master.record_every
         evaluate, advance, cycle = self.evaluate, self.advance, self.cycle
-        row_bytes, width = 8 * self.width, self.width
-        base, source, slots = self.data.ctypes.data, ctypes.addressof(self.values), self.record
-        record = kernel_record()
+        values, slots, width = self.values, self.record, ctypes.c_long(self.width)
+        data, record = ctypes.c_void_p(self.data.ctypes.data), kernel_record()
         row = self.row
         k = first
         try:
@@ -395,7 +394,7 @@ class Schedule:
                 for op in evaluate[k % cycle]:
                     op(t)
                 if k % every == 0 or k == n:
-                    record(source, slots, width, base + row * row_bytes)  # a row of self.data
+                    record(values, slots, width, data, row)  # a row of self.data
                     row += 1
                 if k == n:
                     break
