@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import ctypes
 import math
+import mmap
 import sys
 import time as wallclock
 from dataclasses import dataclass, replace
@@ -326,7 +327,7 @@ class Schedule:
         master = self.master
         n, every = master.n_steps, master.record_every
         rows = n // every + 1 + (1 if n % every else 0)
-        self.data = np.empty((rows, self.width))
+        self.data = sample_buffer(rows, self.width)
         self.row = 0
         self.k = 0
         bar = _progress_bar(n, progress)
@@ -405,6 +406,18 @@ class Schedule:
         finally:
             self.row = row
             self.k = k
+
+
+def sample_buffer(rows: int, width: int) -> np.ndarray:
+    """An uninitialized float64 array for a run's samples. A large one is mapped with
+    MAP_POPULATE where the system has it (Linux): its pages are then mapped in one call instead
+    of one page fault at a time while the loop runs (on a virtual machine a first touch of
+    memory costs up to 3 ns a byte, as much as the whole loop step of a small model)."""
+    size = rows * width * 8
+    if size < 1 << 22 or not hasattr(mmap, "MAP_POPULATE"):
+        return np.empty((rows, width))
+    memory = mmap.mmap(-1, size, flags=mmap.MAP_PRIVATE | mmap.MAP_ANONYMOUS | mmap.MAP_POPULATE)
+    return np.frombuffer(memory, dtype=np.float64).reshape(rows, width)
 
 
 def _closures(parts) -> list:
