@@ -168,6 +168,7 @@ paper: $(STAMP) fmus kernel
 
 benchmarks: $(STAMP) fmus kernel
 	$(PY) benchmarks/master_overhead.py
+	$(PY) benchmarks/robustness_fmu.py
 
 clean:
 	rm -rf $(BUILD) $(DIST) $(KERNEL) build results

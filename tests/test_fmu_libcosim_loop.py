@@ -20,7 +20,7 @@ output to its inputs. Two comparisons:
      FMU's start value: the arm's first step receives tauOut = 0 and its second the
      controller's torque for zero inputs (G0(0) = 25.088, 9.408 N.m), where libcosim gives
      tau(t_0) (PD: -507.8, 458.0 N.m). From then on the loops run the same way and the
-     difference decays: |q| differs by 1.6e-11 rad after 3 s with the PD, and by 5.8e-5 rad
+     difference decays: |q| differs by 1.6e-11 rad after 3 s with the PD, and by 4.5e-5 rad
      with AFTC-ISM, whose switching keeps what the first steps changed;
    - time: libcosim counts integer nanoseconds (t_k = k 1e6 / 1e9 s, h = t_(k+1) - t_k), cosim
      t_0 + k h (a rounding difference only).
