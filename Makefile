@@ -25,8 +25,10 @@ COMMON3 := fmus/common/fmu3.c fmus/common/fmi3_glue.c fmus/common/instance.c fmu
 # What the controller FMUs share: the sample clock, the nominal arm, the ISM law (fmus/README.md).
 CONTROL := $(wildcard fmus/control/*.h)
 GEN      = $(BUILD)/$*/gen
-# generationDateAndTime: the last commit's date, so that a rebuild of a commit is reproducible.
-GEN_DATE := $(shell TZ=UTC git log -1 --format=%cd --date=format-local:%Y-%m-%dT%H:%M:%SZ 2>/dev/null)
+# generationDateAndTime: the date of the last commit that changed what the FMUs are built from
+# (FMU_INPUTS), so that a rebuild is the same file, byte for byte, until one of those changes.
+FMU_INPUTS := fmus Makefile pyproject.toml
+GEN_DATE := $(shell TZ=UTC git log -1 --format=%cd --date=format-local:%Y-%m-%dT%H:%M:%SZ -- $(FMU_INPUTS) 2>/dev/null)
 DATE_STAMP := $(BUILD)/generation-date
 FMU_INC  = -Ifmus/common -Ifmus/control -I$(GEN) -Ifmus/$* -I$(FMI_INC)
 FMU_CFLAGS := $(CFLAGS) -fvisibility=hidden
@@ -80,7 +82,7 @@ $(BUILD)/%/gen/fmi3/modelDescription.xml $(BUILD)/%/gen/fmi3/buildDescription.xm
     fmus/%/model.toml fmus/fmus.toml pyproject.toml fmus/generate.py $(DATE_STAMP) $(STAMP)
 	$(PY) fmus/generate.py build fmus/$* $(GEN) $(GEN_DATE)
 
-# Rewritten only when the last commit's date changes.
+# Rewritten only when that date changes.
 $(DATE_STAMP): FORCE
 	@mkdir -p $(dir $@)
 	@echo '$(GEN_DATE)' | cmp -s - $@ || echo '$(GEN_DATE)' > $@

@@ -15,8 +15,9 @@ and the variable tables of docs/models.md (between the markers it finds there).
     python fmus/generate.py docs docs/models.md fmus/TwoLinkArm fmus/HarmonicDrive ...
     python fmus/generate.py docs --check docs/models.md fmus/TwoLinkArm ...
 
-GENERATION_DATE (generationDateAndTime) is the last commit's date, so that a rebuild of the same
-commit writes the same files; fmus/fmus.toml gives author, copyright and license, pyproject.toml
+GENERATION_DATE (generationDateAndTime) is the date of the last commit that changed fmus/, the
+Makefile or pyproject.toml (the Makefile's FMU_INPUTS), so that a rebuild writes the same files
+until one of those changes; fmus/fmus.toml gives author, copyright and license, pyproject.toml
 the version. The format of model.toml is described in fmus/README.md. A malformed table stops with one
 line naming the file, the variable and the field, and exit code 2.
 """

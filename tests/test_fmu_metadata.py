@@ -101,8 +101,11 @@ def test_angles_and_speeds_display_in_degrees(name):
 
 
 def last_commit_date() -> str | None:
+    """The date of the last commit that changed what the FMUs are built from (the Makefile's
+    FMU_INPUTS)."""
     try:
-        out = subprocess.run(["git", "log", "-1", "--format=%ct"], cwd=ROOT, capture_output=True,
+        out = subprocess.run(["git", "log", "-1", "--format=%ct", "--", "fmus", "Makefile",
+                              "pyproject.toml"], cwd=ROOT, capture_output=True,
                              text=True, check=True).stdout.strip()
     except (OSError, subprocess.CalledProcessError):
         return None
