@@ -26,7 +26,7 @@ COMMON3 := fmus/common/fmu3.c fmus/common/fmi3_glue.c fmus/common/instance.c fmu
 CONTROL := $(wildcard fmus/control/*.h)
 GEN      = $(BUILD)/$*/gen
 # generationDateAndTime: the date of the last commit that changed what the FMUs are built from
-# (FMU_INPUTS), so that a rebuild is the same file, byte for byte, until one of those changes.
+# (FMU_INPUTS): a commit that changes none of them rebuilds no FMU.
 FMU_INPUTS := fmus Makefile pyproject.toml
 GEN_DATE := $(shell TZ=UTC git log -1 --format=%cd --date=format-local:%Y-%m-%dT%H:%M:%SZ -- $(FMU_INPUTS) 2>/dev/null)
 DATE_STAMP := $(BUILD)/generation-date
