@@ -12,6 +12,7 @@ from __future__ import annotations
 import os
 import signal
 import sys
+import time
 from pathlib import Path
 
 import cloudpickle
@@ -378,6 +379,18 @@ def logged(log: Path) -> list[str]:
     return log.read_text().splitlines() if log.exists() else []
 
 
+def settled_log(log: Path, quiet: float = 1.0) -> list[str]:
+    """The execution log once no line has been added for ``quiet`` seconds: runs that were in
+    flight when a campaign stopped finish on their worker and log late."""
+    lines = logged(log)
+    while True:
+        time.sleep(quiet)
+        now = logged(log)
+        if now == lines:
+            return lines
+        lines = now
+
+
 def run_key(row: dict) -> str:
     """The log line a row's run writes."""
     tag = row["variant"]
@@ -404,7 +417,7 @@ def test_interrupt_then_resume_recomputes_nothing_finished(tmp_path, two_workers
         store = CampaignTable(tmp_path / "out" / "campaign.sqlite")
         finished_first = {r["run_id"]: run_key(r) for r in store.rows()}
         assert len(finished_first) == 7
-        first_log = logged(log)
+        first_log = settled_log(log)
         second = run_campaign(path, tmp_path / "out", run=stand_in_run, client=client,
                               resume=True, progress=False)
         second_log = logged(log)[len(first_log):]
