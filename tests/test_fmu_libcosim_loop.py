@@ -25,6 +25,10 @@ output to its inputs. Two comparisons:
    - time: libcosim counts integer nanoseconds (t_k = k 1e6 / 1e9 s, h = t_(k+1) - t_k), cosim
      t_0 + k h (a rounding difference only).
 
+3. The SSP archive of the scenario (``cosim export-ssp``) run by libcosim's own loader
+   (``CosimExecution.from_ssp_file``) against the loop wired through libcosimpy's API: the same
+   run (measured: bit for bit, PD and AFTC-ISM, 20 s).
+
 libcosim can take the process down on misuse, so its part runs in a child process: this file as
 a script (``python test_fmu_libcosim_loop.py LAW``) prints the run as JSON on stdout.
 """
@@ -191,6 +195,25 @@ def test_cosim_jacobi_differs_from_libcosim_by_its_initialization(law):
           f"libcosim {cosim[0, 2:4]}, cosim {jacobi[1, 2:4]}")
     assert difference > AGREEMENT
     assert after < 1e-3
+
+
+@pytest.mark.parametrize("law", ["pd", "aftc_ism"])
+def test_the_exported_archive_runs_in_libcosim_as_the_wired_loop(law, tmp_path):
+    """``cosim export-ssp scenarios/section5_fmu/<law>.yaml``, run by libcosim's own SSP loader
+    (``CosimExecution.from_ssp_file``): the same run as the loop wired through libcosimpy's API
+    above, to 1e-9 at every step, so what is said of that loop holds for the archive."""
+    from test_ssp import libcosim_rows as archive_rows
+
+    ssp = tmp_path / f"{law}.ssp"
+    done = subprocess.run([ROOT / ".venv" / "bin" / "cosim", "export-ssp",
+                           ROOT / "scenarios" / "section5_fmu" / f"{law}.yaml", "--out", ssp],
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    from_archive = archive_rows(ssp, list(WATCHED), STEPS)
+    wired = libcosim_rows(law)
+    difference = worst(from_archive, wired)
+    print(f"{law}: libcosim from the SSP archive vs libcosim wired: {difference:.1e}")
+    assert difference <= AGREEMENT
 
 
 if __name__ == "__main__":
