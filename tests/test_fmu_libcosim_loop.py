@@ -3,7 +3,7 @@ libcosim (through libcosimpy), an independent FMI 2.0 master.
 
 libcosim's fixed-step algorithm, per step and per FMU: set the inputs received at the end of the
 previous step, ``fmi2DoStep(t_k, h)``, read the outputs at t_(k+1), then pass every connected
-output to its inputs. Two comparisons:
+output to its inputs. Three comparisons:
 
 1. libcosim against the same call order driven through fmpy (``fmpy_loop(law, libcosim=True)``:
    libcosim's initialization and its communication times, integer nanoseconds, t_k = k 1e6 / 1e9 s and
