@@ -1,4 +1,4 @@
-"""The Section 5 all-FMU loop outside cosim: the five FMUs of scenarios/section5_fmu wired in
+"""The Section 5 all-FMU loop outside cosim: the four FMUs of scenarios/section5_fmu wired in
 libcosim (through libcosimpy), an independent FMI 2.0 master.
 
 libcosim's fixed-step algorithm, per step and per FMU: set the inputs received at the end of the

@@ -145,7 +145,7 @@ def test_all_fmu_chain_in_c_matches_scipy(tmp_path, monkeypatch, periods):
 
 
 def test_section5_all_fmu_aftc_ism_equals_the_per_step_path(monkeypatch):
-    """The five-FMU loop of scenarios/section5_fmu/aftc_ism.yaml over 20 s: the switching law
+    """The four-FMU loop of scenarios/section5_fmu/aftc_ism.yaml over 20 s: the switching law
     amplifies any difference of rounding, so equality here is equality of every call."""
     path = ROOT / "scenarios" / "section5_fmu" / "aftc_ism.yaml"
     reference = run(path, per_step=True, monkeypatch=monkeypatch)
