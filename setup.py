@@ -1,7 +1,7 @@
 """The compiled part of the package: the master's kernel of FMU calls and the time series' text.
 
-``kernel.c`` and ``text.c`` are a plain C library loaded with ctypes (it has no Python API), built by
-setuptools as the extension ``cosim.engine._kernel`` so that ``pip install .`` and
+``kernel.c`` and ``text.c`` are a plain C library loaded with ctypes (it has no Python API),
+built by setuptools as the extension ``cosim.engine._kernel`` so that ``pip install .`` and
 ``pip install -e .`` both produce it. Everything else is in pyproject.toml.
 """
 

@@ -1,5 +1,6 @@
-"""The compiled inner loop of FMU calls (``kernel.c``, built with the package by its build
-backend as the extension ``cosim.engine._kernel``; see ``setup.py``).
+"""The compiled part of the engine (the extension ``cosim.engine._kernel``, built with the
+package by its build backend; see ``setup.py``): the inner loop of FMU calls (``kernel.c``) and
+the time series' text (``text.c``, :func:`csv_rows`).
 
 :mod:`cosim.engine.loop` describes every FMU call of a step as an :class:`Op`; each run of
 consecutive ops between two Python components becomes one :class:`Segment`, one call into C.
@@ -97,10 +98,6 @@ def _function(name: str):
     return _functions[name]
 
 
-TEXT_MAX = 24
-"""Longest text of one number in ``text.c`` (``-1.2345678901234567e-308``)."""
-
-
 def csv_rows(time, data, rows: int = 2048, threads: int = 2):
     """CSV text of ``time`` and the rows of ``data`` (C-contiguous float64 arrays), ``rows``
     rows at a time, as bytes: each number as ``"%.17g"`` writes it (``text.c``). ``threads``
@@ -116,7 +113,8 @@ def csv_rows(time, data, rows: int = 2048, threads: int = 2):
     function.restype = ctypes.c_size_t
     n, columns = data.shape
     _function("text_init")()
-    buffers = [ctypes.create_string_buffer(max(1, rows * (columns + 1) * (TEXT_MAX + 1)))
+    longest = _function("text_max")()  # the longest text of one number, bytes
+    buffers = [ctypes.create_string_buffer(max(1, rows * (columns + 1) * (longest + 1)))
                for _ in range(2 * threads)]
 
     def piece(index: int) -> bytes:

@@ -91,7 +91,7 @@ class Schedule:
         self.jacobi = master.algorithm == "jacobi"
         self._assign_slots()
         slots = [self.slot[key] for key in master.record]
-        self.record = (ctypes.c_long * max(1, len(slots)))(*slots)  # the slot of each column
+        self.record_slots = (ctypes.c_long * max(1, len(slots)))(*slots)  # per recorded column
         self.width = len(slots)
         self.values = (ctypes.c_double * max(1, self.n_slots))()
         self.snapshot = (ctypes.c_double * max(1, self.n_slots))() if self.jacobi else None
@@ -284,7 +284,7 @@ class Schedule:
         self.whole = WholeSteps(_only_segment(first), [_only_segment(p) for p in evaluate],
                                 [_only_segment(p) for p in advance], self.values,
                                 self.snapshot if self.jacobi else self.values, master.start,
-                                master.step, master.n_steps, master.record_every, self.record)
+                                master.step, master.n_steps, master.record_every, self.record_slots)
 
     def _due(self, ops, r):
         """The ops and closures of components due at residue ``r`` (None marks the snapshot)."""
@@ -382,7 +382,7 @@ class Schedule:
         master = self.master
         t0, h, n, every = master.start, master.step, master.n_steps, master.record_every
         evaluate, advance, cycle = self.evaluate, self.advance, self.cycle
-        values, slots, width = self.values, self.record, ctypes.c_long(self.width)
+        values, slots, width = self.values, self.record_slots, ctypes.c_long(self.width)
         data, record = ctypes.c_void_p(self.data.ctypes.data), kernel_record()
         row = self.row
         k = first

@@ -201,6 +201,12 @@ void text_init(void)
 #endif
 }
 
+/* TEXT_MAX, for the caller's buffers (python/cosim/engine/kernel.py). */
+size_t text_max(void)
+{
+    return TEXT_MAX;
+}
+
 /* One number as text into out (at least TEXT_MAX bytes, not terminated); returns the length. */
 size_t text_double(double x, char *out)
 {
