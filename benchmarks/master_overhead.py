@@ -48,7 +48,7 @@ from pathlib import Path
 from fmpy import simulate_fmu
 
 from cosim.engine.build import build
-from cosim.engine.fmu import FmuComponent
+from cosim.engine.fmu2 import Fmu2Component
 from cosim.engine.master import Master
 from cosim.engine.output import timeseries_chunks, write_atomic
 from cosim.engine.run import prepare
@@ -78,7 +78,7 @@ def fmpy_arm(output=STATES, stop=STOP) -> float:
 def master_arm(output=STATES) -> tuple[float, float]:
     """(total, loop) wall time of the master on the arm alone, s (``output=None``: all)."""
     began = time.perf_counter()
-    arm = FmuComponent("arm", ARM)
+    arm = Fmu2Component("arm", ARM)
     arm.add_setting("components.arm.parameters", "disturbance", True, "parameters")
     arm.add_setting("components.arm.start", "q", [1.0, 1.0], "start")
     record = None if output is None else [f"arm.{name}" for name in output]
@@ -144,7 +144,7 @@ def fmus_alone(scenario: Path, stop: float) -> dict[str, float]:
     built = prepare(scenario, [f"time.stop={stop:g}"])
     times = {}
     for name, component in built.fmus.items():
-        alone = FmuComponent(name, component.path, component.period)
+        alone = Fmu2Component(name, component.path, component.period)
         alone.settings = list(component.settings)
         master = Master([alone], [], 0.0, stop, STEP, record=[f"{name}.{alone.outputs[0]}"],
                         record_every=round(1.0 / STEP))

@@ -17,7 +17,7 @@ import pytest
 import yaml
 
 from conftest import ROOT, fmu_file
-from study_helpers import Terminal
+from support.study_helpers import Terminal
 
 from cosim import __version__, cli
 

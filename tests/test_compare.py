@@ -1,5 +1,5 @@
 """`cosim compare`: the tables' statistics, the published values, and an end-to-end run whose
-indexes agree with the independent sampled-data loop of tests/closed_loop.py."""
+indexes agree with the independent sampled-data loop of tests/support/closed_loop.py."""
 
 from __future__ import annotations
 
@@ -11,8 +11,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from closed_loop import simulate
-from study_helpers import make_run as _run
+from support.closed_loop import simulate
+from support.study_helpers import make_run as _run
 from cosim.aftc.compare import (
     PUBLISHED, fault_rows, index_rows, main_compare, published_table,
     saturation_rows,
@@ -123,8 +123,8 @@ def test_bad_scenario_is_one_line_and_exit_2(tmp_path, capsys):
 
 def test_section6_chain_matches_the_independent_loop():
     """Section 6 PD through arm, fault, drive (limits, friction) and encoder FMU/Python chain
-    against tests/closed_loop.py's Python plant and drive: same Ep, Etau, and saturation."""
-    from closed_loop import reference68
+    against tests/support/closed_loop.py's Python plant and drive: same Ep, Etau, and saturation."""
+    from support.closed_loop import reference68
     from cosim.aftc.arm import ArmModel
     from cosim.aftc.compare import run_scenario
     from cosim.aftc.sensors import EncoderSensor

@@ -7,7 +7,7 @@ import random
 
 import pytest
 
-from closed_loop import simulate
+from support.closed_loop import simulate
 from cosim.aftc.arm import NOMINAL, ArmModel
 from cosim.aftc.controllers import Anftsmc, ControllerError
 

@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from closed_loop import simulate
+from support.closed_loop import simulate
 from cosim.aftc.controllers import CONTROLLERS
 
 pytestmark = pytest.mark.filterwarnings("ignore:Anftsmc.*violates a > b:UserWarning")

@@ -7,7 +7,7 @@ import random
 
 import pytest
 
-from closed_loop import simulate
+from support.closed_loop import simulate
 from cosim.aftc.controllers import AftcIsm, ControllerError, RftcIsm
 from cosim.aftc.controllers.ism import f_manifold, g_manifold, solve_coupling
 
@@ -129,7 +129,7 @@ def test_manifold_states_integrate_18_19(aftc_run):
 
 def _inputs_of(r):
     """The controller's input sequence of a recorded loop: plant q, dq and (57) in closed form."""
-    from closed_loop import reference57
+    from support.closed_loop import reference57
     inputs = []
     for n, t in enumerate(r["t"]):
         qr, dqr, ddqr = reference57(t)

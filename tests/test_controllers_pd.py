@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from scipy.linalg import solve_continuous_are
 
-from closed_loop import simulate
+from support.closed_loop import simulate
 from cosim.aftc.arm import NOMINAL, ArmModel
 from cosim.aftc.controllers import ComputedTorquePd, ControllerError
 

@@ -22,8 +22,8 @@ from scipy.integrate import solve_ivp
 
 from conftest import fmu_file
 from cosim.aftc.arm import ArmModel
-from reference_laws import disturbance56
-from fmu_helpers import FmuDriver, run_cs
+from support.reference_laws import disturbance56
+from support.fmu_helpers import FmuDriver, run_cs
 
 H = 1e-3          # communication step, s (the paper's 1 ms sampling period)
 HOLD = 0.1        # the prescribed torques change every HOLD seconds

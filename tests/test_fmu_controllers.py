@@ -25,13 +25,13 @@ import numpy as np
 import pytest
 
 from conftest import ROOT
-from fmu_helpers import FMICallException, FmuDriver, model_description
+from support.fmu_helpers import FMICallException, FmuDriver, model_description
 
 from cosim.engine.build import build
 from cosim.aftc.controllers import CONTROLLERS
 from cosim.aftc.controllers.pd import design_gains
 from cosim.aftc.arm import NOMINAL
-from cosim.engine.fmu import expand_setting
+from cosim.engine.settings import expand_setting
 from cosim.aftc.indexes import compute
 from cosim.engine.scenario import load
 from cosim.aftc.sensors import EncoderSensor

@@ -13,7 +13,7 @@ import numpy as np
 from fmpy import simulate_fmu
 
 from conftest import fmu_file
-from fmu_helpers import FmuDriver, run_cs
+from support.fmu_helpers import FmuDriver, run_cs
 
 H = 1e-3
 OUTPUTS = ("tau[1]", "tau[2]", "tauMotor[1]", "tauMotor[2]", "saturated[1]", "saturated[2]",

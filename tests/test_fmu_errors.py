@@ -15,7 +15,7 @@ import re
 import pytest
 
 from conftest import MODELS
-from fmu_helpers import FMICallException, FmuDriver, model_description
+from support.fmu_helpers import FMICallException, FmuDriver, model_description
 
 FMI2_ERROR = 3
 STATE_WORDS = ("instantiated", "initialization", "stepcomplete", "terminated", "event",

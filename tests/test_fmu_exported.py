@@ -35,7 +35,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from conftest import PLANTS as MODELS, ROOT, fmu_file  # noqa: E402  (the Modelica package holds the plants)
 from cosim.aftc.arm import ArmModel  # noqa: E402
-from exported_helpers import FMI_VERSIONS, Instance, exported_file, run_cs  # noqa: E402
+from support.exported_helpers import FMI_VERSIONS, Instance, exported_file, run_cs  # noqa: E402
 import test_fmu_arm as arm_cases  # noqa: E402
 import test_fmu_drive as drive_cases  # noqa: E402
 import test_fmu_fault as fault_cases  # noqa: E402

@@ -13,8 +13,8 @@ import numpy as np
 from fmpy import simulate_fmu
 
 from conftest import fmu_file
-from reference_laws import fault58
-from fmu_helpers import FmuDriver, run_cs
+from support.reference_laws import fault58
+from support.fmu_helpers import FmuDriver, run_cs
 
 H = 1e-3
 OUTPUTS = ("tauOut[1]", "tauOut[2]", "gamma[1]", "gamma[2]")

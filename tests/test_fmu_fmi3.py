@@ -28,7 +28,7 @@ from fmpy.validation import validate_fmu
 from lxml import etree
 
 from conftest import DIST, MODELS
-from fmu_helpers import model_description
+from support.fmu_helpers import model_description
 
 AGREEMENT = 1e-12
 FMI3_HEADERS = Path(fmpy.__file__).parent / "c-code"

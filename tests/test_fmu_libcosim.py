@@ -108,7 +108,7 @@ def run_libcosim(name: str) -> dict:
 
 def run_fmpy(name: str) -> tuple[list[str], np.ndarray]:
     """The same case under fmpy: set u_k, doStep(t_k, h), read the outputs at t_(k+1)."""
-    from fmu_helpers import FmuDriver
+    from support.fmu_helpers import FmuDriver
 
     reals, bools, inputs, steps = CASES[name]
     _, watched = variables(name)

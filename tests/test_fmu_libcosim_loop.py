@@ -106,7 +106,7 @@ def fmpy_loop(law: str, libcosim: bool) -> np.ndarray:
 
     Returns the watched outputs at t_0 .. t_n.
     """
-    from fmu_helpers import FmuDriver
+    from support.fmu_helpers import FmuDriver
 
     _, components, links = loop(law)
     fmus = {}

@@ -1,4 +1,4 @@
-"""One extraction and one loaded binary per FMU file and process (cosim.engine.fmu.Library):
+"""One extraction and one loaded binary per FMU file and process (cosim.engine.fmu_archive.Library):
 instances that share it are independent, a changed file is loaded again, an FMU that may be
 instantiated only once per process gets its own, and nothing is left behind at exit."""
 
@@ -13,7 +13,8 @@ from pathlib import Path
 import numpy as np
 
 from conftest import ROOT
-from cosim.engine.fmu import Library, open_fmu
+from cosim.engine.fmu import open_fmu
+from cosim.engine.fmu_archive import Library
 from cosim.engine.master import Master
 
 ARM = ROOT / "fmus" / "dist" / "TwoLinkArm.fmu"

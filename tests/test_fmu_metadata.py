@@ -26,8 +26,8 @@ import numpy as np
 import pytest
 
 from conftest import MODELS, ROOT, fmu_file
-from fmi_ctypes_run import Callbacks, _KEEP
-from fmu_helpers import FmuDriver, model_description, run_cs, unzipped
+from support.fmi_ctypes_run import Callbacks, _KEEP
+from support.fmu_helpers import FmuDriver, model_description, run_cs, unzipped
 
 
 def xml_root(name: str) -> ET.Element:

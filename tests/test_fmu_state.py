@@ -14,7 +14,7 @@ import ctypes
 import numpy as np
 import pytest
 
-from fmu_helpers import FmuDriver
+from support.fmu_helpers import FmuDriver
 
 H = 1e-3
 

@@ -23,10 +23,10 @@ import fmpy
 import pytest
 
 from conftest import MODELS, ROOT
-from fmi_ctypes_run import CASES, run
-from fmu_helpers import model_description, unzipped
+from support.fmi_ctypes_run import CASES, run
+from support.fmu_helpers import model_description, unzipped
 
-RUNNER = ROOT / "tests" / "fmi_ctypes_run.py"
+RUNNER = ROOT / "tests" / "support" / "fmi_ctypes_run.py"
 FMI_HEADERS = Path(fmpy.__file__).parent / "c-code"
 
 

@@ -17,7 +17,7 @@ import pytest
 from fmpy.validation import validate_fmu
 
 from conftest import MODELS, ROOT, fmu_file
-from fmu_helpers import FMICallException, FmuDriver, model_description, model_table
+from support.fmu_helpers import FMICallException, FmuDriver, model_description, model_table
 
 # Defaults the paper states: Section 5 for the arm, (56), (58), Section 6's drives. Booleans
 # whose default the spec states (disturbance's default is not stated).

@@ -23,8 +23,8 @@ import numpy as np
 import pytest
 
 from conftest import DIST, ROOT
-from fmi_ctypes_run import CASES
-from fmu_helpers import model_description, unzipped
+from support.fmi_ctypes_run import CASES
+from support.fmu_helpers import model_description, unzipped
 from test_fmu_symbols import fmi2_function_names
 
 DRIVERS = ROOT / "fmus" / "build" / "driver"

@@ -20,13 +20,13 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from conftest import ROOT, fmu_file
-from closed_loop import drive_torque
-from pd_for_tests import write_scenario
-from reference_laws import fault58
+from support.closed_loop import drive_torque
+from support.pd_for_tests import write_scenario
+from support.reference_laws import fault58
 
 from cosim.aftc.arm import ArmModel
 from cosim.engine.build import build
-from cosim.engine.fmu import FmuComponent
+from cosim.engine.fmu_base import FmuComponent
 from cosim.engine.loop import Schedule
 from cosim.engine.scenario import load
 
@@ -155,7 +155,7 @@ def test_section5_all_fmu_aftc_ism_equals_the_per_step_path(monkeypatch):
     assert_same(whole, reference)
 
 
-SLOW_GAIN = ROOT / "tests" / "pd_for_tests.py"
+SLOW_GAIN = ROOT / "tests" / "support" / "pd_for_tests.py"
 
 
 def mixed(python_period: int) -> str:

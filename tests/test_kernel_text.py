@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from cosim.engine.kernel import csv_rows
-from cosim.engine.loop import Recording
+from cosim.engine.recording import Recording
 from cosim.engine.output import timeseries_chunks
 
 

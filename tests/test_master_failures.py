@@ -10,12 +10,12 @@ import numpy as np
 import pytest
 
 from conftest import ROOT, fmu_file
-from pd_for_tests import write_scenario
+from support.pd_for_tests import write_scenario
 
 from cosim import cli
-from cosim.engine.fmu import FmuComponent
+from cosim.engine.fmu_base import FmuComponent
 
-TEST_COMPONENTS = ROOT / "tests" / "pd_for_tests.py"
+TEST_COMPONENTS = ROOT / "tests" / "support" / "pd_for_tests.py"
 
 
 def scenario(mode, at=0.5):

@@ -16,12 +16,11 @@ import numpy as np
 import pytest
 
 from conftest import DIST, ROOT, fmu_file
-from pd_for_tests import write_scenario
+from support.pd_for_tests import write_scenario
 from test_kernel_steps import chain
 
 from cosim import cli
-from cosim.engine.fmu import FmuComponent, open_fmu
-from cosim.engine.fmu3 import Fmu3Component
+from cosim.engine.fmu import Fmu2Component, Fmu3Component, open_fmu
 from cosim.engine.run import prepare
 
 PLANTS = ("TwoLinkArm", "HarmonicDrive", "ActuatorFault")
@@ -52,7 +51,7 @@ def run_text(tmp_path, text, name):
 
 def test_the_version_is_read_from_the_model_description():
     assert type(open_fmu("arm", fmi3_file("TwoLinkArm"))) is Fmu3Component
-    assert type(open_fmu("arm", fmu_file("TwoLinkArm"))) is FmuComponent
+    assert type(open_fmu("arm", fmu_file("TwoLinkArm"))) is Fmu2Component
 
 
 @pytest.mark.parametrize("algorithm", ["gauss-seidel", "jacobi"])
@@ -88,7 +87,7 @@ def test_fmi3_do_step_failure_names_the_call(tmp_path, capsys):
     text = f"""name: failing
 time: {{stop: 1.0, step: 0.001}}
 components:
-  src: {{python: "{ROOT / 'tests' / 'pd_for_tests.py'}:Faulty", parameters: {{mode: huge, at: 0.5}}}}
+  src: {{python: "{ROOT / 'tests' / 'support' / 'pd_for_tests.py'}:Faulty", parameters: {{mode: huge, at: 0.5}}}}
   arm: {{fmu: "{fmi3_file("TwoLinkArm")}"}}
 connections: [src.y -> arm.tau]
 """

@@ -6,17 +6,17 @@ import numpy as np
 import pytest
 
 from conftest import ROOT, fmu_file
-from pd_for_tests import Gain, write_scenario
+from support.pd_for_tests import Gain, write_scenario
 
 from cosim.engine.build import build
 from cosim.engine.errors import ScenarioError
-from cosim.engine.fmu import FmuComponent
+from cosim.engine.fmu2 import Fmu2Component
 from cosim.engine.master import Master
 from cosim.engine.python_component import PythonComponent
 from cosim.engine.scenario import load
 from cosim.engine.sources import Step
 
-TEST_COMPONENTS = ROOT / "tests" / "pd_for_tests.py"
+TEST_COMPONENTS = ROOT / "tests" / "support" / "pd_for_tests.py"
 DRIVE = "{tauMax: [60.0, 20.0], fv: [0.5, 0.3], fc: [0.2, 0.1]}"
 FAULT = "{tOnset: [0.3, 0.3]}"
 ARM = "parameters: {disturbance: true}\n    start: {q: [1.0, 1.0]}"
@@ -105,10 +105,10 @@ def test_jacobi_differs_from_gauss_seidel(tmp_path):
 
 def open_loop(algorithm):
     """Step (at k = 11) -> gain -> fault -> drive -> arm at rest without gravity."""
-    arm = FmuComponent("arm", fmu_file("TwoLinkArm"))
+    arm = Fmu2Component("arm", fmu_file("TwoLinkArm"))
     arm.add_setting("components.arm.parameters", "g", 0.0, "parameters")
-    fault = FmuComponent("fault", fmu_file("ActuatorFault"))
-    drive = FmuComponent("drive", fmu_file("HarmonicDrive"))
+    fault = Fmu2Component("fault", fmu_file("ActuatorFault"))
+    drive = Fmu2Component("drive", fmu_file("HarmonicDrive"))
     source = PythonComponent("src", Step(time=0.0105, before=0.0, after=[1.0, 0.5]))
     gain = PythonComponent("gain", Gain(k=2.0))
     links = [("src.y[1]", "gain.u[1]"), ("src.y[2]", "gain.u[2]"),
@@ -142,7 +142,7 @@ def test_delay_is_one_step_per_feedthrough_link_only_with_jacobi(algorithm, link
 
 def test_algebraic_loop_is_refused_naming_its_variables():
     """arm.tau -> arm.ddq (feedthrough in ModelStructure) -> gain -> arm.tau is a cycle."""
-    arm = FmuComponent("arm", fmu_file("TwoLinkArm"))
+    arm = Fmu2Component("arm", fmu_file("TwoLinkArm"))
     gain = PythonComponent("gain", Gain(k=-1.0))
     links = [("arm.ddq[1]", "gain.u[1]"), ("arm.ddq[2]", "gain.u[2]"),
              ("gain.y[1]", "arm.tau[1]"), ("gain.y[2]", "arm.tau[2]")]
@@ -156,7 +156,7 @@ def test_algebraic_loop_is_refused_naming_its_variables():
 
 def test_loop_closed_through_a_state_output_is_accepted():
     """The same gain fed from arm.q (not feedthrough) is an ordinary feedback loop."""
-    arm = FmuComponent("arm", fmu_file("TwoLinkArm"))
+    arm = Fmu2Component("arm", fmu_file("TwoLinkArm"))
     gain = PythonComponent("gain", Gain(k=-1.0))
     links = [("arm.q[1]", "gain.u[1]"), ("arm.q[2]", "gain.u[2]"),
              ("gain.y[1]", "arm.tau[1]"), ("gain.y[2]", "arm.tau[2]")]

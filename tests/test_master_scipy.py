@@ -1,6 +1,6 @@
 """The master against a monolithic scipy simulation of the same sampled-data loop.
 
-The reference (tests/closed_loop.py's simulate) integrates cosim.aftc.arm.ArmModel with solve_ivp
+The reference (tests/support/closed_loop.py's simulate) integrates cosim.aftc.arm.ArmModel with solve_ivp
 (DOP853, rtol 1e-11) sample by sample with the PD torque held, the disturbance (56) evaluated
 inside the integrator, the desired trajectory (57) in closed form (not cosim.aftc.references); the
 master runs the TwoLinkArm FMU, the Reference57 source and the same PD law in Python.
@@ -11,12 +11,12 @@ from __future__ import annotations
 import numpy as np
 
 from conftest import ROOT, fmu_file
-from pd_for_tests import sampled_loop_scipy, write_scenario
+from support.pd_for_tests import sampled_loop_scipy, write_scenario
 
 from cosim.engine.build import build
 from cosim.engine.scenario import load
 
-PD_FILE = ROOT / "tests" / "pd_for_tests.py"
+PD_FILE = ROOT / "tests" / "support" / "pd_for_tests.py"
 
 LOOP = """
 name: pd_loop
@@ -104,11 +104,11 @@ def test_fmu_at_twice_the_base_step_equals_a_run_at_that_step(tmp_path):
 
 def test_section5_scenario_matches_scipy_through_the_fault_onset():
     """scenarios/section5.yaml to 8.5 s (fault (58) from 8 s, disturbance (56)) against scipy:
-    the same controller class stepped every 1 ms by tests/closed_loop.py's simulate, the reference
+    the same controller class stepped every 1 ms by tests/support/closed_loop.py's simulate, the reference
     (57) in closed form, Gamma(t) of (58) applied to its torque, the arm integrated with solve_ivp
     at rtol 1e-11."""
-    from closed_loop import reference57, simulate
-    from reference_laws import disturbance56, fault58
+    from support.closed_loop import reference57, simulate
+    from support.reference_laws import disturbance56, fault58
     from cosim.aftc.controllers.pd import ComputedTorquePd
 
     path = ROOT / "scenarios" / "section5.yaml"

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from cosim.engine.master import Recording
+from cosim.engine.recording import Recording
 from cosim.aftc.indexes import compute
 from cosim.engine.signals import window_mask, windowed_rms
 

@@ -15,8 +15,8 @@ import numpy as np
 import pytest
 import rumoca
 
-from reference_laws import disturbance56, fault58
-from modelica_helpers import (
+from support.reference_laws import disturbance56, fault58
+from support.modelica_helpers import (
     BENCHES,
     MODELICA,
     PACKAGE,
@@ -202,7 +202,7 @@ ARM_BENCHES = ("ArmBench", "ArmPrintedCoriolisBench", "ScaraBench")
 @pytest.mark.parametrize("bench", ARM_BENCHES)
 def test_arm_bench_agrees_with_scipy_on_cosim_arm(bench):
     """q, dq (to 1e-7) and ddq, Ekin, dGen of the bench agree with solve_ivp (DOP853, rtol
-    1e-11) of cosim.aftc.arm.ArmModel with disturbance56 (tests/reference_laws.py): the same equations (1), (52)-(56) stated
+    1e-11) of cosim.aftc.arm.ArmModel with disturbance56 (tests/support/reference_laws.py): the same equations (1), (52)-(56) stated
     in Python."""
     instance = BENCHES[bench].instances[0]
     run = simulate_example(bench)
@@ -305,7 +305,7 @@ end LagStart;
 
 
 def test_fault_bench_58_is_58():
-    """With the default parameters, gamma(t) is fault58(t) of tests/reference_laws.py and tauOut = gamma tauIn."""
+    """With the default parameters, gamma(t) is fault58(t) of tests/support/reference_laws.py and tauOut = gamma tauIn."""
     bench = BENCHES["FaultBench58"]
     run = simulate_example("FaultBench58")
     for k, t in enumerate(bench.grid):

@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from conftest import fmu_file
-from modelica_helpers import BENCHES, ModelExchangeRun, simulate_example
+from support.modelica_helpers import BENCHES, ModelExchangeRun, simulate_example
 
 TOLERANCE = 1e-6
 

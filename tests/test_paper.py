@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from cosim.aftc import paper
-from study_helpers import make_run as _run
+from support.study_helpers import make_run as _run
 
 
 def test_ranking_says_whether_aftc_ism_is_best():

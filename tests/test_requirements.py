@@ -214,7 +214,7 @@ def test_a_requirement_and_an_index_agree_on_the_same_window():
     """One window rule (from < t <= to) and one RMS: the rms requirement over [3, 4] equals the
     index (66) over the same window, including when a sample sits on the window's start."""
     from cosim.aftc.indexes import compute
-    from cosim.engine.loop import Recording
+    from cosim.engine.recording import Recording
 
     t = np.array([0.0, 3.0, 3.5, 4.0, 4.5])
     e1 = np.array([10.0, 7.0, 3.0, 4.0, 100.0])

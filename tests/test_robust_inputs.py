@@ -14,7 +14,7 @@ import zipfile
 import pytest
 
 from conftest import ROOT, fmu_file
-from robust_helpers import cosim, environment, gated_scenario, leftovers, one_line
+from support.robust_helpers import cosim, environment, gated_scenario, leftovers, one_line
 
 from cosim import cli
 from cosim.verify.campaign import CampaignError, load_campaign

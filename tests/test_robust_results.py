@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 
 from conftest import ROOT
-from robust_helpers import (cosim, environment, gated_scenario, leftovers, one_line, start_cosim,
+from support.robust_helpers import (cosim, environment, gated_scenario, leftovers, one_line, start_cosim,
                             strict_json, tmpfs, wait_for, as_root)
 
 from cosim import cli

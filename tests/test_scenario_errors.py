@@ -10,11 +10,11 @@ import pytest
 import yaml
 
 from conftest import ROOT, fmu_file
-from pd_for_tests import write_scenario
+from support.pd_for_tests import write_scenario
 
 from cosim import cli
 
-TEST_COMPONENTS = ROOT / "tests" / "pd_for_tests.py"
+TEST_COMPONENTS = ROOT / "tests" / "support" / "pd_for_tests.py"
 
 
 def base():

@@ -26,7 +26,7 @@ def make_project(tmp_path):
     (tmp_path / "controllers").mkdir()
     (tmp_path / "scenarios").mkdir()
     shutil.copy(fmu_file("TwoLinkArm"), tmp_path / "models" / "Arm.fmu")
-    shutil.copy(ROOT / "tests" / "pd_for_tests.py", tmp_path / "controllers" / "pd.py")
+    shutil.copy(ROOT / "tests" / "support" / "pd_for_tests.py", tmp_path / "controllers" / "pd.py")
     doc = {
         "name": "relative",
         "time": {"stop": 0.05, "step": 0.001},

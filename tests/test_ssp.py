@@ -124,7 +124,7 @@ def test_running_the_archive_equals_running_the_yaml(tmp_path):
 def test_the_document_read_back_is_the_document_written(tmp_path):
     """Every field survives the archive: values, arrays, periods, algorithm, record, sections."""
     from cosim.engine.run import read
-    from cosim.engine.ssp import read_document
+    from cosim.engine.ssp_read import read_document
     extra = ["algorithm=jacobi", "record.interval=0.002", "record.variables=[arm.q, drive.tau]",
              "components.drive.period=0.002", "components.arm.parameters.dAmp[2]=0.5",
              "requirements=[{name: q1, kind: bound, signal: 'arm.q[1]', max: 3.0}]"]
@@ -339,8 +339,8 @@ def dropped_start_values(ssp: Path) -> dict[str, tuple[int, float]]:
     """``component.variable`` -> (vr, value) of the archive's start values of outputs, which
     libcosim's SSP loader does not apply."""
     from fmpy import read_model_description
-    from cosim.engine.fmu import expand_array
-    from cosim.engine.ssp import read_document
+    from cosim.engine.settings import expand_array
+    from cosim.engine.ssp_read import read_document
     dropped = {}
     for name, spec in read_document(ssp)["components"].items():
         variables = {v.name: v for v in read_model_description(spec["fmu"]).modelVariables}
@@ -407,8 +407,8 @@ def fmpy_parameter_set(ssp: Path):
     """The archive's parameter bindings as the one parameter set FMPy's simulate_ssp takes
     (``component.variable`` names; Python values, as its Boolean conversion needs)."""
     from fmpy.ssp.ssd import Parameter, ParameterSet
-    from cosim.engine.fmu import expand_array
-    from cosim.engine.ssp import read_document
+    from cosim.engine.settings import expand_array
+    from cosim.engine.ssp_read import read_document
     from fmpy import read_model_description
     parameters = ParameterSet(name="bindings")
     for name, spec in read_document(ssp)["components"].items():

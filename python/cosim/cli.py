@@ -172,7 +172,7 @@ def _run(args) -> int:
 
 def _export_ssp(args) -> int:
     """``cosim export-ssp``: the scenario's FMUs, connections and values as an SSP archive."""
-    from .engine.ssp import export
+    from .engine.ssp_export import export
     out = export(args.scenario, args.out, args.overrides)
     print(f"{args.scenario}: written to {out}")
     return EXIT_OK

@@ -66,7 +66,7 @@ def compute(recording, signals: dict[str, list[str]], window: tuple[float, float
 
     Parameters
     ----------
-    recording : cosim.engine.loop.Recording
+    recording : cosim.engine.recording.Recording
         The recorded samples.
     signals : dict
         ``{"e": ["controller.e[1]", "controller.e[2]"], "tau": [...], ...}``.

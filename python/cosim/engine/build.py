@@ -21,7 +21,8 @@ from pathlib import Path
 
 from .component import StepFunction
 from .errors import ScenarioError
-from .fmu import FmuComponent, array_elements, open_fmu
+from .fmu import FmuComponent, open_fmu
+from .settings import array_elements
 from .master import MAX_STEPS, Master, split_name
 from . import plugins
 from .python_component import PythonComponent

@@ -1,10 +1,11 @@
-"""An FMI 3.0 Co-Simulation FMU as a co-simulation component (step mode, scalar variables).
+"""An FMI 3.0 Co-Simulation FMU (step mode, scalar variables): the calls of
+:class:`~cosim.engine.fmu_base.FmuComponent` that carry FMI 3.0 names and arguments.
 
-The master treats it as an FMI 2.0 FMU (:class:`~cosim.engine.fmu.FmuComponent`): the same
-variable names, settings and failure reports; the kernel calls ``fmi3GetFloat64``,
-``fmi3SetFloat64`` and ``fmi3DoStep`` instead of their FMI 2.0 counterparts (the op kinds of
-kernel.c). :func:`cosim.engine.fmu.open_fmu` picks this class when modelDescription.xml says
-``fmiVersion="3.0"``: nothing is declared in the scenario.
+The master treats it as an FMI 2.0 FMU: the same variable names, settings and failure
+reports; the kernel calls ``fmi3GetFloat64``, ``fmi3SetFloat64`` and ``fmi3DoStep`` instead of
+their FMI 2.0 counterparts (the op kinds of kernel.c). :func:`cosim.engine.fmu.open_fmu`
+picks this class when modelDescription.xml says ``fmiVersion="3.0"``: nothing is declared in
+the scenario.
 
 Not used: event mode, early return, intermediate update, clocks. Array variables (FMI 3.0
 ``<Dimension>``) are refused when the FMU is opened.
@@ -18,8 +19,7 @@ from pathlib import Path
 import fmpy
 from fmpy.fmi3 import FMU3Slave, fmi3IntermediateUpdateCallback, fmi3LogMessageCallback
 
-from .errors import RunError, ScenarioError
-from .fmu import FMI_WARNING, STATUS, FmuComponent
+from .fmu_base import FmuComponent
 
 INTEGERS = {"Int8": ctypes.c_int8, "UInt8": ctypes.c_uint8, "Int16": ctypes.c_int16,
             "UInt16": ctypes.c_uint16, "Int32": ctypes.c_int32, "UInt32": ctypes.c_uint32,
@@ -31,7 +31,8 @@ class Fmu3Component(FmuComponent):
     """One instance of an FMI 3.0 Co-Simulation FMU (see the module docstring)."""
 
     fmi_version = 3
-    calls = {"get": "fmi3GetFloat64", "set": "fmi3SetFloat64", "step": "fmi3DoStep"}
+    calls = {"get": "fmi3GetFloat64", "set": "fmi3SetFloat64", "step": "fmi3DoStep",
+             "instantiate": "fmi3InstantiateCoSimulation"}
     REAL = "Float64"
     slave_class = FMU3Slave
 
@@ -47,48 +48,17 @@ class Fmu3Component(FmuComponent):
         """The binaries/ folder of this platform (FMI 3.0: ``x86_64-linux``, ...)."""
         return fmpy.platform_tuple
 
-    def instantiate(self, t0: float) -> None:
-        """Extract, instantiate, apply parameters and start values, initialize at ``t0``.
-
-        Raises
-        ------
-        ScenarioError
-            The FMU refused a parameter or start value (its log message is quoted).
-        RunError
-            Instantiation failed.
-        """
-        self._load()
-        dll = self.slave.dll
+    def _new_instance(self):
         self._logger = self._make_logger()
         self._no_update = fmi3IntermediateUpdateCallback()
         resources = (str(Path(self.unzipdir, "resources")) + "/").encode()
-        self.comp = dll.fmi3InstantiateCoSimulation(
+        return self.slave.dll.fmi3InstantiateCoSimulation(
             self.name.encode(), self.md.guid.encode(), resources, False, False, False, False,
             None, 0, None, self._logger, self._no_update)
-        if not self.comp:
-            raise RunError(self.name, "fmi3InstantiateCoSimulation", t0,
-                           self.last_log() or "returned NULL")
-        self.slave.component = self.comp
-        self._bind_raw_functions()
-        for name, value in self.settings:
-            self._apply(name, value)
-        for call, arguments in (("fmi3EnterInitializationMode", (False, 0.0, t0, False, 0.0)),
-                                ("fmi3ExitInitializationMode", ())):
-            if getattr(dll, call)(self.comp, *arguments) > FMI_WARNING:
-                raise ScenarioError(f"components.{self.name}",
-                                    f"{call} refused the parameters or start values: "
-                                    f"{self.last_log() or 'no message'}")
 
-    def _bind_raw_functions(self) -> None:
-        """fmi3GetFloat64, fmi3SetFloat64 and fmi3DoStep for the kernel (see the base class)."""
-        dll = self.slave.dll
-        raw = ctypes.CDLL(dll._name, handle=dll._handle)
-        self.get_real = raw.fmi3GetFloat64
-        self.set_real = raw.fmi3SetFloat64
-        self.do_step = raw.fmi3DoStep
-        for function in (self.get_real, self.set_real, self.do_step):
-            function.restype = ctypes.c_int
-        self.comp_arg = ctypes.c_void_p(self.comp)
+    def _initialization(self, t0: float) -> list[tuple[str, tuple]]:
+        return [("fmi3EnterInitializationMode", (False, 0.0, t0, False, 0.0)),
+                ("fmi3ExitInitializationMode", ())]
 
     def _make_logger(self):
         """The logMessage callback: the FMU's messages kept in ``self.log``."""
@@ -99,23 +69,16 @@ class Fmu3Component(FmuComponent):
 
         return fmi3LogMessageCallback(logger)
 
-    def _apply(self, name: str, value) -> None:
-        """Set one parameter or start value; an FMU refusal is a scenario error."""
-        variable = self.variables[name]
+    def _set(self, variable, value) -> int:
         vr = (ctypes.c_uint * 1)(variable.valueReference)
         dll, kind = self.slave.dll, variable.type
         if kind == "Float64":
-            status = dll.fmi3SetFloat64(self.comp, vr, 1, (ctypes.c_double * 1)(value), 1)
-        elif kind == "Float32":
-            status = dll.fmi3SetFloat32(self.comp, vr, 1, (ctypes.c_float * 1)(value), 1)
-        elif kind in INTEGERS:
+            return dll.fmi3SetFloat64(self.comp, vr, 1, (ctypes.c_double * 1)(value), 1)
+        if kind == "Float32":
+            return dll.fmi3SetFloat32(self.comp, vr, 1, (ctypes.c_float * 1)(value), 1)
+        if kind in INTEGERS:
             setter = "Int64" if kind == "Enumeration" else kind
-            status = getattr(dll, f"fmi3Set{setter}")(self.comp, vr, 1,
-                                                      (INTEGERS[kind] * 1)(value), 1)
-        elif kind == "Boolean":
-            status = dll.fmi3SetBoolean(self.comp, vr, 1, (ctypes.c_bool * 1)(value), 1)
-        else:
-            status = dll.fmi3SetString(self.comp, vr, 1, (ctypes.c_char_p * 1)(value.encode()), 1)
-        if status > FMI_WARNING:
-            reason = self.last_log() or f"fmi3Set{kind} returned {STATUS[status]}"
-            raise ScenarioError(self.field_of.get(name, name), f"refused by the FMU: {reason}")
+            return getattr(dll, f"fmi3Set{setter}")(self.comp, vr, 1, (INTEGERS[kind] * 1)(value), 1)
+        if kind == "Boolean":
+            return dll.fmi3SetBoolean(self.comp, vr, 1, (ctypes.c_bool * 1)(value), 1)
+        return dll.fmi3SetString(self.comp, vr, 1, (ctypes.c_char_p * 1)(value.encode()), 1)

@@ -54,7 +54,7 @@ class Op:
 
     Attributes
     ----------
-    component : cosim.engine.fmu.FmuComponent or None
+    component : cosim.engine.fmu_base.FmuComponent or None
         The FMU (None for the Jacobi snapshot).
     call : str
         ``fmi2GetReal``, ``fmi2SetReal``, ``fmi2DoStep`` (or their FMI 3.0 twins

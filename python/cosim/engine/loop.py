@@ -12,7 +12,7 @@ import math
 import mmap
 import sys
 import time as wallclock
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from operator import itemgetter
 
 import numpy as np
@@ -22,49 +22,10 @@ from .interrupts import interruption
 from .kernel import (
     OP_FMI3, OP_GET, OP_SET, OP_SNAPSHOT, OP_STEP, Op, Segment, WholeSteps, kernel_record,
 )
+from .recording import Recording
 
 CHUNK = 1 << 16
 """Most steps per call into ``kernel_steps`` (Python sees a Ctrl-C between two calls)."""
-
-
-@dataclass
-class Recording:
-    """What a run produced, complete or up to a failure.
-
-    Attributes
-    ----------
-    time : ndarray
-        Sample times, s.
-    names : list of str
-        Recorded variables, ``component.variable``.
-    data : ndarray
-        One row per sample, one column per name.
-    error : RunError or None
-        The failure that stopped the run, if any.
-    wall_time : float
-        Wall-clock seconds of the stepping loop.
-    steps : int
-        Base steps completed.
-    """
-
-    time: np.ndarray
-    names: list[str]
-    data: np.ndarray
-    error: RunError | None = None
-    wall_time: float = 0.0
-    steps: int = 0
-
-    @property
-    def status(self) -> str:
-        """``"ok"`` or ``"failed"``."""
-        return "ok" if self.error is None else "failed"
-
-    def column(self, name: str) -> np.ndarray:
-        """The samples of one recorded variable."""
-        try:
-            return self.data[:, self.names.index(name)]
-        except ValueError:
-            raise KeyError(f"'{name}' is not recorded") from None
 
 
 def _gather(indices):

@@ -37,9 +37,10 @@ import numpy as np
 
 from .errors import RunError, ScenarioError
 from .interrupts import interruption
-from .loop import Recording, Schedule
+from .loop import Schedule
+from .recording import Recording
 
-__all__ = ["ALGORITHMS", "Master", "Recording", "count_steps", "split_name"]
+__all__ = ["ALGORITHMS", "Master", "count_steps", "split_name"]
 
 ALGORITHMS = ("gauss-seidel", "jacobi")
 MAX_STEPS = 10**9
@@ -89,7 +90,7 @@ class Master:
     Parameters
     ----------
     components : list
-        :class:`~cosim.engine.fmu.FmuComponent` and :class:`~cosim.engine.python_component.PythonComponent`
+        :class:`~cosim.engine.fmu_base.FmuComponent` and :class:`~cosim.engine.python_component.PythonComponent`
         instances, each with ``period`` as a multiple of ``step``.
     connections : list of (str, str) or (str, str, str)
         Scalar links ``("arm.q[1]", "controller.q[1]")``, source output first; an optional

@@ -21,7 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .fmu import sha256_of
+from .fmu_archive import sha256_of
 from .kernel import csv_rows
 
 TOP_PACKAGE = __name__.split(".")[0]

@@ -21,7 +21,7 @@ from pathlib import Path
 from .build import Built, build
 from .documents import apply_override
 from .errors import RunError, ScenarioError
-from .loop import Recording
+from .recording import Recording
 from .scenario import load_document, parse
 
 

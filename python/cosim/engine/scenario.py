@@ -24,6 +24,7 @@ from . import plugins
 from .claim import plain_name
 from .documents import apply_override, read_yaml, validate
 from .errors import ScenarioError
+from .ssp_read import is_ssp, read_document
 
 NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 CONNECTION = re.compile(r"^\s*(\S+)\s*->\s*(\S+)\s*$")
@@ -205,9 +206,8 @@ def load(path: str | Path, overrides=()) -> Scenario:
 
 def load_document(path: str | Path, overrides=()) -> dict:
     """A scenario file's raw document with the ``--set`` overrides applied (a YAML file, or an
-    SSP archive read by :mod:`cosim.engine.ssp`)."""
-    from . import ssp
-    document = ssp.read_document(path) if ssp.is_ssp(path) else read_yaml(path)
+    SSP archive read by :mod:`cosim.engine.ssp_read`)."""
+    document = read_document(path) if is_ssp(path) else read_yaml(path)
     if isinstance(document, dict):
         for assignment in overrides:
             apply_override(document, assignment)

@@ -14,7 +14,7 @@ from pathlib import Path
 from cosim.engine import cache
 from cosim.engine.documents import read_mapping
 from cosim.engine.paths import PathError, set_path
-from cosim.engine.ssp import is_ssp, read_document
+from cosim.engine.ssp_read import is_ssp, read_document
 
 from .campaign import Campaign, CampaignError
 from .requirements import parse_requirements

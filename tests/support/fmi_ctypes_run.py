@@ -3,7 +3,7 @@
 Used by tests/test_fmu_symbols.py in its own process and as a script, so that libraries can be
 loaded RTLD_GLOBAL into a fresh interpreter:
 
-    python tests/fmi_ctypes_run.py [--global] '[[MODEL, LIBRARY, PREFIX, GUID], ...]'
+    python tests/support/fmi_ctypes_run.py [--global] '[[MODEL, LIBRARY, PREFIX, GUID], ...]'
 
 prints, as JSON, each model's outputs after every step of its case in CASES. With --global every
 library is first loaded with RTLD_GLOBAL, in the order given, before any is run.

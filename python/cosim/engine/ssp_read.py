@@ -1,32 +1,20 @@
-"""SSP 1.0 (System Structure and Parameterization): a scenario of FMUs as an archive, and back.
-
-:func:`export` writes a scenario whose components are all FMUs as an ``.ssp`` archive:
-
-- ``SystemStructure.ssd``: one component per FMU (``resources/<file>.fmu``), its connectors
-  (outputs, parameters and connected inputs, each with its type and unit), the scalar
-  connections, the units the connectors use, and the default experiment (start and stop
-  time);
-- the parameter and start values, inline as one parameter set per component;
-- the base step and the components' periods in the annotations libcosim reads
-  (``com.opensimulationplatform``: ``osp:FixedStepAlgorithm baseStepSize``,
-  ``osp:StepSizeHint``);
-- whatever else the scenario says that SSP has no element for (``algorithm``, ``record``,
-  the plug-ins' sections such as ``metrics``), as JSON in an ``org.aftc-cosim.scenario``
-  annotation of the default experiment.
+"""SSP 1.0 (System Structure and Parameterization) archives read as scenario documents.
 
 :func:`read_document` turns an ``.ssp`` archive (or a bare ``.ssd`` with its FMUs beside it)
-back into the raw scenario document a YAML file gives, so that the one run path
+into the raw scenario document a YAML file gives, so that the one run path
 (:mod:`cosim.engine.run`) runs it: ``cosim run``, ``cosim validate`` and campaigns take an
 ``.ssp`` wherever they take a scenario. SSP files written by other tools are read as far as
 the master can run them; anything it cannot (subsystems, signal dictionaries, connection
 transformations, parameter mappings, connections to the system's own connectors, ...) is
 refused with one line naming the element.
+
+The names and namespaces of the format are defined here once; :mod:`cosim.engine.ssp_export`
+writes archives this module reads back.
 """
 
 from __future__ import annotations
 
 import json
-import os
 import re
 import xml.etree.ElementTree as ET
 import zipfile
@@ -34,6 +22,7 @@ from pathlib import Path, PurePosixPath
 
 from . import cache
 from .errors import ScenarioError
+from .settings import INDEXED, is_whole_array, join_arrays
 
 SSD = "http://ssp-standard.org/SSP1/SystemStructureDescription"
 SSC = "http://ssp-standard.org/SSP1/SystemStructureCommon"
@@ -67,12 +56,12 @@ def is_ssp(path) -> bool:
     return Path(path).suffix.lower() in SUFFIXES
 
 
-def _q(ns: str, tag: str) -> str:
+def qname(ns: str, tag: str) -> str:
     """An ElementTree qualified name."""
     return f"{{{ns}}}{tag}"
 
 
-def _number(value) -> str:
+def xml_value(value) -> str:
     """A value as XML text that reads back to the same Python value (repr of a float)."""
     if isinstance(value, bool):
         return "true" if value else "false"
@@ -81,188 +70,7 @@ def _number(value) -> str:
     return str(value)
 
 
-# -- writing ------------------------------------------------------------------------------------
-
-
-def export(source, out, overrides=(), file=None) -> Path:
-    """Write the scenario ``source`` (a file or a raw document) as the SSP archive ``out``.
-
-    Raises
-    ------
-    ScenarioError
-        The scenario is wrong (the checks of ``cosim validate`` before the first FMU call), a
-        component is not an FMU, or ``out`` cannot be written.
-    """
-    from .build import build
-    from .run import read
-    from .scenario import parse
-
-    document, path = read(source, overrides, file)
-    scenario = parse(document, str(path))
-    for name, component in scenario.components.items():
-        if component.kind != "fmu":
-            raise ScenarioError(f"components.{name}", f"is a {component.kind} component, not an "
-                                "FMU: an SSP archive holds FMUs only", str(path))
-    built = build(scenario, path)
-    resources = _resources(built)
-    root = _description(document, scenario, built, resources)
-    _write_archive(Path(out), root, resources)
-    return Path(out)
-
-
-def _resources(built) -> dict[str, tuple[str, Path]]:
-    """Component name -> (archive member, FMU file); one member per distinct FMU file."""
-    members, by_file = {}, {}
-    for name, component in built.fmus.items():
-        path = component.path.resolve()
-        if path not in by_file:
-            stem, n = path.stem, 1
-            member = f"resources/{path.name}"
-            while member in by_file.values():
-                n += 1
-                member = f"resources/{stem}_{n}.fmu"
-            by_file[path] = member
-        members[name] = (by_file[path], path)
-    return members
-
-
-def _description(document: dict, scenario, built, resources) -> ET.Element:
-    """The SystemStructureDescription element of a built scenario."""
-    root = ET.Element(_q(SSD, "SystemStructureDescription"),
-                      {"version": "1.0", "name": scenario.name, "generationTool": _tool()})
-    system = ET.SubElement(root, _q(SSD, "System"), {"name": scenario.name})
-    if scenario.description:
-        system.set("description", scenario.description.strip())
-    elements = ET.SubElement(system, _q(SSD, "Elements"))
-    connected = set(built.master.links)
-    units = {}
-    for name, component in built.fmus.items():
-        spec = scenario.components[name]
-        elements.append(_component(name, component, spec, resources[name][0], connected, units))
-    if built.master.links:
-        connections = ET.SubElement(system, _q(SSD, "Connections"))
-        for (dst, dst_var), (src, src_var) in built.master.links.items():
-            ET.SubElement(connections, _q(SSD, "Connection"), {
-                "startElement": src, "startConnector": src_var,
-                "endElement": dst, "endConnector": dst_var})
-    if units:
-        _units(root, units)
-    _experiment(root, document, scenario)
-    return root
-
-
-def _tool() -> str:
-    """The generationTool attribute."""
-    from .. import __version__
-    return f"aftc-cosim {__version__}"
-
-
-def _component(name, fmu, spec, member, connected, units) -> ET.Element:
-    """One ssd:Component: connectors, the parameter set, the period."""
-    element = ET.Element(_q(SSD, "Component"), {
-        "name": name, "type": FMU_TYPE, "source": member, "implementation": "CoSimulation"})
-    connectors = ET.SubElement(element, _q(SSD, "Connectors"))
-    for variable in fmu.md.modelVariables:
-        kind = KINDS.get(variable.causality)
-        if kind is None or variable.type not in TYPES:
-            continue
-        # An input nothing drives is not exposed: it keeps the value of the parameter set
-        # (FMPy's SSP simulation would otherwise set it to 0.0 at every step).
-        if kind == "input" and (name, variable.name) not in connected:
-            continue
-        connector = ET.SubElement(connectors, _q(SSD, "Connector"), {"name": variable.name, "kind": kind})
-        typed = ET.SubElement(connector, _q(SSC, variable.type))
-        unit = fmu.units.get(variable.name)
-        if variable.type == "Real" and unit:
-            units.setdefault(unit, _unit_definition(fmu, unit))
-            typed.set("unit", unit)
-    if fmu.settings:
-        element.append(_parameter_binding(name, fmu))
-    if spec.period is not None:
-        annotations = ET.SubElement(element, _q(SSD, "Annotations"))
-        annotation = ET.SubElement(annotations, _q(SSC, "Annotation"), {"type": OSP_TYPE})
-        ET.SubElement(annotation, _q(OSP, "StepSizeHint"), {"value": _number(spec.period)})
-    return element
-
-
-def _parameter_binding(name, fmu) -> ET.Element:
-    """ssd:ParameterBindings with the component's parameters and start values inline."""
-    bindings = ET.Element(_q(SSD, "ParameterBindings"))
-    binding = ET.SubElement(bindings, _q(SSD, "ParameterBinding"))
-    values = ET.SubElement(binding, _q(SSD, "ParameterValues"))
-    parameter_set = ET.SubElement(values, _q(SSV, "ParameterSet"), {"version": "1.0", "name": name})
-    parameters = ET.SubElement(parameter_set, _q(SSV, "Parameters"))
-    for variable, value in fmu.settings:
-        parameter = ET.SubElement(parameters, _q(SSV, "Parameter"), {"name": variable})
-        kind = fmu.variables[variable].type
-        kind = "Integer" if kind == "Enumeration" else kind
-        ET.SubElement(parameter, _q(SSV, kind), {"value": _number(value)})
-    return bindings
-
-
-def _unit_definition(fmu, unit: str):
-    """The FMU's definition of a unit (None when it has none)."""
-    for definition in fmu.md.unitDefinitions:
-        if definition.name == unit:
-            return definition.baseUnit
-    return None
-
-
-def _units(root: ET.Element, units: dict) -> None:
-    """ssd:Units: each unit the connectors use, with the FMU's base-unit exponents."""
-    element = ET.SubElement(root, _q(SSD, "Units"))
-    for name in sorted(units):
-        unit = ET.SubElement(element, _q(SSC, "Unit"), {"name": name})
-        base = ET.SubElement(unit, _q(SSC, "BaseUnit"))
-        definition = units[name]
-        for exponent in ("kg", "m", "s", "A", "K", "mol", "cd", "rad"):
-            value = getattr(definition, exponent, 0) if definition is not None else 0
-            if value:
-                base.set(exponent, str(int(value)))
-        for attribute, default in (("factor", 1.0), ("offset", 0.0)):
-            value = getattr(definition, attribute, default) if definition is not None else default
-            if value is not None and float(value) != default:
-                base.set(attribute, _number(float(value)))
-
-
-def _experiment(root: ET.Element, document: dict, scenario) -> None:
-    """ssd:DefaultExperiment with the base step (OSP) and the scenario's other fields."""
-    time = scenario.time
-    experiment = ET.SubElement(root, _q(SSD, "DefaultExperiment"), {
-        "startTime": _number(float(time.start)), "stopTime": _number(float(time.stop))})
-    annotations = ET.SubElement(experiment, _q(SSD, "Annotations"))
-    osp = ET.SubElement(annotations, _q(SSC, "Annotation"), {"type": OSP_TYPE})
-    algorithm = ET.SubElement(osp, _q(OSP, "Algorithm"))
-    ET.SubElement(algorithm, _q(OSP, "FixedStepAlgorithm"), {"baseStepSize": _number(float(time.step))})
-    rest = {k: v for k, v in document.items() if k not in WRITTEN}
-    if rest:
-        ours = ET.SubElement(annotations, _q(SSC, "Annotation"), {"type": COSIM_TYPE})
-        fields = ET.SubElement(ours, _q(COSIM, "Fields"))
-        fields.text = json.dumps(rest, sort_keys=True, allow_nan=False)
-
-
-def _write_archive(out: Path, root: ET.Element, resources) -> None:
-    """The zip archive, written next to ``out`` and renamed into place."""
-    if out.suffix.lower() != ".ssp":
-        raise ScenarioError("--out", f"{out}: an SSP archive's name ends in .ssp", "command line")
-    ET.indent(root, space="  ")
-    xml = ET.tostring(root, encoding="UTF-8", xml_declaration=True)
-    partial = out.with_name(f".{out.name}.{os.getpid()}.part")
-    try:
-        with zipfile.ZipFile(partial, "w", zipfile.ZIP_DEFLATED) as archive:
-            archive.writestr(SSD_NAME, xml)
-            written = set()
-            for member, path in resources.values():
-                if member not in written:
-                    archive.write(path, member)
-                    written.add(member)
-        os.replace(partial, out)
-    except OSError as err:
-        partial.unlink(missing_ok=True)
-        raise ScenarioError("--out", f"cannot write {out}: {err.strerror or err}", "command line") from None
-
-
-# -- reading ------------------------------------------------------------------------------------
+# -- reading -------------------------------------------------------------------------------------
 
 
 class _Source:
@@ -354,18 +162,18 @@ class _Reader:
 
     def document(self, root) -> dict:
         """name, description, time, components, connections, and the annotation's fields."""
-        if root.tag != _q(SSD, "SystemStructureDescription"):
+        if root.tag != qname(SSD, "SystemStructureDescription"):
             raise ScenarioError("", f"not an SSP 1.0 system structure description (root element "
                                     f"{_tag(root)})", str(self.path))
         if root.get("version") != "1.0":
             self.refuse(root, f"version '{root.get('version')}': only SSP 1.0 is supported")
-        system = root.find(_q(SSD, "System"))
+        system = root.find(qname(SSD, "System"))
         if system is None:
             self.refuse(root, "has no ssd:System")
         document = {"name": root.get("name") or system.get("name") or self.path.stem}
         if system.get("description"):
             document["description"] = system.get("description")
-        document.update(self.experiment(root.find(_q(SSD, "DefaultExperiment"))))
+        document.update(self.experiment(root.find(qname(SSD, "DefaultExperiment"))))
         self.refuse_system_features(system)
         document["components"] = self.components(system)
         document["connections"] = self.connections(system)
@@ -380,7 +188,7 @@ class _Reader:
             if element.get(attribute) is not None:
                 time[key] = self.real(element, attribute)
         fields = {}
-        for annotation in element.findall(f"{_q(SSD, 'Annotations')}/{_q(SSC, 'Annotation')}"):
+        for annotation in element.findall(f"{qname(SSD, 'Annotations')}/{qname(SSC, 'Annotation')}"):
             if annotation.get("type") == OSP_TYPE:
                 time.update(self.osp_algorithm(annotation))
             elif annotation.get("type") == COSIM_TYPE:
@@ -389,11 +197,11 @@ class _Reader:
 
     def osp_algorithm(self, annotation) -> dict:
         """The base step of libcosim's fixed-step algorithm annotation."""
-        algorithm = annotation.find(_q(OSP, "Algorithm"))
+        algorithm = annotation.find(qname(OSP, "Algorithm"))
         if algorithm is None:
             return {}
         for child in algorithm:
-            if child.tag != _q(OSP, "FixedStepAlgorithm"):
+            if child.tag != qname(OSP, "FixedStepAlgorithm"):
                 self.refuse(child, "only osp:FixedStepAlgorithm is supported")
             if child.get("baseStepSize") is not None:
                 return {"step": self.real(child, "baseStepSize")}
@@ -401,7 +209,7 @@ class _Reader:
 
     def cosim_fields(self, annotation) -> dict:
         """The scenario fields SSP has no element for (JSON)."""
-        fields = annotation.find(_q(COSIM, "Fields"))
+        fields = annotation.find(qname(COSIM, "Fields"))
         try:
             value = json.loads(fields.text or "{}") if fields is not None else {}
         except ValueError as err:
@@ -420,22 +228,22 @@ class _Reader:
 
     def refuse_system_features(self, system) -> None:
         """What the master cannot run: subsystems, signal dictionaries, system parameters."""
-        elements = system.find(_q(SSD, "Elements"))
+        elements = system.find(qname(SSD, "Elements"))
         for child in ([] if elements is None else list(elements)):
-            if child.tag == _q(SSD, "System"):
+            if child.tag == qname(SSD, "System"):
                 self.refuse(child, "a subsystem: not supported (flatten it into one system)")
-            if child.tag != _q(SSD, "Component"):
+            if child.tag != qname(SSD, "Component"):
                 self.refuse(child, "not supported (only ssd:Component elements)")
-        if system.find(_q(SSD, "SignalDictionaries")) is not None:
-            self.refuse(system.find(_q(SSD, "SignalDictionaries")), "signal dictionaries are not supported")
-        if system.find(_q(SSD, "ParameterBindings")) is not None:
-            self.refuse(system.find(_q(SSD, "ParameterBindings")),
+        if system.find(qname(SSD, "SignalDictionaries")) is not None:
+            self.refuse(system.find(qname(SSD, "SignalDictionaries")), "signal dictionaries are not supported")
+        if system.find(qname(SSD, "ParameterBindings")) is not None:
+            self.refuse(system.find(qname(SSD, "ParameterBindings")),
                         "parameter bindings of the system are not supported (bind them to the components)")
 
     def components(self, system) -> dict:
         """Instance name -> {fmu, period, parameters, start}."""
         out = {}
-        for element in system.findall(f"{_q(SSD, 'Elements')}/{_q(SSD, 'Component')}"):
+        for element in system.findall(f"{qname(SSD, 'Elements')}/{qname(SSD, 'Component')}"):
             name = element.get("name")
             if name in out:
                 self.refuse(element, "is given twice")
@@ -471,9 +279,9 @@ class _Reader:
 
     def step_size_hint(self, element):
         """libcosim's osp:StepSizeHint of a component (its period), or None."""
-        for annotation in element.findall(f"{_q(SSD, 'Annotations')}/{_q(SSC, 'Annotation')}"):
+        for annotation in element.findall(f"{qname(SSD, 'Annotations')}/{qname(SSC, 'Annotation')}"):
             if annotation.get("type") == OSP_TYPE:
-                hint = annotation.find(_q(OSP, "StepSizeHint"))
+                hint = annotation.find(qname(OSP, "StepSizeHint"))
                 if hint is not None:
                     return self.real(hint, "value")
         return None
@@ -481,11 +289,11 @@ class _Reader:
     def parameter_values(self, element) -> list[tuple[str, object]]:
         """(variable, value) of the component's parameter bindings, in order."""
         values = []
-        for binding in element.findall(f"{_q(SSD, 'ParameterBindings')}/{_q(SSD, 'ParameterBinding')}"):
+        for binding in element.findall(f"{qname(SSD, 'ParameterBindings')}/{qname(SSD, 'ParameterBinding')}"):
             if binding.get("prefix"):
                 self.refuse(binding, f"prefix '{binding.get('prefix')}' is not supported")
-            if binding.find(_q(SSD, "ParameterMapping")) is not None:
-                self.refuse(binding.find(_q(SSD, "ParameterMapping")), "parameter mappings are not supported")
+            if binding.find(qname(SSD, "ParameterMapping")) is not None:
+                self.refuse(binding.find(qname(SSD, "ParameterMapping")), "parameter mappings are not supported")
             if binding.get("type", PARAMETER_SET_TYPE) != PARAMETER_SET_TYPE:
                 self.refuse(binding, f"type '{binding.get('type')}': only SSV parameter sets are supported")
             for parameter_set in self.parameter_sets(element, binding):
@@ -495,7 +303,7 @@ class _Reader:
     def parameter_sets(self, component, binding) -> list:
         """The ssv:ParameterSet of a binding: inline, or the .ssv file it names."""
         if binding.get("source") is None:
-            return binding.findall(f"{_q(SSD, 'ParameterValues')}/{_q(SSV, 'ParameterSet')}")
+            return binding.findall(f"{qname(SSD, 'ParameterValues')}/{qname(SSV, 'ParameterSet')}")
         source = binding.get("source")
         relative = PurePosixPath(source.removeprefix("./"))
         if ".." in relative.parts or relative.is_absolute() or ":" in source:
@@ -508,14 +316,14 @@ class _Reader:
             self.refuse(binding, f"source='{source}': no such file")
         except ET.ParseError as err:
             self.refuse(binding, f"source='{source}' is not well-formed XML: {err}")
-        if root.tag != _q(SSV, "ParameterSet"):
+        if root.tag != qname(SSV, "ParameterSet"):
             self.refuse(binding, f"source='{source}' is not an ssv:ParameterSet")
         return [root]
 
     def parameters(self, parameter_set) -> list[tuple[str, object]]:
         """(name, value) of each ssv:Parameter."""
         out = []
-        for parameter in parameter_set.findall(f"{_q(SSV, 'Parameters')}/{_q(SSV, 'Parameter')}"):
+        for parameter in parameter_set.findall(f"{qname(SSV, 'Parameters')}/{qname(SSV, 'Parameter')}"):
             name = parameter.get("name")
             typed = next(iter(parameter), None)
             if typed is None:
@@ -550,7 +358,7 @@ class _Reader:
     def connections(self, system) -> list[str]:
         """``src.out -> dst.in`` strings, whole arrays joined where the connections allow."""
         pairs = []
-        for element in system.findall(f"{_q(SSD, 'Connections')}/{_q(SSD, 'Connection')}"):
+        for element in system.findall(f"{qname(SSD, 'Connections')}/{qname(SSD, 'Connection')}"):
             start, end = element.get("startElement"), element.get("endElement")
             label = (f"ssd:Connection {start or '(system)'}.{element.get('startConnector')} -> "
                      f"{end or '(system)'}.{element.get('endConnector')}")
@@ -574,9 +382,6 @@ def _variables(fmu: Path) -> dict:
         return {}
 
 
-INDEXED = re.compile(r"^(.*)\[(\d+)\]$")
-
-
 def _split_settings(values, variables) -> tuple[dict, dict]:
     """Parameter values (causality parameter) and start values (the rest), arrays joined."""
     parameters, start = [], []
@@ -590,7 +395,7 @@ def _split_settings(values, variables) -> tuple[dict, dict]:
 def _nested(pairs, variables) -> dict:
     """``[("q[1]", 1), ("q[2]", 2)]`` -> ``{"q": [1, 2]}`` when the list covers the whole array;
     ``nominal.m1`` -> ``{"nominal": {"m1": ...}}``, as a scenario file writes them."""
-    joined = _join_arrays(pairs, variables)
+    joined = join_arrays(pairs, variables)
     out = {}
     for name, value in joined:
         *path, leaf = name.split(".") if "[" not in name else [name]
@@ -602,31 +407,6 @@ def _nested(pairs, variables) -> dict:
         if leaf in node:
             return dict(joined)
         node[leaf] = value
-    return out
-
-
-def _whole(base: str, n: int, variables) -> bool:
-    """True when ``base[1]`` .. ``base[n]`` is the whole array ``base`` of an FMU."""
-    return f"{base}[{n}]" in variables and f"{base}[{n + 1}]" not in variables
-
-
-def _join_arrays(pairs, variables) -> list[tuple[str, object]]:
-    """Consecutive ``x[1]`` .. ``x[n]`` covering the whole array x become ``("x", [...])``."""
-    out, i = [], 0
-    while i < len(pairs):
-        name, value = pairs[i]
-        match = INDEXED.match(name)
-        n = 0
-        if match and match.group(2) == "1":
-            base = match.group(1)
-            while i + n < len(pairs) and pairs[i + n][0] == f"{base}[{n + 1}]":
-                n += 1
-        if n > 1 and _whole(base, n, variables):
-            out.append((base, [v for _, v in pairs[i:i + n]]))
-            i += n
-        else:
-            out.append((name, value))
-            i += 1
     return out
 
 
@@ -642,8 +422,8 @@ def _joined(pairs, variables) -> list[str]:
             while i + n < len(pairs) and pairs[i + n] == (
                     (src, f"{a.group(1)}[{n + 1}]"), (dst, f"{b.group(1)}[{n + 1}]")):
                 n += 1
-        if (n > 1 and _whole(a.group(1), n, variables.get(src, {}))
-                and _whole(b.group(1), n, variables.get(dst, {}))):
+        if (n > 1 and is_whole_array(a.group(1), n, variables.get(src, {}))
+                and is_whole_array(b.group(1), n, variables.get(dst, {}))):
             out.append(f"{src}.{a.group(1)} -> {dst}.{b.group(1)}")
             i += n
         else:

@@ -66,7 +66,7 @@ class Held(StepFunction):
 
 def sampled_loop_scipy(stop, step, controller_every=1, kp=100.0, kd=20.0, q0=(1.0, 1.0),
                        disturbance=True):
-    """The monolithic sampled-data loop of tests/closed_loop.py: the Section 5 arm (1)
+    """The monolithic sampled-data loop of tests/support/closed_loop.py: the Section 5 arm (1)
     integrated by scipy at rtol 1e-11 between samples, the disturbance (56) inside the
     integrator, no fault, the reference (57) in closed form (closed_loop.reference57), the PD
     torque computed every ``controller_every`` samples and held in between.
@@ -77,8 +77,8 @@ def sampled_loop_scipy(stop, step, controller_every=1, kp=100.0, kd=20.0, q0=(1.
         q(t_k) at every base step t_k = k step, k = 0 .. stop/step.
     """
     import math
-    from closed_loop import reference57, simulate
-    from reference_laws import disturbance56
+    from support.closed_loop import reference57, simulate
+    from support.reference_laws import disturbance56
 
     r = simulate(Held(SimplePD(kp, kd), controller_every), stop, period=step, reference=reference57,
                  q0=q0, disturbance=disturbance56 if disturbance else None, fault=None,
@@ -116,7 +116,7 @@ class ChainInOne(StepFunction):
 
     def step(self, t, u):
         import math
-        from reference_laws import fault58
+        from support.reference_laws import fault58
         tau = self.pd.step(t, u)[:2]
         gamma = fault58(t, self.onset)
         dq = u[2:4]

@@ -20,7 +20,7 @@ from typing import Callable, Mapping
 import numpy as np
 from scipy.integrate import solve_ivp
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 MODELICA = ROOT / "modelica"
 PACKAGE = MODELICA / "AFTC"
 RUMOCA_TOLERANCES = dict(solver="rk-like", rtol=1e-12, atol=1e-14)
@@ -248,7 +248,7 @@ def arm_model(instance: Instance):
 def integrate_arm(instance: Instance, grid: np.ndarray) -> dict[str, np.ndarray]:
     """Equation (1) with the disturbance (56) integrated by scipy (DOP853, rtol 1e-11);
     returns q, dq, ddq, Ekin and dGen on the grid, by FMU output name."""
-    from reference_laws import disturbance56
+    from support.reference_laws import disturbance56
 
     arm = arm_model(instance)
     with_disturbance = bool(instance.parameters.get("disturbance", False))
@@ -279,7 +279,7 @@ def integrate_scara_chain(bench: Bench) -> dict[str, np.ndarray]:
     and friction of docs/models.md, the fault (58) (reference_laws.fault58 with the bench's onset),
     and equation (1) of cosim.aftc.arm; the integration restarts at the onset, where Gamma jumps.
     Returns q, dq and the drive's lag state on the grid."""
-    from reference_laws import fault58
+    from support.reference_laws import fault58
 
     arm_i, drive_i, fault_i = bench.instances
     arm, p = arm_model(arm_i), drive_i.parameters

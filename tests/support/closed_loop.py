@@ -20,7 +20,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from cosim.aftc.arm import SECTION5, ArmModel
-from reference_laws import disturbance56, fault58
+from support.reference_laws import disturbance56, fault58
 
 
 def reference57(t: float):

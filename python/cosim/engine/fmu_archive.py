@@ -1,0 +1,135 @@
+"""FMU files: their archive checks, their model description, their extraction and binary.
+
+A campaign's worker runs the same FMUs hundreds of times: the model description is read and
+the archive checked once per file version, and the extraction and loaded binary are shared by
+the instances of one file (:class:`Library`).
+"""
+
+from __future__ import annotations
+
+import atexit
+import ctypes
+import functools
+import hashlib
+import os
+import shutil
+import sys
+import tempfile
+import threading
+import zipfile
+from pathlib import Path
+
+from fmpy import extract, read_model_description
+
+
+class Library:
+    """One FMU file's extraction and loaded binary, shared by its instances in this process
+    (a campaign's worker runs the same FMUs hundreds of times). FMI lets one loaded binary
+    have several instances unless the FMU says ``canBeInstantiatedOnlyOncePerProcess``; such
+    an FMU gets a library of its own per instance. The shared ones are removed at exit."""
+
+    _shared: dict[tuple, "Library"] = {}
+    _lock = threading.Lock()
+
+    def __init__(self, component):
+        self.unzipdir = tempfile.mkdtemp(prefix=f"cosim-fmu-{component.path.stem}-")
+        try:
+            extract(str(component.path), unzipdir=self.unzipdir)
+            self.slave = component.slave_class(
+                guid=component.md.guid, unzipDirectory=self.unzipdir,
+                modelIdentifier=component.md.coSimulation.modelIdentifier,
+                instanceName=component.name)
+        except BaseException:
+            self.remove()
+            raise
+
+    @classmethod
+    def of(cls, component) -> "Library":
+        """The shared library of a component's FMU file (loaded now if it is not yet), or a new
+        one of its own when the FMU may be instantiated only once per process."""
+        if component.md.coSimulation.canBeInstantiatedOnlyOncePerProcess:
+            return cls(component)
+        stat = os.stat(component.path)
+        key = (str(component.path.resolve()), stat.st_mtime_ns, stat.st_size, component.fmi_version)
+        with cls._lock:
+            if key not in cls._shared:
+                if not cls._shared:
+                    atexit.register(cls.remove_shared)
+                cls._shared[key] = cls(component)
+            return cls._shared[key]
+
+    @property
+    def shared(self) -> bool:
+        return any(library is self for library in self._shared.values())
+
+    def remove(self) -> None:
+        """Remove the extracted files (the binary stays loaded until the process ends)."""
+        shutil.rmtree(self.unzipdir, ignore_errors=True)
+
+    @classmethod
+    def remove_shared(cls) -> None:
+        with cls._lock:
+            for library in cls._shared.values():
+                library.remove()
+            cls._shared.clear()
+
+
+def sha256_of(path: str | Path) -> str:
+    """Hex sha256 of a file."""
+    digest = hashlib.sha256()
+    with open(path, "rb") as handle:
+        for block in iter(lambda: handle.read(1 << 20), b""):
+            digest.update(block)
+    return digest.hexdigest()
+
+
+def model_description(path: str | Path):
+    """fmpy's reading of an FMU's modelDescription.xml, read once per file version in a
+    process (a campaign's runs open the same FMUs again and again). Not to be modified."""
+    stat = os.stat(path)
+    return _read_model_description(str(Path(path).resolve()), stat.st_mtime_ns, stat.st_size)
+
+
+@functools.lru_cache(maxsize=64)
+def _read_model_description(path: str, mtime_ns: int, size: int):
+    return read_model_description(path)
+
+
+@functools.lru_cache(maxsize=64)
+def archive_problem(path: str, mtime_ns: int, size: int, binary: str) -> str:
+    """What makes an FMU archive unusable here (see FmuComponent.check_binary), or ''."""
+    with zipfile.ZipFile(path) as archive:
+        names = archive.namelist()
+        for entry in names:
+            if not _inside(entry):
+                return f"has the entry '{entry}', which would extract outside its folder"
+        if binary not in names:
+            return (f"has no binary for this platform ({binary}); rebuild it from its sources/ "
+                    "(see fmus/README.md)")
+        header = archive.open(binary).read(64)
+    problem = native_library_problem(header)
+    return f"{binary} {problem}" if problem else ""
+
+
+ELF_CLASS = {4: 1, 8: 2}
+"""Pointer size -> the ELF class (EI_CLASS) of a library this process can load."""
+
+
+def native_library_problem(header: bytes) -> str:
+    """Why a shared library (its first bytes) cannot be loaded into this process, or ``""``:
+    on Linux an ELF file of this process's word size; other platforms are left to the loader."""
+    if not sys.platform.startswith("linux"):
+        return ""
+    if header[:4] != b"\x7fELF":
+        return "is not an ELF shared library"
+    bits = ctypes.sizeof(ctypes.c_void_p) * 8
+    if header[4] != ELF_CLASS.get(bits // 8):
+        return f"is a {64 if header[4] == 2 else 32}-bit library; this process is {bits}-bit"
+    return ""
+
+
+def _inside(entry: str) -> bool:
+    """True when a zip entry names a path inside the extraction folder."""
+    if "\\" in entry or ":" in entry or entry.startswith("/"):
+        return False
+    return ".." not in entry.split("/")
