@@ -247,7 +247,8 @@ def test_non_finite_values_are_refused(tmp_path, grid, monte_carlo, where, fragm
 
 
 def test_nan_grid_with_the_same_path_in_monte_carlo_never_runs(tmp_path, capsys):
-    """The reviewer's case: grid m1 [.nan, 0.5] and monte_carlo m1 {relative: 0.2} ran with rc 0."""
+    """A grid m1 [.nan, 0.5] with monte_carlo m1 {relative: 0.2} on the same path is refused
+    with exit 2 and one line naming the grid entry, and no run starts."""
     path = campaign_with(tmp_path, grid={M1: [float("nan"), 0.5]})
     assert main_sweep([str(path), "--out", str(tmp_path / "o"), "--no-progress"]) == 2
     err = capsys.readouterr().err
@@ -463,7 +464,7 @@ def test_killing_a_worker_mid_campaign_still_stores_every_run_once(tmp_path):
             assert measured["Ep"] == pytest.approx(expected_row(row)["Ep"], rel=1e-12)
 
 
-def test_robustness_campaign_plans_the_issue_ranges():
+def test_robustness_campaign_plans_the_documented_ranges():
     campaign, file = load_campaign(Path(__file__).resolve().parents[1] / "scenarios" / "campaigns" / "robustness.yaml")
     setups = prepare_variants(campaign, file)
     assert [s.name for s in setups] == ["aftc_ism", "anftsmc", "fibc", "pd"]
@@ -479,7 +480,7 @@ def test_robustness_campaign_plans_the_issue_ranges():
     for joint in (1, 2):
         eff = values[f"components.fault.parameters.effectiveness[{joint}]"]
         assert 0.5 <= eff.min() and eff.max() <= 0.9
-    # the issue's ranges, all uniform: nominal 0.5, 1.5 kg +-20 %, onset [4, 12] s, effectiveness [0.5, 0.9]
+    # the campaign's ranges, all uniform: nominal 0.5, 1.5 kg +-20 %, onset [4, 12] s, effectiveness [0.5, 0.9]
     ranges = {"components.arm.parameters.m1": (0.4, 0.6), "components.arm.parameters.m2": (1.2, 1.8),
               "components.fault.parameters.tOnset": (4.0, 12.0),
               "components.fault.parameters.effectiveness[1]": (0.5, 0.9),

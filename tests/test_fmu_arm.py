@@ -29,7 +29,7 @@ H = 1e-3          # communication step, s (the paper's 1 ms sampling period)
 HOLD = 0.1        # the prescribed torques change every HOLD seconds
 KP, KD = 40.0, 25.0
 OUTPUTS = ("q[1]", "q[2]", "dq[1]", "dq[2]", "ddq[1]", "ddq[2]", "Ekin", "dGen[1]", "dGen[2]")
-Q_TOL = 1e-7      # rad: the agreement bound for q over 20 s
+Q_TOL = 1e-7      # rad: the agreement bound for q over 20 s
 
 
 PER_PIECE = int(round(HOLD / H))

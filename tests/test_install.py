@@ -1,5 +1,5 @@
 """A non-editable install works: the wheel carries the compiled kernel and the entry points,
-and `cosim run` runs from it (issue: `pip install .` into a fresh environment)."""
+and `cosim run` runs from it (`pip install .` into a fresh environment)."""
 
 from __future__ import annotations
 

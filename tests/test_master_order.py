@@ -78,7 +78,7 @@ def states(result):
 
 
 def test_chain_gives_the_trajectory_of_the_one_function_product(tmp_path):
-    """Issue item 2: the chain through two FMUs passes the torque within the step (fault onset
+    """The chain through two FMUs passes the torque within the step (fault onset
     at 0.3 s, saturation and friction active): same arm trajectory as the direct product."""
     chain = run_text(tmp_path, chain_scenario(["ref", "ctl", "fault", "drive", "arm"]), "a.yaml")
     direct = run_text(tmp_path, direct_scenario(), "b.yaml")

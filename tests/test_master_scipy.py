@@ -58,7 +58,7 @@ def max_q_error(result, qs):
 
 
 def test_pd_loop_matches_scipy_to_1e_6_rad(tmp_path):
-    """Issue item 1: controller every 1 ms, torque held, 2 s (the transient from e(0) = [0.8, -1])."""
+    """Controller every 1 ms, torque held, 2 s (the transient from e(0) = [0.8, -1])."""
     result = run_loop(tmp_path, stop=2.0, period=0.001)
     times, qs = sampled_loop_scipy(2.0, 0.001)
     np.testing.assert_allclose(result.time, times, atol=1e-12)
@@ -68,7 +68,7 @@ def test_pd_loop_matches_scipy_to_1e_6_rad(tmp_path):
 
 
 def test_two_rate_loop_matches_scipy(tmp_path):
-    """Issue item 3: controller at 2 ms, arm at 1 ms (torque held over two arm steps)."""
+    """Controller at 2 ms, arm at 1 ms (torque held over two arm steps)."""
     result = run_loop(tmp_path, stop=1.0, period=0.002)
     times, qs = sampled_loop_scipy(1.0, 0.001, controller_every=2)
     error = max_q_error(result, qs)

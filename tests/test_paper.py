@@ -101,7 +101,7 @@ def test_tables_have_one_row_per_controller_next_to_the_published_values(report)
 
 
 def test_section5_every_controller_tracks(report):
-    """Issue 4, point 2: in Section 5 every controller tracks, torques finite."""
+    """In Section 5 every controller tracks, torques finite."""
     _, out, _ = report
     with open(out / "table2.csv") as handle:
         for row in csv.DictReader(handle):
@@ -119,7 +119,7 @@ def test_readme_states_every_reading(report):
 
 
 def test_section6_runs_with_the_drive_limits_and_counts_saturation(report):
-    """Issue 4, point 4: every Section 6 controller runs against the 51.2 / 16 N.m limits, and
+    """Every Section 6 controller runs against the 51.2 / 16 N.m limits, and
     each saturation share is the share of samples whose request, after the fault (58), exceeds
     the limit, computed here from the recorded request and the limits."""
     _, out, _ = report

@@ -1,6 +1,6 @@
 """Campaigns: one sweep per folder, a private content-keyed FMU cache, FMU digests in the
 table and report, a careful --resume, results released as stored, no dashboard on the
-network (issue 9, items 1, 13-16).
+network.
 
 The runs use the stand-in run function of test_campaign.py (closed-form rows, an execution
 log, and a check that the FMU it gets is the shipped one, byte for byte).

@@ -1,4 +1,4 @@
-"""Every bad input is exit 2 and one line, and nothing runs (issue 9, items 8-12).
+"""Every bad input is exit 2 and one line, and nothing runs.
 
 Broken FMUs are real archives made from a built FMU: an entry that would extract outside its
 folder, a real shared library that exports no fmi2 function (the master's own compiled

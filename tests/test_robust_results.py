@@ -1,5 +1,5 @@
 """Results are whole or clearly absent: probed with real processes, real signals, a real
-read-only folder and a real full disk (issue 9, items 1-7).
+read-only folder and a real full disk.
 
 Each test runs `cosim` as a user does (a subprocess) on a small scenario whose Python
 component can hold the run at a chosen time, so that a second run, a signal or a kill arrives
