@@ -26,6 +26,25 @@ def fmu_file(name: str) -> Path:
     return path
 
 
+@pytest.fixture(scope="session")
+def dask_cluster():
+    """The one Dask cluster of the test session: two worker processes, one thread each. A
+    test that kills a worker, needs another number of workers or environment of its own
+    starts its own."""
+    from distributed import LocalCluster
+    cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0")
+    yield cluster
+    cluster.close()
+
+
+@pytest.fixture
+def dask_client(dask_cluster):
+    """A client of the session's cluster, closed after the test."""
+    from distributed import Client
+    with Client(dask_cluster) as client:
+        yield client
+
+
 @pytest.fixture
 def root() -> Path:
     return ROOT

@@ -100,22 +100,6 @@ def write_campaign(folder: Path, runs=6, grid=(2.0, 3.0), sleep=0.0, log=None, s
     return path
 
 
-@pytest.fixture(scope="module")
-def two_workers():
-    cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0")
-    yield cluster
-    cluster.close()
-
-
-@pytest.fixture(scope="module")
-def one_worker():
-    cluster = LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=":0")
-    client = Client(cluster)
-    yield client
-    client.close()
-    cluster.close()
-
-
 # -- the plan -------------------------------------------------------------------------------------
 
 def test_plan_crosses_variants_grid_and_samples_with_shared_samples(tmp_path):
@@ -337,11 +321,13 @@ def expected_row(row: dict) -> dict:
             "Ep": float(np.sqrt(np.mean(e[t > 3.0] ** 2)))}
 
 
-def test_two_workers_give_the_same_table_as_one(tmp_path, two_workers, one_worker):
+def test_two_workers_give_the_same_table_as_one(tmp_path, dask_cluster):
     path = write_campaign(tmp_path, runs=6, sleep=0.02)
-    one = run_campaign(path, tmp_path / "one", run=stand_in_run, client=one_worker, progress=False)
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=":0") as single, \
+            Client(single) as client:
+        one = run_campaign(path, tmp_path / "one", run=stand_in_run, client=client, progress=False)
     two = run_campaign(path, tmp_path / "two", run=stand_in_run,
-                       scheduler=two_workers.scheduler_address, progress=False)
+                       scheduler=dask_cluster.scheduler_address, progress=False)
     assert one.executed == two.executed == 24 and one.failed == two.failed
     rows_one = CampaignTable(tmp_path / "one" / "campaign.sqlite").rows()
     rows_two = CampaignTable(tmp_path / "two" / "campaign.sqlite").rows()
@@ -362,16 +348,16 @@ def test_two_workers_give_the_same_table_as_one(tmp_path, two_workers, one_worke
     assert one.failed > 0  # the seed draws some m1 above the threshold: failures are recorded
 
 
-def test_out_folder_with_runs_needs_resume_and_the_same_campaign(tmp_path, one_worker, capsys):
+def test_out_folder_with_runs_needs_resume_and_the_same_campaign(tmp_path, dask_client, capsys):
     path = write_campaign(tmp_path, runs=2, grid=None)
-    run_campaign(path, tmp_path / "out", run=stand_in_run, client=one_worker, progress=True)
+    run_campaign(path, tmp_path / "out", run=stand_in_run, client=dask_client, progress=True)
     bar = capsys.readouterr().err
     assert "4/4" in bar and "done=4" in bar and "failed=" in bar and "left=0" in bar
     with pytest.raises(CampaignError, match="already holds 4 finished runs: pass --resume"):
-        run_campaign(path, tmp_path / "out", run=stand_in_run, client=one_worker, progress=False)
+        run_campaign(path, tmp_path / "out", run=stand_in_run, client=dask_client, progress=False)
     changed = write_campaign(tmp_path, runs=3, grid=None)
     with pytest.raises(CampaignError, match="different campaign"):
-        run_campaign(changed, tmp_path / "out", run=stand_in_run, client=one_worker,
+        run_campaign(changed, tmp_path / "out", run=stand_in_run, client=dask_client,
                      resume=True, progress=False)
 
 
@@ -401,7 +387,7 @@ def run_key(row: dict) -> str:
             f"{v['components.fault.parameters.effectiveness']!r} {k!r}")
 
 
-def test_interrupt_then_resume_recomputes_nothing_finished(tmp_path, two_workers):
+def test_interrupt_then_resume_recomputes_nothing_finished(tmp_path, dask_cluster):
     log = tmp_path / "executions.log"
     path = write_campaign(tmp_path, runs=5, sleep=0.05, log=log)
     stored = []
@@ -411,7 +397,7 @@ def test_interrupt_then_resume_recomputes_nothing_finished(tmp_path, two_workers
         if len(stored) == 7:
             raise KeyboardInterrupt
 
-    with Client(two_workers) as client:
+    with Client(dask_cluster) as client:
         with pytest.raises(KeyboardInterrupt):
             run_campaign(path, tmp_path / "out", run=stand_in_run, client=client,
                          progress=False, on_row=interrupt)
@@ -445,6 +431,7 @@ def test_killing_a_worker_mid_campaign_still_stores_every_run_once(tmp_path):
             os.kill(victim, signal.SIGKILL)
             killed.append(victim)
 
+    # a cluster of its own: a worker of it is killed
     cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0")
     try:
         with Client(cluster) as client:

@@ -14,7 +14,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
-from distributed import Client, LocalCluster
 
 from conftest import ROOT, fmu_file
 from cosim.verify.store import CampaignTable
@@ -65,7 +64,7 @@ def check_sampled_values_reach_the_fmus(result, values):
     np.testing.assert_allclose(result.column("arm.Ekin")[moving], ekin[moving], rtol=1e-9)
 
 
-def test_campaign_rows_equal_direct_runs_with_the_same_values(tmp_path):
+def test_campaign_rows_equal_direct_runs_with_the_same_values(tmp_path, dask_client):
     for name in ("TwoLinkArm", "ActuatorFault"):
         fmu_file(name)
     section5 = ROOT / "scenarios" / "section5"
@@ -83,9 +82,7 @@ def test_campaign_rows_equal_direct_runs_with_the_same_values(tmp_path):
     }
     path = tmp_path / "campaign.yaml"
     path.write_text(yaml.safe_dump(campaign, sort_keys=False))
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0") as cluster, \
-            Client(cluster) as client:
-        summary = run_campaign(path, tmp_path / "out", client=client, progress=False)
+    summary = run_campaign(path, tmp_path / "out", client=dask_client, progress=False)
     assert summary.executed == 4 and summary.failed == 0
     rows = CampaignTable(tmp_path / "out" / "campaign.sqlite").rows()
     eps = {}

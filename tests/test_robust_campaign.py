@@ -48,6 +48,7 @@ def private_tmp(tmp_path, monkeypatch):
 
 @pytest.fixture
 def workers(private_tmp):
+    """A cluster of its own, whose workers start with this test's TMPDIR."""
     cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None)
     yield cluster
     cluster.close()

@@ -304,11 +304,10 @@ def test_an_archive_in_another_tools_style_runs(tmp_path):
 # -- campaigns ----------------------------------------------------------------------------------
 
 
-def test_an_archive_is_a_campaign_base(tmp_path):
+def test_an_archive_is_a_campaign_base(tmp_path, dask_client):
     """A two-point grid over the drive's friction with chain.ssp as the base: each row's
     requirement value is what a direct run of the YAML with that value gives."""
     import yaml
-    from distributed import Client, LocalCluster
     from cosim.verify.store import CampaignTable
     from cosim.verify.sweep import run_campaign
     ssp = export(tmp_path, "time.stop=1.0")
@@ -317,9 +316,7 @@ def test_an_archive_is_a_campaign_base(tmp_path):
                 "requirements": [{"name": "dq1", "kind": "bound", "signal": "arm.dq[1]", "max": 10.0}]}
     path = tmp_path / "campaign.yaml"
     path.write_text(yaml.safe_dump(campaign, sort_keys=False))
-    with LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=":0") as cluster, \
-            Client(cluster) as client:
-        summary = run_campaign(path, tmp_path / "out", client=client, progress=False)
+    summary = run_campaign(path, tmp_path / "out", client=dask_client, progress=False)
     assert summary.executed == 2 and summary.failed == 0
     values = set()
     for row in CampaignTable(tmp_path / "out" / "campaign.sqlite").rows():

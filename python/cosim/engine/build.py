@@ -22,8 +22,7 @@ from pathlib import Path
 from .component import StepFunction
 from .errors import ScenarioError
 from .fmu import FmuComponent, open_fmu
-from .settings import array_elements
-from .master import MAX_STEPS, Master, split_name
+from .master import MAX_STEPS, Master, variables_named, whole_steps
 from . import plugins
 from .python_component import PythonComponent
 from .scenario import CONNECTION, Scenario
@@ -61,11 +60,10 @@ class Built:
 
 def multiple_of_step(field_name: str, value: float, step: float) -> int:
     """``value / step`` as an integer >= 1, or a :class:`ScenarioError`."""
-    ratio = value / step
-    if not ratio <= MAX_STEPS:  # also an infinite ratio (1e308 / 1e-3)
+    if not value / step <= MAX_STEPS:  # also an infinite ratio (1e308 / 1e-3)
         raise ScenarioError(field_name, f"{value} s is more than {MAX_STEPS:.0e} base steps of {step} s")
-    m = round(ratio)
-    if m < 1 or abs(m * step - value) > 1e-9 * max(value, step):
+    m = whole_steps(value, step)
+    if m is None or m < 1:
         raise ScenarioError(field_name, f"{value} s is not a multiple of the base step {step} s")
     return m
 
@@ -212,21 +210,8 @@ def _python(where: str, name: str, spec, folder: Path, period: int) -> PythonCom
 
 def expand(text: str, components: dict, side: str, where: str) -> list[str]:
     """``arm.q`` -> ``["arm.q[1]", "arm.q[2]"]`` when q is an array; scalars unchanged."""
-    try:
-        name, variable = split_name(text)
-    except ValueError as err:
-        raise ScenarioError(where, str(err)) from None
-    component = components.get(name)
-    if component is None:
-        raise ScenarioError(where, f"no component '{name}' (in {text})")
-    names = getattr(component, side)
-    if variable in names:
-        return [text]
-    elements = array_elements(variable, names)
-    if not elements:
-        raise ScenarioError(where, f"{name} has no {side[:-1]} '{variable}' "
-                                   f"(its {side}: {', '.join(names) or 'none'})")
-    return [f"{name}.{e}" for e in elements]
+    name, found = variables_named(components, text, side, where)
+    return [f"{name}.{variable}" for variable in found]
 
 
 def _connections(texts, components) -> list[tuple[str, str, str]]:

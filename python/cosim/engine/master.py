@@ -39,8 +39,9 @@ from .errors import RunError, ScenarioError
 from .interrupts import interruption
 from .loop import Schedule
 from .recording import Recording
+from .settings import array_elements
 
-__all__ = ["ALGORITHMS", "Master", "count_steps", "split_name"]
+__all__ = ["ALGORITHMS", "Master", "count_steps", "split_name", "variables_named", "whole_steps"]
 
 ALGORITHMS = ("gauss-seidel", "jacobi")
 MAX_STEPS = 10**9
@@ -48,6 +49,9 @@ MAX_STEPS = 10**9
 TIME_RESOLUTION = 1e-6
 """Largest spacing of doubles near the run's times, as a share of the base step (so that
 t_k = start + k step is exact to a millionth of a step)."""
+STEP_TOLERANCE = 1e-9
+"""How far a time span may be from a whole number of base steps, relative to the larger of
+the span and the step (rounding of decimal times such as 0.1)."""
 MAX_RECORD_BYTES = 4 * 2**30
 """Largest sample array a run may keep in memory."""
 
@@ -58,6 +62,38 @@ def split_name(text: str) -> tuple[str, str]:
     if not dot or not component or not variable:
         raise ValueError(f"'{text}' is not of the form component.variable")
     return component, variable
+
+
+def whole_steps(span: float, step: float) -> int | None:
+    """``span / step`` when ``span`` is a whole number of steps, to a relative 1e-9 of the
+    larger of the two; None when it is not."""
+    n = round(span / step)
+    return n if abs(n * step - span) <= STEP_TOLERANCE * max(abs(span), step) else None
+
+
+def variables_named(components: dict, text: str, side: str, where: str) -> tuple[str, list[str]]:
+    """The component and the scalar variables that ``text`` names among its ``side``
+    (``"inputs"`` or ``"outputs"``): ``arm.q[1]`` itself, or ``arm.q[1]``, ``arm.q[2]`` for
+    the array ``arm.q``.
+
+    Raises
+    ------
+    ScenarioError
+        ``text`` is not ``component.variable``, or names no component or no such variable.
+    """
+    try:
+        name, variable = split_name(text)
+    except ValueError as err:
+        raise ScenarioError(where, str(err)) from None
+    component = components.get(name)
+    if component is None:
+        raise ScenarioError(where, f"no component '{name}' (in {text})")
+    names = getattr(component, side)
+    found = [variable] if variable in names else array_elements(variable, names)
+    if not found:
+        raise ScenarioError(where, f"{name} has no {side[:-1]} '{variable}' "
+                                   f"(its {side}: {', '.join(names) or 'none'})")
+    return name, found
 
 
 def count_steps(start: float, stop: float, step: float) -> int:
@@ -77,8 +113,8 @@ def count_steps(start: float, stop: float, step: float) -> int:
         raise ScenarioError("time.step", f"{step:g} s is too small for times near {max(abs(start), abs(stop)):g} s, "
                                          f"where a double resolves {resolution:.3g} s (at most "
                                          f"{TIME_RESOLUTION:g} of the step): shift the time span towards 0")
-    n = round(ratio)
-    if abs(n * step - (stop - start)) > 1e-9 * max(1.0, abs(stop - start)):
+    n = whole_steps(stop - start, step)
+    if n is None:
         raise ScenarioError("time.stop", f"stop - start = {stop - start} is not a multiple of "
                                          f"the step {step}")
     return n
@@ -169,18 +205,11 @@ class Master:
         return links
 
     def _variable(self, where: str, text: str, side: str) -> tuple[str, str]:
-        """Check that ``text`` names an output (or input) of a known component."""
-        try:
-            name, variable = split_name(text)
-        except ValueError as err:
-            raise ScenarioError(where, str(err)) from None
-        component = self.components.get(name)
-        if component is None:
-            raise ScenarioError(where, f"no component '{name}' (in {text})")
-        if variable not in getattr(component, side):
-            kind = side[:-1]
-            raise ScenarioError(where, f"{name} has no {kind} '{variable}'"
-                                       f" (its {side}: {', '.join(getattr(component, side)) or 'none'})")
+        """Check that ``text`` names one scalar output (or input) of a known component."""
+        name, found = variables_named(self.components, text, side, where)
+        variable = split_name(text)[1]
+        if found != [variable]:
+            raise ScenarioError(where, f"{text} is an array: name one element ({name}.{found[0]}, ...)")
         return name, variable
 
     def _check_python_inputs(self) -> None:

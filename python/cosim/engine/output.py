@@ -8,6 +8,7 @@ figure is written as ``null``.
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import io
 import json
@@ -52,7 +53,7 @@ def write_atomic(path: Path, data) -> None:
             os.fsync(stream.fileno())
         os.replace(temporary, path)
     except BaseException:
-        with _quiet():
+        with contextlib.suppress(OSError):
             os.unlink(temporary)
         raise
 
@@ -62,16 +63,6 @@ def _umask() -> int:
     mask = os.umask(0o022)
     os.umask(mask)
     return mask
-
-
-class _quiet:
-    """Ignore an OSError while cleaning up."""
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, kind, value, traceback):
-        return kind is not None and issubclass(kind, OSError)
 
 
 def timeseries_chunks(recording):

@@ -19,10 +19,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .build import Built, build
-from .documents import apply_override
 from .errors import RunError, ScenarioError
 from .recording import Recording
-from .scenario import load_document, parse
+from .scenario import apply_overrides, load_document, parse
 
 
 @dataclass
@@ -68,10 +67,7 @@ def read(source, overrides=(), file=None) -> tuple[dict, Path]:
     """The raw document of a scenario (a file, or a document read from ``file``) with the
     ``--set`` overrides applied, and the file relative paths resolve against."""
     if isinstance(source, dict):
-        document = copy.deepcopy(source)
-        for assignment in overrides:
-            apply_override(document, assignment)
-        return document, Path(file or "scenario")
+        return apply_overrides(copy.deepcopy(source), overrides), Path(file or "scenario")
     return load_document(source, overrides), Path(source)
 
 

@@ -207,7 +207,12 @@ def load(path: str | Path, overrides=()) -> Scenario:
 def load_document(path: str | Path, overrides=()) -> dict:
     """A scenario file's raw document with the ``--set`` overrides applied (a YAML file, or an
     SSP archive read by :mod:`cosim.engine.ssp_read`)."""
-    document = read_document(path) if is_ssp(path) else read_yaml(path)
+    return apply_overrides(read_document(path) if is_ssp(path) else read_yaml(path), overrides)
+
+
+def apply_overrides(document, overrides) -> dict:
+    """The ``--set PATH=VALUE`` assignments applied in order to a raw document (in place); a
+    document that is not a mapping is returned as it is, for :func:`parse` to refuse."""
     if isinstance(document, dict):
         for assignment in overrides:
             apply_override(document, assignment)
