@@ -484,7 +484,7 @@ def test_robustness_campaign_plans_the_documented_ranges():
         first = by_variant["aftc_ism"]
         assert len(first) == 200 and len(set(first.values())) == 200, path
         assert all(samples == first for samples in by_variant.values()), path
-    assert {r.kind for s in setups for r in s.requirements} >= {"bound", "metric", "settling", "torque_limit"}
+    assert {r.kind for s in setups for r in s.requirements} >= {"bound", "metric", "settling", "signal_bound"}
 
 
 def test_a_base_scenario_that_is_not_text_is_one_line(tmp_path, capsys):

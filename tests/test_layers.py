@@ -9,6 +9,7 @@ so a lazy import cannot hide an edge.
 from __future__ import annotations
 
 import ast
+import re
 from pathlib import Path
 
 import pytest
@@ -159,3 +160,37 @@ def test_no_import_cycle_across_the_package():
     """The same over the whole package (the layers between them, and cosim.cli)."""
     found = cycles(import_graph(PACKAGE))
     assert found == [], "import cycles:\n" + "\n".join(" -> ".join(cycle) for cycle in found)
+
+
+APPLICATION_WORDS = re.compile(
+    r"(?<![\w)])\(\d\d\)|Section \d|\bAFTC\b(?! co-simulation)|\bISM\b|"
+    r"(?i:\brobots?\b|\barms?\b|\btorques?\b|\bpaper\b|\bmanipulators?\b|\bjoints?\b|"
+    r"\bindexes\b|\bmetrics?\b|\btau\b|\bnominal\b|\bcosim\.aftc\b)")
+"""Words of the paper's application (its sections, equation numbers, the robot and its
+figures); ``AFTC co-simulation`` and ``aftc-cosim``, the project's name, are not among them."""
+
+
+def test_application_words_are_found():
+    """The pattern sees an equation number, a section of the paper and the robot's words, and
+    leaves the project's name and ordinary words alone."""
+    found = [text for text in ("the indexes (66)-(67)", "Section 5 loop", "per-joint gains",
+                               "the arm's torque", "metrics: section")
+             if APPLICATION_WORDS.search(text)]
+    assert len(found) == 5
+    for text in ("AFTC co-simulation scenario", "urn:aftc-cosim:ssp", "the list index 3",
+                 "fmi2DoStep(t_k, period)", "q[1]", "read(64)"):
+        assert not APPLICATION_WORDS.search(text), text
+
+
+def test_the_engine_knows_no_application():
+    """No source file of cosim.engine (Python or C, comments and docstrings included) speaks
+    of the paper, the robot, its figures or a section plug-in by name."""
+    offences = []
+    for path in sorted((PACKAGE / "engine").rglob("*")):
+        if path.suffix not in (".py", ".c", ".h"):
+            continue
+        for number, line in enumerate(path.read_text().splitlines(), 1):
+            match = APPLICATION_WORDS.search(line)
+            if match:
+                offences.append(f"{path.relative_to(PACKAGE)}:{number}: {match.group(0)!r} in {line.strip()}")
+    assert offences == [], "\n".join(offences)

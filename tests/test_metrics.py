@@ -52,3 +52,16 @@ def test_compute_names_the_indexes_as_the_paper():
     indexes = compute(result, {"e": ["c.e[1]", "c.e[2]"], "edot": ["c.de[1]"], "S": ["c.S[1]"],
                                "tau": ["c.tau[1]"]}, (3.0, 5.0))
     assert indexes == pytest.approx({"Ep": 5.0, "Ev": 1.0, "Es": 2.0, "Etau": 10.0})
+
+
+def test_a_scenario_without_the_section_still_writes_an_empty_metrics_field():
+    """The metrics plug-in contributes ``"metrics": {}`` to every summary, in the place the
+    field has always had (after ``wall_time``, before ``components``), and no window."""
+    from cosim.engine.output import summary
+    from cosim.engine.run import run
+    outcome = run({"name": "ramp", "time": {"stop": 1.0, "step": 0.5},
+                   "components": {"r": {"source": "ramp"}}}, file="inline.yaml")
+    document = summary(outcome)
+    assert document["metrics"] == {} and "metrics_window" not in document
+    keys = list(document)
+    assert keys[keys.index("wall_time") + 1] == "metrics" and keys[keys.index("metrics") + 1] == "components"

@@ -131,15 +131,31 @@ def test_settling_event_from_the_scenario_takes_the_earliest_onset():
         evaluate_all([req], {"x": x}, TIME, {}, {"components": {}})
 
 
-def test_torque_limit_is_the_peak_fraction_of_each_joints_limit():
+def test_signal_bound_is_the_peak_fraction_of_each_signals_bound():
+    """max_abs: the largest max |x_i| / max_i, 1 when a signal reaches its bound exactly."""
     rec = {"tau[1]": 40.0 * np.sin(TIME), "tau[2]": 16.0 * np.cos(TIME)}  # |tau2| = 16 at t = 0
-    req = one({"name": "t", "kind": "torque_limit", "signals": ["tau[1]", "tau[2]"],
-               "limits": [51.2, 16.0]})
+    req = one({"name": "t", "kind": "signal_bound", "signals": ["tau[1]", "tau[2]"],
+               "max": [51.2, 16.0]})
     r = req.evaluate(rec, TIME, {})
     assert (r.verdict, r.value, r.margin) == ("pass", 1.0, 0.0)
     rec["tau[1]"] = 60.0 * np.sin(TIME)
     r = req.evaluate(rec, TIME, {})
     assert r.verdict == "fail" and r.value == pytest.approx(60.0 / 51.2, rel=1e-6)
+
+
+def test_signal_bound_range_is_peak_to_peak_over_the_window():
+    """range: max x - min x over the window only; one bound applies to every signal."""
+    t = np.arange(0, 1001) * DT
+    x = np.where(t <= 0.5, 10.0, 0.5 + 0.25 * np.sin(2 * np.pi * 5 * t))   # swing 0.5 after 0.5 s
+    y = np.full_like(t, -3.0)                                                # constant: range 0
+    req = one({"name": "r", "kind": "signal_bound", "measure": "range", "signals": ["x", "y"],
+               "max": 1.0, "t_from": 0.5})
+    r = req.evaluate({"x": x, "y": y}, t, {})
+    after = x[t > 0.5]
+    assert r.verdict == "pass" and r.value == pytest.approx(after.max() - after.min(), rel=1e-12)
+    assert r.value == pytest.approx(0.5, abs=1e-3)
+    assert one({"name": "r", "kind": "signal_bound", "measure": "range", "signals": ["x"],
+                "max": 1.0}).evaluate({"x": x}, t, {}).verdict == "fail"   # the 10 before 0.5 s
 
 
 def test_saturation_fraction_counts_flagged_samples():
@@ -174,7 +190,7 @@ requirements:
     event: components.fault.parameters.tOnset
     band: 1.0e-2
     max_time: 2.0
-  - {name: torque, kind: torque_limit, signals: ["drive.tauRef[1]", "drive.tauRef[2]"], limits: [51.2, 16]}
+  - {name: torque, kind: signal_bound, signals: ["drive.tauRef[1]", "drive.tauRef[2]"], max: [51.2, 16]}
   - {name: saturated, kind: saturation, signals: ["drive.saturated[1]", "drive.saturated[2]"], max_fraction: 0.01}
   - {name: S_rms, kind: rms, signals: ["controller.S[1]", "controller.S[2]"], max: 1.0e-3, t_from: 3}
 """
@@ -183,7 +199,7 @@ requirements:
 def test_yaml_example_parses_into_each_kind():
     items = yaml.safe_load(YAML_EXAMPLE)["requirements"]
     kinds = [r.kind for r in parse_requirements(items)]
-    assert kinds == ["bound", "metric", "settling", "torque_limit", "saturation", "rms"]
+    assert kinds == ["bound", "metric", "settling", "signal_bound", "saturation", "rms"]
 
 
 @pytest.mark.parametrize("spec, where, what", [
@@ -194,7 +210,8 @@ def test_yaml_example_parses_into_each_kind():
     ({"name": "a", "kind": "bound", "signal": "x", "max": 1, "t_from": 5, "t_to": 2}, "requirements[0]", "before t_from"),
     ({"name": "a", "kind": "bound", "signal": "x", "max": 1, "maximum": 2}, "requirements[0].maximum", "unknown field"),
     ({"name": "a", "kind": "metric", "metric": "Ep"}, "requirements[0]", "give 'max', 'min'"),
-    ({"name": "a", "kind": "torque_limit", "signals": ["x", "y"], "limits": [1, 2, 3]}, "requirements[0]", "2 signals but 3 limits"),
+    ({"name": "a", "kind": "signal_bound", "signals": ["x", "y"], "max": [1, 2, 3]}, "requirements[0]", "2 signals but 3 bounds"),
+    ({"name": "a", "kind": "signal_bound", "signal": "x", "max": 1, "measure": "rms"}, "requirements[0].measure", "max_abs"),
     ({"name": "a", "kind": "saturation", "signal": "x", "max_fraction": 1.5}, "requirements[0].max_fraction", "less than or equal to 1"),
 ])
 def test_bad_requirement_is_one_line_naming_the_field(spec, where, what):

@@ -147,6 +147,7 @@ def _run(args) -> int:
     from .engine import output
     from .engine.claim import claim_folder
     from .engine.run import execute
+    from .verify.requirements import figures
     built = _prepare(args)
     out = Path(args.out or Path("results") / built.scenario.name)
     master = built.master
@@ -165,7 +166,7 @@ def _run(args) -> int:
         print(f"results up to t = {last:.6g} s written to {out}", file=sys.stderr)
         return EXIT_RUN_FAILED
     print(f"{built.scenario.name}: {recording.steps} steps in {recording.wall_time:.2f} s, results in {out}")
-    for name, value in outcome.metrics.items():
+    for name, value in figures(outcome.fields).items():
         print(f"  {name:5s} = {value:.6g}")
     return EXIT_OK
 

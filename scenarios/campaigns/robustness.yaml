@@ -62,9 +62,9 @@ requirements:
   # Section 6 drive rating (51.2 N m) on both joints, and Etau of (67) within 35 N m (Table 2's
   # largest figure is 32.06 N m).
   - name: torque_after_transient
-    kind: torque_limit
+    kind: signal_bound
     signals: ["controller.tau[1]", "controller.tau[2]"]
-    limits: [51.2, 51.2]
+    max: [51.2, 51.2]
     t_from: 3.0
     description: "|tau_i| <= 51.2 N m for t >= 3 s"
   - name: Etau

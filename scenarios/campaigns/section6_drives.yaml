@@ -38,12 +38,12 @@ requirements:
     t_from: 1.0
     description: "a drive saturated at most 2 % of the time for t >= 1 s"
   - name: torque_request
-    kind: torque_limit
+    kind: signal_bound
     signals: ["fault.tauOut[1]", "fault.tauOut[2]"]   # the requests reaching the drives
-    limits: [51.2, 16.0]
+    max: [51.2, 16.0]
     t_from: 3.0
     description: "requested |tau_i| <= tauMax_i (51.2, 16 N m) for t >= 3 s"
-  # Tracking: Table 4's worst Ep is 0.489 (units not stated); a reviewer asks 0.05 rad.
+  # Tracking: Table 4's worst Ep is 0.489 (units not stated); this campaign asks for 0.05 rad.
   - name: Ep
     kind: metric
     metric: Ep

@@ -196,7 +196,7 @@ def run_scenario(path, overrides=(), name=None) -> Run:
     result = outcome.recording
     if not len(result.time):
         raise result.error          # a RunError: the run failed before its first sample
-    indexes = outcome.metrics
+    indexes = dict(outcome.fields.get("metrics", {}))
     window = outcome.fields.get("metrics_window") or (TRANSIENT, built.scenario.time.stop)
     e = _columns(result, ctrl.name, "e")
     de = _columns(result, ctrl.name, "de")

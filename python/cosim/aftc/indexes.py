@@ -91,7 +91,7 @@ class IndexBinding:
     """The ``metrics:`` section bound to a built scenario."""
 
     signals: dict[str, list[str]]
-    window: tuple[float, float]
+    window: tuple[float, float] | None
 
     @property
     def record(self) -> list[str]:
@@ -99,13 +99,19 @@ class IndexBinding:
         return [s for names in self.signals.values() for s in names]
 
     def summarize(self, recording) -> dict:
-        """``metrics`` (the indexes) and ``metrics_window`` of ``summary.json``."""
+        """``metrics`` (the indexes) and ``metrics_window`` of ``summary.json``; an empty
+        ``metrics`` for a scenario without the section."""
+        if self.window is None:
+            return {"metrics": {}}
         return {"metrics": compute(recording, self.signals, self.window),
                 "metrics_window": list(self.window)}
 
 
 class IndexSection:
     """The interpreter of a scenario's ``metrics:`` section."""
+
+    title = "Metrics (66)-(67)"
+    """What a campaign report calls the figures of this section."""
 
     def parse(self, value, file: str) -> Metrics | None:
         """The section's structure checked (errors name ``metrics.FIELD``)."""
@@ -115,10 +121,11 @@ class IndexSection:
         """The section's JSON Schema."""
         return {"anyOf": [Metrics.model_json_schema(), {"type": "null"}], "default": None}
 
-    def bind(self, parsed: Metrics | None, scenario, signals) -> IndexBinding | None:
-        """The indexes' signals expanded, and the window (default [3 s, stop])."""
+    def bind(self, parsed: Metrics | None, scenario, signals) -> IndexBinding:
+        """The indexes' signals expanded, and the window (default [3 s, stop]); without the
+        section, a binding that records nothing and summarizes to an empty ``metrics``."""
         if parsed is None:
-            return None
+            return IndexBinding({}, None)
         named = {key: signals(f"metrics.{key}", getattr(parsed, key))
                  for key in INDEX_OF if getattr(parsed, key) is not None}
         stop = scenario.time.stop

@@ -1,9 +1,9 @@
 """The co-simulation engine: FMUs and Python step functions stepped by one master.
 
-It knows FMI, time and signals, and nothing of robots, of the paper or of campaigns. What an
-application adds (named sources, scenario sections such as ``metrics:``) reaches it through
-entry points (:mod:`cosim.engine.plugins`). Its modules import nothing from ``cosim.aftc`` or
-``cosim.verify``; ``tests/test_layers.py`` checks it.
+It knows FMI, time and signals, and nothing of applications or of campaigns. What an
+application adds (named sources, scenario sections) reaches it through entry points
+(:mod:`cosim.engine.plugins`). Its modules import nothing from the packages that use it;
+``tests/test_layers.py`` checks it.
 
 - :mod:`~cosim.engine.run`: the one way to run a scenario (``prepare``, ``execute``, ``run``);
 - :mod:`~cosim.engine.scenario`, :mod:`~cosim.engine.documents`: the schema and the YAML reader;

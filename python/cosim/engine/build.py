@@ -85,7 +85,7 @@ def build(scenario: Scenario, file: str | Path) -> Built:
 
 
 def _build(scenario: Scenario, file: Path) -> Built:
-    """Components, scalar connections, recording and metrics, then the master."""
+    """Components, scalar connections, the sections' bindings and the recording, then the master."""
     step = scenario.time.step
     components = []
     for name, spec in scenario.components.items():
@@ -209,7 +209,7 @@ def _python(where: str, name: str, spec, folder: Path, period: int) -> PythonCom
 
 
 def expand(text: str, components: dict, side: str, where: str) -> list[str]:
-    """``arm.q`` -> ``["arm.q[1]", "arm.q[2]"]`` when q is an array; scalars unchanged."""
+    """``plant.q`` -> ``["plant.q[1]", "plant.q[2]"]`` when q is an array; scalars unchanged."""
     name, found = variables_named(components, text, side, where)
     return [f"{name}.{variable}" for variable in found]
 
@@ -235,12 +235,13 @@ def _signals(where: str, value, components) -> list[str]:
 
 
 def _bindings(scenario: Scenario, components) -> dict:
-    """Each parsed plug-in section bound to the components (None bindings left out)."""
+    """Each installed plug-in section bound to the components, with its parsed value (None
+    for a section the scenario does not have); None bindings are left out."""
     def signals(where, value):
         return _signals(where, value, components)
     out = {}
-    for name, parsed in scenario.sections.items():
-        binding = plugins.sections()[name].bind(parsed, scenario, signals)
+    for name, section in plugins.sections().items():
+        binding = section.bind(scenario.sections.get(name), scenario, signals)
         if binding is not None:
             out[name] = binding
     return out

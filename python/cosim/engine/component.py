@@ -3,10 +3,10 @@
 A controller, a sensor model or a signal source is a subclass of :class:`StepFunction`.
 The master calls :meth:`StepFunction.start` once, then :meth:`StepFunction.step` at every
 sample of the component's own period, with the inputs in the order of ``inputs``, and reads
-the outputs in the order of ``outputs``. Scalar names follow the FMUs: ``q[1]``, ``tau[2]``.
+the outputs in the order of ``outputs``. Scalar names follow the FMUs: ``q[1]``, ``u[2]``.
 
 Parameters are the keyword arguments of ``__init__``; a scenario's ``parameters:`` mapping is
-passed to it unchanged. Values are floats, or lists for per-joint and matrix gains.
+passed to it unchanged. Values are floats, or lists for per-channel and matrix gains.
 
 Examples
 --------

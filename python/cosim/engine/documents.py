@@ -127,7 +127,7 @@ def apply_override(document: dict, assignment: str) -> None:
 
 
 def field_path(loc, tags=()) -> str:
-    """pydantic's error location as a dotted path (``components.arm.parameters.m1``); the
+    """pydantic's error location as a dotted path (``components.plant.parameters.mass``); the
     names in ``tags`` (a discriminated union's members) are left out."""
     parts = []
     for item in loc:

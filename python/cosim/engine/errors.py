@@ -20,7 +20,7 @@ class ScenarioError(Exception):
     Parameters
     ----------
     field : str
-        Dotted path of the offending field, e.g. ``components.arm.parameters.m1``; empty
+        Dotted path of the offending field, e.g. ``components.plant.parameters.mass``; empty
         when the problem concerns the whole file.
     message : str
         What is wrong, e.g. ``must be > 0``.

@@ -153,12 +153,12 @@ class FmuComponent:
         Parameters
         ----------
         field : str
-            Scenario field path of the mapping (``components.arm.parameters``).
+            Scenario field path of the mapping (``components.plant.parameters``).
         name : str
             Variable name, or array name with a list value.
         value : object
             YAML value: a number, a bool, a list for an array, or a mapping for a record
-            (``nominal: {m1: 4.8}`` sets ``nominal.m1``).
+            (``body: {mass: 4.8}`` sets ``body.mass``).
         kind : str
             ``"parameters"`` (causality parameter) or ``"start"`` (any other variable).
 

@@ -2,8 +2,8 @@
  * fmi2DoStep calls of a compiled schedule executed in one call from Python (kernel_run), and
  * whole steps, many at a time, when only FMUs are due (kernel_steps).
  *
- * A Python master pays about a microsecond of call overhead per FMI call; a Section 5 step has
- * ten of them. The schedule (python/cosim/engine/loop.py) fuses each run of FMU operations between two
+ * A Python master pays about a microsecond of call overhead per FMI call; a loop of three FMUs
+ * makes ten of them a step. The schedule (python/cosim/engine/loop.py) fuses each run of FMU operations between two
  * Python components into one kernel_run call. All signal values live in one array of doubles,
  * indexed by slot; the kernel only moves values between that array and the FMUs. */
 #include <math.h>

@@ -1,6 +1,6 @@
 """The co-simulation master: connection graph, evaluation order, and the stepping loop.
 
-The master knows FMI and time, nothing about robots. At each base step t_k (Gauss-Seidel):
+The master knows FMI and time, nothing of what the components model. At each base step t_k (Gauss-Seidel):
 
 1. each FMU due at k gives the outputs that do not depend on its inputs, then each Python
    component without direct feedthrough is stepped (it is a source of its outputs at t_k; its
@@ -21,8 +21,8 @@ one step of delay, as in libcosim and Maestro.
 Performance: the schedule is compiled before the run. All signal values live in one ctypes
 array; every FMU call is described once as an op (value references, slots, function pointer),
 and each run of consecutive FMU ops between two Python components is executed by one call
-into the compiled kernel (``kernel.c``): per step of Section 5, two calls into C and the two
-Python step functions. The fmi2DoStep calls of step k and the reads that open step k + 1 share
+into the compiled kernel (``kernel.c``): per step of a loop of three FMUs around two Python
+components, two calls into C and the two Python step functions. The fmi2DoStep calls of step k and the reads that open step k + 1 share
 one kernel call. Wherever no Python component is due, whole steps (evaluation, sample, advance)
 run in the kernel, many at a time (``kernel_steps``): an all-FMU scenario returns to Python only
 at the end, at a failure, and every 65536 steps (so that Ctrl-C is seen). FMI 3.0 FMUs
@@ -45,7 +45,7 @@ __all__ = ["ALGORITHMS", "Master", "count_steps", "split_name", "variables_named
 
 ALGORITHMS = ("gauss-seidel", "jacobi")
 MAX_STEPS = 10**9
-"""Most base steps in a run (about three hours at the Section 5 loop's cost per step)."""
+"""Most base steps in a run (about three hours at 10 us per step)."""
 TIME_RESOLUTION = 1e-6
 """Largest spacing of doubles near the run's times, as a share of the base step (so that
 t_k = start + k step is exact to a millionth of a step)."""
@@ -57,7 +57,7 @@ MAX_RECORD_BYTES = 4 * 2**30
 
 
 def split_name(text: str) -> tuple[str, str]:
-    """``"arm.q[1]"`` -> ``("arm", "q[1]")``; the component name is up to the first dot."""
+    """``"plant.q[1]"`` -> ``("plant", "q[1]")``; the component name is up to the first dot."""
     component, dot, variable = text.strip().partition(".")
     if not dot or not component or not variable:
         raise ValueError(f"'{text}' is not of the form component.variable")
@@ -73,8 +73,8 @@ def whole_steps(span: float, step: float) -> int | None:
 
 def variables_named(components: dict, text: str, side: str, where: str) -> tuple[str, list[str]]:
     """The component and the scalar variables that ``text`` names among its ``side``
-    (``"inputs"`` or ``"outputs"``): ``arm.q[1]`` itself, or ``arm.q[1]``, ``arm.q[2]`` for
-    the array ``arm.q``.
+    (``"inputs"`` or ``"outputs"``): ``plant.q[1]`` itself, or ``plant.q[1]``, ``plant.q[2]`` for
+    the array ``plant.q``.
 
     Raises
     ------
@@ -129,7 +129,7 @@ class Master:
         :class:`~cosim.engine.fmu_base.FmuComponent` and :class:`~cosim.engine.python_component.PythonComponent`
         instances, each with ``period`` as a multiple of ``step``.
     connections : list of (str, str) or (str, str, str)
-        Scalar links ``("arm.q[1]", "controller.q[1]")``, source output first; an optional
+        Scalar links ``("plant.q[1]", "controller.q[1]")``, source output first; an optional
         third item names the link in error messages (default ``connections[i]``).
     start, stop, step : float
         Time span and base step, s.

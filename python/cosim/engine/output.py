@@ -137,7 +137,6 @@ def summary(outcome) -> dict:
         "time": {"start": scenario.time.start, "stop": scenario.time.stop,
                  "step": scenario.time.step, "steps_done": recording.steps},
         "wall_time": recording.wall_time,
-        "metrics": {},
         **outcome.fields,
         "components": _python_summaries(built),
     }

@@ -1,8 +1,8 @@
 """Dotted paths into a scenario document: the one set of rules of ``--set``, campaigns and
 requirements.
 
-A path is dotted keys, ``components.arm.parameters.m1``; a key under a list is its 0-based
-index (``components.fault.parameters.effectiveness.1``). Empty keys (``a..b``, ``a.``) are
+A path is dotted keys, ``components.plant.parameters.mass``; a key under a list is its 0-based
+index (``components.plant.parameters.gains.1``). Empty keys (``a..b``, ``a.``) are
 refused. :func:`get_path` needs every key to exist; :func:`set_path` creates the missing
 mappings on its way (never list elements) and replaces the last key's value.
 

@@ -8,11 +8,12 @@ groups of its distribution's metadata (``pyproject.toml``), found here at first 
     scenario names as ``source: name`` (the engine's own: ``step``, ``ramp``, ``sines``).
 ``cosim.sections``
     ``name = "package.module:OBJECT"``: a :class:`Section`, the interpreter of a top-level
-    scenario section the engine carries without reading it (``metrics:``, ``requirements:``).
+    scenario section the engine carries without reading it.
 
 A section is parsed with the scenario (its errors name ``section.field``), bound to the built
 components before the run (the signals it needs are then recorded), and summarizes the
-recording after the run into fields of ``summary.json``.
+recording after the run into fields of ``summary.json``. The engine names no section: what
+a section computes is ``Outcome.fields[field]``.
 """
 
 from __future__ import annotations
@@ -34,7 +35,8 @@ class Binding(Protocol):
     """Signals (``component.variable``) the section needs recorded."""
 
     def summarize(self, recording) -> dict:
-        """Fields of ``summary.json`` computed from the recording (e.g. ``{"metrics": ...}``)."""
+        """Fields of ``summary.json`` computed from the recording (``{"name": value}``); they
+        reach ``Outcome.fields``."""
 
 
 class Section(Protocol):
@@ -47,7 +49,9 @@ class Section(Protocol):
         """The section's JSON Schema, for ``cosim schema``."""
 
     def bind(self, parsed, scenario, signals: Callable[[str, Any], list[str]]) -> Binding | None:
-        """Bind to a built scenario; ``signals(field, value)`` expands signal names."""
+        """Bind to a built scenario; ``signals(field, value)`` expands signal names. Every
+        installed section is bound, ``parsed`` None when the scenario does not have it (a
+        section may still contribute its summary fields then); None means nothing to do."""
 
 
 def _load(group: str) -> dict[str, Any]:

@@ -35,7 +35,8 @@ class Outcome:
     recording : Recording
         The samples, complete or up to a failure (``recording.error``).
     fields : dict
-        What the plug-ins' sections computed for ``summary.json`` (``metrics``, ...).
+        What the plug-ins' sections computed for ``summary.json``, by field name: what each
+        binding's ``summarize`` returned (``outcome.fields[name]``).
     """
 
     built: Built
@@ -51,11 +52,6 @@ class Outcome:
     def error(self):
         """The :class:`~cosim.engine.errors.RunError` that stopped the run, or None."""
         return self.recording.error
-
-    @property
-    def metrics(self) -> dict[str, float]:
-        """The named figures the sections computed (the indexes (66)-(67), ...)."""
-        return dict(self.fields.get("metrics", {}))
 
     def signals(self) -> dict:
         """The recorded signals by name."""

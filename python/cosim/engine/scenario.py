@@ -7,9 +7,9 @@ errors (unknown field, wrong type, missing field) are reported as
 Python classes (variable names, units, parameter domains) is checked by
 :mod:`cosim.engine.build` before anything runs.
 
-The top-level sections that other packages interpret (``metrics:``, ``requirements:``) are
-carried here unread: each is parsed by its :class:`~cosim.engine.plugins.Section`, found by
-name among the ``cosim.sections`` entry points, and its schema joins :func:`json_schema`.
+The top-level sections that other packages interpret are carried here unread: each is parsed
+by its :class:`~cosim.engine.plugins.Section`, found by name among the ``cosim.sections``
+entry points, and its schema joins :func:`json_schema`.
 """
 
 from __future__ import annotations
@@ -41,7 +41,7 @@ Connection = Annotated[str, AfterValidator(_arrow)]
 
 Value = Union[bool, int, Annotated[float, Field(allow_inf_nan=True)], str, list[Any], dict[str, Any]]
 """A parameter or start value: a number, a bool, a string, a list (arrays, matrices), or a
-mapping (a record: ``nominal: {m1: 4.8}``).
+mapping (a record: ``body: {mass: 4.8}``).
 NaN passes here so that the FMU or the class refuses it by name."""
 
 
@@ -137,7 +137,7 @@ class Scenario(Strict):
 
     @property
     def sections(self) -> dict[str, Any]:
-        """The parsed sections that plug-ins interpret, by name (``metrics``, ...)."""
+        """The parsed sections that plug-ins interpret, by name (those the scenario has)."""
         return self._sections
 
     @field_validator("name")

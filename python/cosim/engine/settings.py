@@ -1,7 +1,7 @@
 """A component's settings: the parameter and start values a scenario gives, as scalars.
 
 A scenario writes an array whole (``q0: [0.1, 0.2]``) and a record as a mapping
-(``nominal: {m1: 4.8}``); an FMU knows scalars (``q0[1]``, ``nominal.m1``).
+(``body: {mass: 4.8}``); an FMU knows scalars (``q0[1]``, ``body.mass``).
 :func:`expand_setting` goes from the first to the second, :func:`join_arrays` back (the SSP
 reader writes a whole array as one list again), and :func:`check_value` converts a value for
 the variable's type.
@@ -52,8 +52,8 @@ def expand_array(name: str, value, known) -> list[tuple[str, object]]:
 
 
 def expand_setting(name: str, value, known) -> list[tuple[str, object]]:
-    """:func:`expand_array`, and a mapping as a record: ``nominal: {m1: 4.8}`` gives
-    ``[("nominal.m1", 4.8)]``.
+    """:func:`expand_array`, and a mapping as a record: ``body: {mass: 4.8}`` gives
+    ``[("body.mass", 4.8)]``.
 
     Raises
     ------

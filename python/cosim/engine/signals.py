@@ -1,8 +1,8 @@
 """Windows and root mean squares of recorded signals: the one window rule of the project.
 
 A window ``(t_from, t_to)`` holds the samples with ``t_from < t <= t_to``; ``None`` leaves a
-side open. It is the window of the paper's indexes (66)-(67), "t > 3 s" up to the stop time
-included, and every requirement and index uses it.
+side open ("t > 3 s" up to the stop time included); every requirement and every figure a
+section computes over a window uses it.
 
 Examples
 --------

@@ -120,7 +120,7 @@ def _tag(element) -> str:
 
 
 def _label(element) -> str:
-    """An element named as in the file: ``ssd:Component 'arm'``."""
+    """An element named as in the file: ``ssd:Component 'plant'``."""
     name = element.get("name")
     return f"{_tag(element)} '{name}'" if name is not None else _tag(element)
 
@@ -394,7 +394,7 @@ def _split_settings(values, variables) -> tuple[dict, dict]:
 
 def _nested(pairs, variables) -> dict:
     """``[("q[1]", 1), ("q[2]", 2)]`` -> ``{"q": [1, 2]}`` when the list covers the whole array;
-    ``nominal.m1`` -> ``{"nominal": {"m1": ...}}``, as a scenario file writes them."""
+    ``body.mass`` -> ``{"body": {"mass": ...}}``, as a scenario file writes them."""
     joined = join_arrays(pairs, variables)
     out = {}
     for name, value in joined:

@@ -16,6 +16,7 @@ import json
 import math
 from pathlib import Path
 
+from cosim.engine import plugins
 from cosim.engine.errors import ScenarioError, exit_code
 from cosim.engine.tables import markdown_table
 
@@ -240,12 +241,18 @@ def _rate_cell(rate: float, goal: float, errors: int) -> str:
     return cell + (f", {errors} not evaluable" if errors else "")
 
 
+def _figures_title() -> str:
+    """What the installed sections call their figures (their ``title``), else ``Metrics``."""
+    titles = [getattr(section, "title", "") for section in plugins.sections().values()]
+    return ", ".join(title for title in titles if title) or "Metrics"
+
+
 def _metric_section(folder: Path, rows, groups) -> list[str]:
     """Box plots and median/max table of each metric per variant."""
     metrics = sorted({k for r in rows for k in r["metrics"]})
     if not metrics:
         return []
-    lines = ["## Metrics (66)-(67) per variant", ""]
+    lines = [f"## {_figures_title()} per variant", ""]
     table = []
     for metric in metrics:
         values = {v: [r["metrics"].get(metric) for r in g if r["status"] == "ok"] for v, g in groups.items()}

@@ -1,4 +1,5 @@
-"""Requirements: named checks on a run's recorded signals and on its metrics (66)-(67).
+"""Requirements: named checks on a run's recorded signals and on the figures its sections
+computed.
 
 A scenario lists its requirements under ``requirements:``; each entry has a ``kind``:
 
@@ -6,12 +7,15 @@ A scenario lists its requirements under ``requirements:``; each entry has a ``ki
 kind              value measured (over the window ``t_from < t <= t_to``)      passes when
 ================  ==========================================================  ===========
 ``bound``         max over the signals and samples of ``|x|``                 value <= max
-``rms``           ``sqrt(mean_n sum_i x_i(n)^2)`` (the form of (66)-(67))     value <= max
+``rms``           ``sqrt(mean_n sum_i x_i(n)^2)``                             value <= max
 ``settling``      time after ``event`` from which every ``|x_i| <= band``     value <= max_time
-``torque_limit``  max over signals of ``max |tau_i| / limit_i`` (fraction)    value <= 1
+``signal_bound``  max over signals of ``measure(x_i) / max_i`` (fraction)     value <= 1
 ``saturation``    fraction of samples with some ``|x_i| > threshold``         value <= max_fraction
-``metric``        ``metrics[metric]``, e.g. ``Ep`` of (66)                    min <= value <= max
+``metric``        a figure of a section (:func:`figures`), e.g. ``Ep``        min <= value <= max
 ================  ==========================================================  ===========
+
+``signal_bound``'s ``measure`` is ``max_abs`` (``max |x_i|``, the default) or ``range``
+(``max x_i - min x_i``), and ``max`` is one bound per signal or one for all.
 
 Every check returns an :class:`Evaluation`: the measured value, the limit, the margin (positive
 or zero when the check passes: a bound met exactly passes) and the verdict ``"pass"``,
@@ -119,7 +123,7 @@ class _Check(BaseModel):
 
     def window(self, time: np.ndarray, start: float | None = None) -> np.ndarray:
         """Boolean mask of the samples with ``t_from < t <= t_to`` (and ``t >= start``): the
-        window rule of the indexes (66)-(67), :func:`cosim.engine.signals.window_mask`."""
+        window rule of the project, :func:`cosim.engine.signals.window_mask`."""
         mask = window_mask(time, self.t_from, self.t_to)
         if start is not None:
             mask &= np.asarray(time) >= start
@@ -245,7 +249,7 @@ class BoundCheck(_MaxCheck):
 
 
 class RmsCheck(_MaxCheck):
-    """``sqrt(1/N sum_n ||x(n)||^2) <= max``: the root mean square of (66)-(67) over the window."""
+    """``sqrt(1/N sum_n ||x(n)||^2) <= max``: the root mean square of the norms over the window."""
 
     kind: Literal["rms"] = "rms"
 
@@ -326,35 +330,42 @@ class SettlingCheck(_SignalCheck):
         return self._result(settle, self.max_time, self.max_time - settle)
 
 
-class TorqueLimitCheck(_SignalCheck):
-    """``|tau_i(t)| <= limit_i``: the value is the peak torque as a fraction of its limit."""
+MEASURES = {"max_abs": lambda x: np.max(np.abs(x), axis=1),
+            "range": lambda x: np.max(x, axis=1) - np.min(x, axis=1)}
+"""What ``signal_bound`` measures of each signal over the window."""
 
-    kind: Literal["torque_limit"] = "torque_limit"
-    limits: list[float] = Field(min_length=1)
+
+class SignalBoundCheck(_SignalCheck):
+    """``measure(x_i) <= max_i`` for each signal: the value is the largest measure as a
+    fraction of its signal's bound (1 is the bound itself)."""
+
+    kind: Literal["signal_bound"] = "signal_bound"
+    measure: Literal["max_abs", "range"] = "max_abs"
+    max: list[float] = Field(min_length=1)
 
     @model_validator(mode="after")
-    def _limits_match(self):
-        if len(self.limits) == 1 and len(self.signals) > 1:
-            object.__setattr__(self, "limits", self.limits * len(self.signals))
-        if len(self.limits) != len(self.signals):
-            raise ValueError(f"{len(self.signals)} signals but {len(self.limits)} limits")
-        if any(not (math.isfinite(v) and v > 0.0) for v in self.limits):
-            raise ValueError(f"limits must be finite and > 0, got {self.limits}")
+    def _bounds_match(self):
+        if len(self.max) == 1 and len(self.signals) > 1:
+            object.__setattr__(self, "max", self.max * len(self.signals))
+        if len(self.max) != len(self.signals):
+            raise ValueError(f"{len(self.signals)} signals but {len(self.max)} bounds in max")
+        if any(not (math.isfinite(v) and v > 0.0) for v in self.max):
+            raise ValueError(f"max must be finite and > 0, got {self.max}")
         return self
 
     @model_validator(mode="before")
     @classmethod
-    def _one_limit(cls, data):
-        if isinstance(data, dict) and isinstance(data.get("limits"), (int, float)):
-            data = {**data, "limits": [data["limits"]]}
+    def _one_bound(cls, data):
+        if isinstance(data, dict) and isinstance(data.get("max"), (int, float)):
+            data = {**data, "max": [data["max"]]}
         return data
 
     def evaluate(self, recorded: dict, time: np.ndarray, metrics: dict) -> Evaluation:
-        """Largest ``max |tau_i| / limit_i`` against 1."""
+        """Largest ``measure(x_i) / max_i`` against 1."""
         x, mask, verdict = self.judged_samples(recorded, time, 1.0)
         if verdict is not None:
             return verdict
-        usage = float(np.max(np.max(np.abs(x), axis=1) / np.asarray(self.limits)))
+        usage = float(np.max(MEASURES[self.measure](x) / np.asarray(self.max)))
         return self._result(usage, 1.0, 1.0 - usage)
 
 
@@ -379,7 +390,8 @@ class SaturationCheck(_SignalCheck):
 
 
 class MetricCheck(_Check):
-    """A bound on a metric of the run, e.g. ``Ep`` or ``Etau`` of (66)-(67): ``min <= value <= max``."""
+    """A bound on a figure a section of the run computed (:func:`figures`, e.g. ``Ep``):
+    ``min <= value <= max``."""
 
     kind: Literal["metric"] = "metric"
     metric: str = Field(min_length=1)
@@ -395,11 +407,11 @@ class MetricCheck(_Check):
         return self
 
     def window_label(self) -> str:
-        """A metric has the window of the scenario's ``metrics:`` section."""
+        """A figure has the window of the section that computed it."""
         return "metrics window"
 
     def evaluate(self, recorded: dict, time: np.ndarray, metrics: dict) -> Evaluation:
-        """The metric against its bound(s); the margin is the distance to the nearer bound."""
+        """The figure against its bound(s); the margin is the distance to the nearer bound."""
         limit = self.max if self.max is not None else self.min
         if self.metric not in metrics:
             known = ", ".join(sorted(metrics)) or "none"
@@ -427,7 +439,7 @@ def _unique_names(requirements: list) -> list:
 
 
 Requirement = Annotated[
-    Union[BoundCheck, RmsCheck, SettlingCheck, TorqueLimitCheck, SaturationCheck, MetricCheck],
+    Union[BoundCheck, RmsCheck, SettlingCheck, SignalBoundCheck, SaturationCheck, MetricCheck],
     Field(discriminator="kind"),
 ]
 """One requirement: the union of the kinds, chosen by the ``kind`` field."""
@@ -472,7 +484,7 @@ class RequirementsSection:
     def json_schema(self) -> dict:
         """The section's JSON Schema."""
         schema = _ADAPTER.json_schema()
-        schema["description"] = ("Named checks on recorded signals and metrics, evaluated by "
+        schema["description"] = ("Named checks on recorded signals and the sections' figures, evaluated by "
                                  "`cosim verify` and `cosim sweep` (docs/verification.md).")
         return schema
 
@@ -485,7 +497,7 @@ SECTION = RequirementsSection()
 """The ``requirements`` section interpreter."""
 
 
-KINDS = ("bound", "rms", "settling", "torque_limit", "saturation", "metric")
+KINDS = ("bound", "rms", "settling", "signal_bound", "saturation", "metric")
 """The ``kind`` values of the requirement union."""
 
 
@@ -501,13 +513,30 @@ def evaluate_all(requirements, recorded: dict, time, metrics: dict, scenario: di
     time : ndarray
         Sample times, s.
     metrics : dict of str to float
-        The run's metrics (e.g. the indexes (66)-(67)).
+        The figures of the run's sections (:func:`figures`).
     scenario : dict, optional
         The scenario the run used, to resolve path references (``settling.event``).
     """
     time = np.asarray(time, dtype=float)
     bound = [r.bind(scenario or {}) for r in requirements]
     return [r.evaluate(recorded, time, metrics) for r in bound]
+
+
+def figures(fields: dict) -> dict:
+    """The named figures of a run: every summary field of its sections that maps names to
+    numbers (or None, a figure without a sample), merged, by name.
+
+    Examples
+    --------
+    >>> figures({"metrics": {"Ep": 0.01, "Etau": None}, "metrics_window": [3.0, 20.0]})
+    {'Ep': 0.01, 'Etau': None}
+    """
+    out = {}
+    for value in fields.values():
+        if isinstance(value, dict) and all(
+                v is None or (isinstance(v, (int, float)) and not isinstance(v, bool)) for v in value.values()):
+            out.update(value)
+    return out
 
 
 def run_passed(row: dict) -> bool:

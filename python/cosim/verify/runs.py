@@ -18,7 +18,7 @@ from cosim.engine.output import json_safe
 from cosim.engine.paths import set_path
 
 from .plan import RunSpec
-from .requirements import evaluate_all
+from .requirements import evaluate_all, figures
 from .shipping import unpack_fmus
 
 
@@ -33,7 +33,7 @@ class RunDigest:
     signals : dict of str to ndarray
         Recorded signals by name (``controller.e[1]``).
     metrics : dict of str to float
-        The run's metrics (the indexes (66)-(67) when the scenario asks for them).
+        The figures the run's sections computed (:func:`~cosim.verify.requirements.figures`).
     status : str
         ``"ok"`` or ``"failed"``.
     reason : str
@@ -87,14 +87,14 @@ def run_scenario_document(document: dict, file: Path) -> RunDigest:
     """The project's run function: validate, build and run a scenario document with the master.
 
     The scenario's ``requirements`` are left to the campaign (they are evaluated where the run
-    ran); the metrics are those the scenario's ``metrics:`` section names, (66)-(67).
+    ran); the figures are those of the sections (:func:`~cosim.verify.requirements.figures`).
     """
     from cosim.engine.run import run
 
     document = {k: v for k, v in document.items() if k != "requirements"}
     outcome = run(document, file=file)
     reason = "" if outcome.error is None else str(outcome.error)
-    return RunDigest(outcome.recording.time, outcome.signals(), outcome.metrics, outcome.status, reason)
+    return RunDigest(outcome.recording.time, outcome.signals(), figures(outcome.fields), outcome.status, reason)
 
 
 def check_scenario_document(document: dict, file: Path) -> None:
