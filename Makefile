@@ -42,7 +42,7 @@ BINARIES3 = $(BUILD)/lib3/%.so $(if $(HAVE_MINGW),$(BUILD)/win64-3/%.dll)
 DRIVERS := $(BUILD)/driver/fmi_driver $(if $(HAVE_MINGW),$(BUILD)/driver/fmi_driver.exe)
 KERNEL  := python/cosim/engine/_kernel$(shell $(PYTHON) -c "import sysconfig; print(sysconfig.get_config_var('EXT_SUFFIX'))")
 
-.PHONY: all venv fmus docs drivers interop kernel asan run test paper benchmarks clean FORCE
+.PHONY: all venv fmus docs drivers interop kernel asan run test test-fast paper benchmarks clean FORCE
 
 all: fmus kernel
 
@@ -164,6 +164,10 @@ run: $(STAMP) fmus kernel
 
 test: $(STAMP) fmus kernel asan drivers
 	$(VENV)/bin/pytest -q
+
+# The edit loop: every package's tests but the slow ones and those needing external FMU tools.
+test-fast: $(STAMP) fmus kernel
+	$(VENV)/bin/pytest -q -m "not slow and not fmu_tools"
 
 paper: $(STAMP) fmus kernel
 	$(PY) -m cosim.aftc.paper --out reports/paper --scenarios scenarios

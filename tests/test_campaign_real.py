@@ -19,6 +19,9 @@ from conftest import ROOT, fmu_file
 from cosim.verify.store import CampaignTable
 from cosim.verify.sweep import run_campaign
 
+pytestmark = pytest.mark.slow
+
+
 STOP = 6.0
 
 

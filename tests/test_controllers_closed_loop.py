@@ -10,7 +10,7 @@ import pytest
 from support.closed_loop import simulate
 from cosim.aftc.controllers import CONTROLLERS
 
-pytestmark = pytest.mark.filterwarnings("ignore:Anftsmc.*violates a > b:UserWarning")
+pytestmark = [pytest.mark.slow, pytest.mark.filterwarnings("ignore:Anftsmc.*violates a > b:UserWarning")]
 
 T_END = 12.0   # 4 s of faulty operation
 

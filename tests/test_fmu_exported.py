@@ -40,6 +40,9 @@ import test_fmu_arm as arm_cases  # noqa: E402
 import test_fmu_drive as drive_cases  # noqa: E402
 import test_fmu_fault as fault_cases  # noqa: E402
 
+pytestmark = pytest.mark.fmu_tools
+
+
 AGREEMENT = 1e-9
 TIGHT = 1e-12                           # exported FMUs: setup tolerance of the comparisons
 HAND_TIGHT = {"rtol": 1e-12, "atol": 1e-14}   # hand-written TwoLinkArm: the same, as parameters

@@ -14,6 +14,9 @@ import pytest
 
 from conftest import MODELS, ROOT
 
+pytestmark = pytest.mark.slow
+
+
 SEEDS = (1, 2, 3, 4)
 ITERATIONS = 20_000
 FUZZERS = ROOT / "fmus" / "build" / "asan"

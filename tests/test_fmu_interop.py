@@ -28,6 +28,9 @@ import pytest
 
 from conftest import DIST
 
+pytestmark = pytest.mark.fmu_tools
+
+
 CACHE = Path(os.environ.get("FMI_SIM_CACHE", Path.home() / ".cache" / "aftc-cosim" / "fmi-sim-0.7.0"))
 STOP, STEP = 2.0, 1e-3
 AGREEMENT = {"co-simulation": 1e-10, "model-exchange": 1e-9}

@@ -26,6 +26,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from conftest import PLANTS, fmu_file  # noqa: E402
 
+pytestmark = pytest.mark.fmu_tools
+
+
 H_NS = 1_000_000          # communication step, ns (libcosim's integer time)
 H = H_NS * 1e-9
 AGREEMENT = 1e-9

@@ -47,6 +47,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from conftest import ROOT  # noqa: E402
 
+pytestmark = pytest.mark.fmu_tools
+
+
 H_NS = 1_000_000           # libcosim's step, ns
 H = 0.001                  # the scenario's step, s
 STEPS = 20_000

@@ -27,6 +27,9 @@ from support.fmi_ctypes_run import CASES
 from support.fmu_helpers import model_description, unzipped
 from test_fmu_symbols import fmi2_function_names
 
+pytestmark = pytest.mark.fmu_tools
+
+
 DRIVERS = ROOT / "fmus" / "build" / "driver"
 WINE_PREFIX = ROOT / "fmus" / "build" / "wine"
 AGREEMENT = 1e-12

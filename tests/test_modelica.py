@@ -28,6 +28,9 @@ from support.modelica_helpers import (
     simulate_example,
 )
 
+pytestmark = pytest.mark.fmu_tools
+
+
 MODELS = {
     "AFTC.Robots.TwoLinkArm": PACKAGE / "Robots" / "TwoLinkArm.mo",
     "AFTC.Actuators.HarmonicDrive": PACKAGE / "Actuators" / "HarmonicDrive.mo",

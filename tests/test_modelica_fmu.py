@@ -18,6 +18,9 @@ import pytest
 from conftest import fmu_file
 from support.modelica_helpers import BENCHES, ModelExchangeRun, simulate_example
 
+pytestmark = pytest.mark.fmu_tools
+
+
 TOLERANCE = 1e-6
 
 

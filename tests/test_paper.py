@@ -11,6 +11,8 @@ import pytest
 from cosim.aftc import paper
 from support.study_helpers import make_run as _run
 
+pytestmark = pytest.mark.slow
+
 
 def test_ranking_says_whether_aftc_ism_is_best():
     runs = [_run("AFTC-ISM", indexes={"Ep": 1.0, "Ev": 1.0, "Es": 1.0, "Etau": 30.0}),

@@ -13,6 +13,8 @@ from cosim.aftc.compare import run_scenario
 from cosim.aftc.ensembles import Sample, compare, perturbations
 from conftest import ROOT
 
+pytestmark = pytest.mark.slow
+
 
 def steps_between(a: float, b: float) -> int:
     """How many representable doubles separate a and b, counted with nextafter."""

@@ -12,6 +12,9 @@ import yaml
 from cosim.aftc import section6_map
 from conftest import ROOT
 
+pytestmark = pytest.mark.slow
+
+
 CAMPAIGN = ROOT / "scenarios" / "campaigns" / "section6_map.yaml"
 SCENARIO = ROOT / "scenarios" / "section6" / "aftc_ism.yaml"
 

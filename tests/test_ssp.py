@@ -391,6 +391,7 @@ def compare(name: str, theirs: np.ndarray, ours: dict, names: list[str]) -> floa
     return float(worst.max())
 
 
+@pytest.mark.fmu_tools
 def test_libcosim_runs_the_archive_like_our_jacobi_master(tmp_path):
     """libcosim's sample after step k (t_(k+1)) against our sample at t_(k+1): 1e-9."""
     ssp = export(tmp_path, f"time.stop={STOP}")
@@ -453,6 +454,7 @@ def consistent_starts(scenario: Path) -> list[str]:
             for (dst, variable), (src, output) in built.master.links.items()]
 
 
+@pytest.mark.fmu_tools
 @pytest.mark.filterwarnings("ignore:metrics.window starts at 3 s")
 def test_section5_loop_in_libcosim_is_within_the_loops_own_rounding_spread(tmp_path):
     """The all-FMU AFTC-ISM loop of Section 5, exported and run in libcosim, against cosim's
