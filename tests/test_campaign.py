@@ -321,6 +321,7 @@ def expected_row(row: dict) -> dict:
             "Ep": float(np.sqrt(np.mean(e[t > 3.0] ** 2)))}
 
 
+@pytest.mark.slow
 def test_two_workers_give_the_same_table_as_one(tmp_path, dask_cluster):
     path = write_campaign(tmp_path, runs=6, sleep=0.02)
     with LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=":0") as single, \
@@ -420,6 +421,7 @@ def test_interrupt_then_resume_recomputes_nothing_finished(tmp_path, dask_cluste
         store.close()
 
 
+@pytest.mark.slow
 def test_killing_a_worker_mid_campaign_still_stores_every_run_once(tmp_path):
     path = write_campaign(tmp_path, runs=5, sleep=0.25)
     killed = []

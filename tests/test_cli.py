@@ -137,6 +137,7 @@ def test_progress_bar_only_on_a_terminal_for_long_runs():
     assert not cli.show_progress(Terminal(), 200_000, 5, disabled=True)
 
 
+@pytest.mark.slow
 def test_console_script_exit_codes_and_no_traceback(tmp_path):
     """The installed `cosim` script: 2 for a bad scenario or command line, one line, no traceback;
     no progress output when stderr is not a terminal."""

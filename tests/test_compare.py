@@ -82,6 +82,7 @@ def compared(tmp_path_factory):
     return main_compare(argv), out
 
 
+@pytest.mark.slow
 def test_compare_writes_table_2_and_figures(compared):
     code, out = compared
     assert code == 0
@@ -96,6 +97,7 @@ def test_compare_writes_table_2_and_figures(compared):
         assert (out / name).stat().st_size > 0, name
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("key, rtol", [("fibc", {"Ep": 1e-4, "Ev": 1e-4, "Etau": 1e-4}),
                                        ("aftc_ism", {"Ep": 0.2, "Ev": 0.01, "Etau": 0.01})])
 def test_co_simulated_indexes_match_the_independent_loop(compared, key, rtol):

@@ -17,6 +17,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 from fmpy import simulate_fmu
 from scipy.integrate import solve_ivp
 
@@ -132,6 +133,7 @@ def check_algebraic_outputs(arm: ArmModel, out, u, dist: dict | None):
 SECTION5_DIST = dict(amp=(2.0, 1.0), omega=(1.0, 2.0), amp_hf=0.5, omega_hf=628.3185307179587)
 
 
+@pytest.mark.slow
 def test_section5_cosimulation_matches_scipy_over_20_s():
     """Section 5 defaults, disturbance on, q(0) = [1, 1]: |q_FMU - q_scipy| < 1e-7 rad to 20 s.
 
@@ -252,6 +254,7 @@ def test_model_exchange_derivatives_match_equation_1():
     assert worst < 1e-13
 
 
+@pytest.mark.slow
 def test_model_exchange_cvode_matches_scipy():
     """ME under fmpy's CVODE (BDF, rtol 1e-10) agrees with scipy over 20 s to 1e-7 rad.
 

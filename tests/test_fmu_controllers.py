@@ -212,6 +212,7 @@ def ulp_runs(section: str, law: str, steps=tuple(n for n in range(-8, 9) if n)) 
     return runs
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("section", SECTIONS)
 @pytest.mark.parametrize("law", LAWS)
 def test_all_fmu_scenario_metrics_match_the_python_scenario(section, law):

@@ -202,6 +202,7 @@ run_campaign({campaign!r}, {out!r}, run=stand_in_run, workers=1, progress=False)
 """
 
 
+@pytest.mark.slow
 def test_a_second_sweep_into_a_folder_in_use_is_refused(tmp_path, private_tmp):
     first = write_campaign(tmp_path / "first", runs=3, sleep=0.3, grid=None)
     second = write_campaign(tmp_path / "second", runs=2, grid=None, seed=99)

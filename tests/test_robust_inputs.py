@@ -48,6 +48,7 @@ BROKEN = {
 }
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("kind", sorted(BROKEN))
 def test_a_broken_fmu_is_refused_by_run_naming_component_and_file(tmp_path, kind):
     fmu = broken_fmu(tmp_path, kind)
@@ -73,6 +74,7 @@ def test_a_broken_fmu_is_refused_by_compare(tmp_path, kind, capsys):
     assert f"components.arm.fmu: {fmu.name} " in line and BROKEN[kind] in line
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("kind", ["no_fmi2"])
 def test_a_broken_fmu_is_refused_by_sweep_before_any_run(tmp_path, kind):
     """The binary that loads but exports nothing can only be found by loading it: the sweep

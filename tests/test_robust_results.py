@@ -87,6 +87,7 @@ def test_a_sweep_into_a_folder_held_by_a_run_is_refused(tmp_path):
     assert not (out / "campaign.sqlite").exists()
 
 
+@pytest.mark.slow
 def test_a_killed_holder_leaves_the_folder_free_and_without_an_old_summary(tmp_path):
     """SIGKILL cannot be handled: the lock goes with the process, and the folder holds no
     summary.json (the older run's was removed before the first step), so no reader takes the
@@ -107,6 +108,7 @@ def test_a_killed_holder_leaves_the_folder_free_and_without_an_old_summary(tmp_p
     assert strict_json(out / "summary.json")["status"] == "ok"
 
 
+@pytest.mark.slow
 def test_a_run_replaces_an_older_finished_run_whole(tmp_path):
     """A second run into a folder holding a finished one: the older files are gone before the
     first step, so a run that then fails leaves only its own files."""
@@ -317,6 +319,7 @@ def test_a_signal_while_the_results_are_written_is_held_until_they_are(tmp_path,
     assert rows(out / "timeseries.csv")[1].shape[0] == 201
 
 
+@pytest.mark.slow
 def test_sigterm_stops_a_sweep_like_ctrl_c_and_closes_its_workers(tmp_path):
     import psutil
     scenario = gated_scenario(tmp_path / "s", action="wait", at=0.05, stop=0.1)
