@@ -158,6 +158,7 @@ def test_section5_cosimulation_matches_scipy_over_20_s():
     check_algebraic_outputs(arm, out, u, SECTION5_DIST)
 
 
+@pytest.mark.slow
 def test_coriolis_as_printed_matches_scipy():
     """`coriolisAsPrinted=true` integrates (53) as printed (ArmModel(coriolis_as_printed=True))."""
     arm = ArmModel(coriolis_as_printed=True)

@@ -180,6 +180,7 @@ cluster.close()
 """
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("dashboard", [False, True])
 def test_the_local_cluster_listens_on_loopback_only(private_tmp, dashboard):
     """In a process of its own, so that only this cluster's sockets are seen."""
