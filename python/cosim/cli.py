@@ -61,6 +61,12 @@ def parser() -> argparse.ArgumentParser:
     export.add_argument("--out", type=Path, required=True, metavar="FILE.ssp")
     export.add_argument("--set", dest="overrides", action="append", default=[],
                         metavar="PATH=VALUE")
+    maestro = commands.add_parser("export-maestro", help="write an all-FMU scenario as a folder "
+                                  "Maestro 2 runs (spec.mabl and its FMUs)")
+    maestro.add_argument("scenario", type=Path)
+    maestro.add_argument("--out", type=Path, required=True, metavar="DIR")
+    maestro.add_argument("--set", dest="overrides", action="append", default=[],
+                         metavar="PATH=VALUE")
     info = commands.add_parser("info", help="describe an FMU's variables and dependencies")
     info.add_argument("fmu", type=Path)
     commands.add_parser("schema", help="print the scenario JSON Schema")
@@ -92,7 +98,7 @@ def _dispatch(argv: list) -> int:
         return getattr(importlib.import_module(module), function)(argv[1:])
     args = parser().parse_args(argv)
     handlers = {"run": _run, "validate": _validate, "info": _info, "schema": _schema,
-                "export-ssp": _export_ssp}
+                "export-ssp": _export_ssp, "export-maestro": _export_maestro}
     try:
         code = handlers[args.command](args)
     except ScenarioError as err:
@@ -175,6 +181,15 @@ def _export_ssp(args) -> int:
     from .engine.ssp import export
     out = export(args.scenario, args.out, args.overrides)
     print(f"{args.scenario}: written to {out}")
+    return EXIT_OK
+
+
+def _export_maestro(args) -> int:
+    """``cosim export-maestro``: the scenario as a MaBL specification and its FMUs."""
+    from .engine.maestro import export
+    out = export(args.scenario, args.out, args.overrides)
+    print(f"{args.scenario}: written to {out} (run: cd {out} && java -jar maestro.jar "
+          "interpret spec.mabl -output results)")
     return EXIT_OK
 
 
