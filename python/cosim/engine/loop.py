@@ -235,6 +235,12 @@ class Schedule:
         # The FMU reads that open step k + 1 run in the same kernel call as step k's
         # fmi2DoStep calls; their failures are reported at t_k + h.
         first = self._fuse(lead[0])
+        self.evaluate_first = None
+        if master.initialization == "zero":  # step 0 without the snapshot: every input reads 0.0
+            items0 = [item for item in items[0] if not _is_snapshot(item)]
+            lead0 = self._leading_ops(items0)
+            first = self._fuse(lead0)
+            self.evaluate_first = _closures(self._fuse(items0[len(lead0):]))
         evaluate = [self._fuse(group[len(lead[r]):]) for r, group in enumerate(items)]
         advance = [self._fuse(self._due(advance, r) + [replace(op, time_offset=master.step)
                                                       for op in lead[(r + 1) % self.cycle]])
@@ -326,6 +332,9 @@ class Schedule:
         """Stretches of FMU-only steps in ``kernel_steps``, each other step in Python."""
         whole, base, evaluate = self.whole, self.data.ctypes.data, self.whole.segments[1]
         k = first
+        if k == 0 and self.evaluate_first is not None:
+            self._python_steps(0, 1)
+            k = 1
         while k < end:
             try:
                 k, self.row = whole.run(base, k, self.row, min(end, k + CHUNK))
@@ -353,7 +362,8 @@ class Schedule:
                 if k == 0:
                     for op in self.first:
                         op(t)
-                for op in evaluate[k % cycle]:
+                for op in (self.evaluate_first if k == 0 and self.evaluate_first is not None
+                           else evaluate[k % cycle]):
                     op(t)
                 if k % every == 0 or k == n:
                     record(values, slots, width, data, row)  # a row of self.data
@@ -379,6 +389,11 @@ def sample_buffer(rows: int, width: int) -> np.ndarray:
         return np.empty((rows, width))
     memory = mmap.mmap(-1, size, flags=mmap.MAP_PRIVATE | mmap.MAP_ANONYMOUS | mmap.MAP_POPULATE)
     return np.frombuffer(memory, dtype=np.float64).reshape(rows, width)
+
+
+def _is_snapshot(item) -> bool:
+    """True for the Jacobi snapshot op."""
+    return isinstance(item, Op) and item.fields.get("kind") == OP_SNAPSHOT
 
 
 def _closures(parts) -> list:

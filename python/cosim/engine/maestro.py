@@ -37,7 +37,8 @@ TYPES = {"Real": ("real", "setReal"), "Integer": ("int", "setInteger"),
 
 
 def export(source, out, overrides=(), file=None) -> Path:
-    """Write the scenario ``source`` as a Maestro folder ``out`` (spec.mabl and resources/).
+    """Write the scenario ``source`` as a Maestro folder ``out`` (spec.mabl and resources/),
+    stepped as with ``--set algorithm=jacobi``.
 
     Raises
     ------
@@ -49,7 +50,7 @@ def export(source, out, overrides=(), file=None) -> Path:
     from .run import read
     from .scenario import parse
 
-    document, path = read(source, overrides, file)
+    document, path = read(source, [*overrides, "algorithm=jacobi"], file)
     scenario = parse(document, str(path))
     for name, component in scenario.components.items():
         if component.kind != "fmu":
@@ -65,7 +66,7 @@ def export(source, out, overrides=(), file=None) -> Path:
             raise ScenarioError(f"components.{name}.period", "differs from time.step: Maestro's "
                                 "fixed-step algorithm steps every FMU at the base step", str(path))
     files = _resources(master)
-    text = Specification(master, files, getattr(scenario, "initialization", "start")).text()
+    text = Specification(master, files, scenario.initialization).text()
     _write_folder(Path(out), text, files)
     return Path(out)
 
@@ -227,7 +228,7 @@ class Specification:
         """What the scenario's ``initialization`` does before the first step."""
         names = list(self.master.components)
         if self.initialization == "propagate":
-            self.emit(f"int pass = 0;")
+            self.emit("int pass = 0;")
             self.emit(f"while (pass < {len(names)}) {{")
             for name in names:
                 self.read(name, 2)
@@ -235,12 +236,6 @@ class Specification:
                 self.set_inputs(name, 2)
             self.emit("pass = pass + 1;", 2)
             self.emit("}")
-        elif self.initialization == "maestro":
-            for name in names:
-                self.read(name, 1)
-            for name in self.master.order:
-                self.set_inputs(name, 1)
-                self.read(name, 1)
 
     def loop(self) -> None:
         """Per step: read every output, record, set every connected input, step every FMU."""

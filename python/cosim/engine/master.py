@@ -36,6 +36,7 @@ import math
 import numpy as np
 
 from .errors import RunError, ScenarioError
+from . import initialization as initial
 from .interrupts import interruption
 from .loop import Schedule
 from .recording import Recording
@@ -103,6 +104,8 @@ class Master:
         Outputs to record (default: every output of every component).
     record_every : int
         Record every this many base steps (the final sample is always recorded).
+    initialization : {"start", "propagate", "zero"}
+        What connected inputs hold in the first step (:mod:`cosim.engine.initialization`).
 
     Raises
     ------
@@ -112,9 +115,11 @@ class Master:
     """
 
     def __init__(self, components, connections, start, stop, step, algorithm="gauss-seidel",
-                 record=None, record_every=1):
+                 record=None, record_every=1, initialization="start"):
         if algorithm not in ALGORITHMS:
             raise ScenarioError("algorithm", f"must be one of {', '.join(ALGORITHMS)}")
+        initial.check(initialization, algorithm)
+        self.initialization = initialization
         self.components = {}
         for component in components:
             if component.name in self.components:
@@ -288,6 +293,7 @@ class Master:
                     component.instantiate(self.start)
                 else:
                     component.instantiate(self.start, component.period * self.step)
+            initial.before_first_step(self)
             plan = Schedule(self)
         except ScenarioError:
             self.close()

@@ -129,6 +129,11 @@ class Scenario(Strict):
     algorithm: Literal["gauss-seidel", "jacobi"] = Field(
         "gauss-seidel", description="gauss-seidel: a feedthrough chain passes a value within "
                                     "the step; jacobi: every link adds one step of delay.")
+    initialization: Literal["start", "propagate", "zero"] = Field(
+        "start", description="What connected inputs hold in the first step: start: their start "
+                             "values; propagate: the initial outputs passed through the "
+                             "connections (libcosim); zero: 0.0 (FMPy's SSP simulation, jacobi "
+                             "only).")
     components: dict[str, Component] = Field(min_length=1)
     connections: list[Connection] = Field(default_factory=list, description=(
         "`src.output -> dst.input`; `src.q -> dst.q` connects whole arrays element by element."))
