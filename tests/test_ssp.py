@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import subprocess
 import sys
 import zipfile
@@ -219,10 +220,14 @@ def test_unsupported_ssp_features_are_refused_in_one_line(tmp_path, feature):
 
 
 def test_a_bad_parameter_in_an_archive_names_the_component(tmp_path):
-    """The FMU's refusal of a value from the archive reaches the user as for a YAML file."""
+    """The FMU's refusal of a value from the archive (a component's binding, the system's
+    parameter set left out) reaches the user as for a YAML file."""
+    system_set = re.compile(r'\s*<ssd:ParameterBindings>\s*<ssd:ParameterBinding source="[^"]*" />'
+                            r'\s*</ssd:ParameterBindings>')
     ssp = rewritten(export(tmp_path), tmp_path,
-                    lambda t: t.replace('<ssv:Parameter name="Tlag[1]">\n                    <ssv:Real value="0.02" />',
-                                        '<ssv:Parameter name="Tlag[1]">\n                    <ssv:Real value="-1.0" />'))
+                    lambda t: system_set.sub("", t, count=1).replace(
+                        '<ssv:Parameter name="Tlag[1]">\n                    <ssv:Real value="0.02" />',
+                        '<ssv:Parameter name="Tlag[1]">\n                    <ssv:Real value="-1.0" />'))
     result = cosim("validate", ssp)
     assert result.returncode == 2 and len(result.stderr.strip().splitlines()) == 1
     assert f"{ssp}: components.drive" in result.stderr and "Tlag[1]" in result.stderr

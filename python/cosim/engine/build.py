@@ -105,7 +105,8 @@ def _build(scenario: Scenario, file: Path) -> Built:
     if scenario.record.interval is not None:
         every = multiple_of_step("record.interval", scenario.record.interval, step)
     master = Master(components, connections, scenario.time.start, scenario.time.stop, step,
-                    scenario.algorithm, record, every, scenario.initialization)
+                    scenario.algorithm, record, every, scenario.initialization,
+                    scenario.time.clock)
     return Built(scenario, file, master, bindings)
 
 

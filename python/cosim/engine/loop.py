@@ -17,6 +17,7 @@ from operator import itemgetter
 
 import numpy as np
 
+from . import clock
 from .errors import RunError
 from .interrupts import interruption
 from .kernel import (
@@ -248,6 +249,11 @@ class Schedule:
         self.first = _closures(first)
         self.evaluate = [_closures(parts) for parts in evaluate]
         self.advance = [_closures(parts) for parts in advance]
+        self.times = None  # a clock other than t0 + k h: the table of t_k, and the doStep ops
+        if master.clock != "product":
+            self.times = clock.times(master.clock, master.start, master.step,
+                                     master.n_steps + 1 + max(c.period for c in components))
+            self.step_fields = clock.step_fields(master.clock, advance)
         self.whole = WholeSteps(_only_segment(first), [_only_segment(p) for p in evaluate],
                                 [_only_segment(p) for p in advance], self.values,
                                 self.snapshot if self.jacobi else self.values, master.start,
@@ -309,21 +315,22 @@ class Schedule:
         except RunError as err:
             error = err
         except KeyboardInterrupt as err:
-            t = master.start + self.k * master.step
-            error = RunError("master", "run", t, interruption(err))
+            t = master.start + self.k * master.step if self.times is None else self.times[self.k]
+            error = RunError("master", "run", float(t), interruption(err))
         finally:
             if bar is not None:
                 bar.close()
         wall = wallclock.perf_counter() - began
         rec = self.data[: self.row]
         sample_k = np.append(np.arange(0, n + 1, every), [n] if n % every else [])
-        times = master.start + sample_k[: self.row] * master.step
+        times = (master.start + sample_k[: self.row] * master.step if self.times is None
+                 else self.times[sample_k[: self.row].astype(int)])
         return Recording(times, master.record_names, rec, error, wall, min(self.k, n))
 
     def _steps(self, first: int, end: int) -> None:
         """Base steps ``first`` .. ``end - 1`` (the last one, k = n, without fmi2DoStep):
         in C where only FMUs are due, one by one in Python otherwise."""
-        if self.whole.any:
+        if self.whole.any and self.times is None:
             self._whole_steps(first, end)
         else:
             self._python_steps(first, end)
@@ -358,7 +365,7 @@ class Schedule:
         k = first
         try:
             for k in range(first, end):
-                t = t0 + k * h
+                t = t0 + k * h if self.times is None else float(self.times[k])
                 if k == 0:
                     for op in self.first:
                         op(t)
@@ -370,6 +377,8 @@ class Schedule:
                     row += 1
                 if k == n:
                     break
+                if self.times is not None:
+                    clock.set_steps(self.step_fields[k % cycle], self.times, k)
                 for op in advance[k % cycle]:
                     op(t)
             else:

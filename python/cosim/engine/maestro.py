@@ -62,6 +62,9 @@ def export(source, out, overrides=(), file=None) -> Path:
         if component.fmi_version != 2:
             raise ScenarioError(f"components.{name}.fmu", "is an FMI 3.0 FMU: the Maestro export "
                                 "writes FMI 2.0 specifications only", str(path))
+        if scenario.time.clock != "product":
+            raise ScenarioError("time.clock", "the Maestro export computes t_k = t0 + k step "
+                                "(clock: product)", str(path))
         if component.period != 1:
             raise ScenarioError(f"components.{name}.period", "differs from time.step: Maestro's "
                                 "fixed-step algorithm steps every FMU at the base step", str(path))

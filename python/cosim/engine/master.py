@@ -106,6 +106,8 @@ class Master:
         Record every this many base steps (the final sample is always recorded).
     initialization : {"start", "propagate", "zero"}
         What connected inputs hold in the first step (:mod:`cosim.engine.initialization`).
+    clock : {"product", "nanoseconds", "sum"}
+        How t_k is computed (:mod:`cosim.engine.clock`).
 
     Raises
     ------
@@ -115,11 +117,12 @@ class Master:
     """
 
     def __init__(self, components, connections, start, stop, step, algorithm="gauss-seidel",
-                 record=None, record_every=1, initialization="start"):
+                 record=None, record_every=1, initialization="start", clock="product"):
         if algorithm not in ALGORITHMS:
             raise ScenarioError("algorithm", f"must be one of {', '.join(ALGORITHMS)}")
         initial.check(initialization, algorithm)
         self.initialization = initialization
+        self.clock = clock
         self.components = {}
         for component in components:
             if component.name in self.components:

@@ -57,6 +57,9 @@ class TimeSpan(Strict):
     start: float = Field(0.0, description="Start time, s.")
     stop: float = Field(description="Stop time, s; a multiple of `step` after `start`.")
     step: float = Field(gt=0, description="Base communication step, s.")
+    clock: Literal["product", "nanoseconds", "sum"] = Field(
+        "product", description="How t_k is computed: product: t0 + k step; nanoseconds: in "
+                               "whole nanoseconds (libcosim); sum: t + step at each step (FMPy).")
 
     @model_validator(mode="after")
     def _stop_after_start(self):

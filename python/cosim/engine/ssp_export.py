@@ -6,7 +6,12 @@
   (outputs, parameters and connected inputs, each with its type and unit), the scalar
   connections, the units the connectors use, and the default experiment (start and stop
   time);
-- the parameter and start values, inline as one parameter set per component;
+- the parameter and start values, inline as one parameter set per component (libcosim reads
+  these), and again as one parameter set of the system, ``resources/<name>.ssv``, each named
+  ``component.variable`` (the form FMPy's ``simulate_ssp`` takes as its ``parameter_set``);
+  every bound variable has a connector (an unconnected input with a value: kind ``parameter``,
+  since nothing drives it: FMPy's SSP simulation sets every ``input`` connector from its
+  connection at each step, 0.0 when it has none);
 - the base step and the components' periods in the annotations libcosim reads
   (``com.opensimulationplatform``: ``osp:FixedStepAlgorithm baseStepSize``,
   ``osp:StepSizeHint``);
@@ -52,8 +57,36 @@ def export(source, out, overrides=(), file=None) -> Path:
     built = build(scenario, path)
     resources = _resources(built)
     root = _description(document, scenario, built, resources)
+    member = f"resources/{scenario.name}.ssv"
+    values = _system_parameter_set(scenario.name, built)
+    if len(values.find(qname(SSV, "Parameters"))):
+        _system_binding(root, member)
+        resources = {**resources, "": (member, values)}
     _write_archive(Path(out), root, resources)
     return Path(out)
+
+
+def _system_parameter_set(name: str, built) -> ET.Element:
+    """ssv:ParameterSet of every component's values, named ``component.variable``. A Boolean
+    equal to its FMU's start value is left out: FMPy reads every Boolean text as true."""
+    root = ET.Element(qname(SSV, "ParameterSet"), {"version": "1.0", "name": name})
+    parameters = ET.SubElement(root, qname(SSV, "Parameters"))
+    for component_name, fmu in built.fmus.items():
+        for variable, value in fmu.settings:
+            model = fmu.variables[variable]
+            if model.type == "Boolean" and model.start is not None and bool(value) == (
+                    str(model.start).lower() in ("true", "1")):
+                continue
+            _parameter(parameters, f"{component_name}.{variable}", model.type, value)
+    return root
+
+
+def _system_binding(root: ET.Element, member: str) -> None:
+    """The system's ssd:ParameterBindings naming the .ssv file (placed before ssd:Elements)."""
+    system = root.find(qname(SSD, "System"))
+    bindings = ET.Element(qname(SSD, "ParameterBindings"))
+    ET.SubElement(bindings, qname(SSD, "ParameterBinding"), {"source": member})
+    system.insert(list(system).index(system.find(qname(SSD, "Elements"))), bindings)
 
 
 def _resources(built) -> dict[str, tuple[str, Path]]:
@@ -111,10 +144,13 @@ def _component(name, fmu, spec, member, connected, units) -> ET.Element:
         kind = KINDS.get(variable.causality)
         if kind is None or variable.type not in TYPES:
             continue
-        # An input nothing drives is not exposed: it keeps the value of the parameter set
-        # (FMPy's SSP simulation would otherwise set it to 0.0 at every step).
+        # An input nothing drives keeps the value bound to it: a connector of kind parameter
+        # when it has one, none otherwise (FMPy's SSP simulation sets every input connector
+        # from its connection at each step, 0.0 when there is none).
         if kind == "input" and (name, variable.name) not in connected:
-            continue
+            if variable.name not in fmu.field_of:
+                continue
+            kind = "parameter"
         connector = ET.SubElement(connectors, qname(SSD, "Connector"), {"name": variable.name, "kind": kind})
         typed = ET.SubElement(connector, qname(SSC, variable.type))
         unit = fmu.units.get(variable.name)
@@ -138,11 +174,15 @@ def _parameter_binding(name, fmu) -> ET.Element:
     parameter_set = ET.SubElement(values, qname(SSV, "ParameterSet"), {"version": "1.0", "name": name})
     parameters = ET.SubElement(parameter_set, qname(SSV, "Parameters"))
     for variable, value in fmu.settings:
-        parameter = ET.SubElement(parameters, qname(SSV, "Parameter"), {"name": variable})
-        kind = fmu.variables[variable].type
-        kind = "Integer" if kind == "Enumeration" else kind
-        ET.SubElement(parameter, qname(SSV, kind), {"value": xml_value(value)})
+        _parameter(parameters, variable, fmu.variables[variable].type, value)
     return bindings
+
+
+def _parameter(parameters: ET.Element, name: str, kind: str, value) -> None:
+    """One ssv:Parameter with its typed value."""
+    parameter = ET.SubElement(parameters, qname(SSV, "Parameter"), {"name": name})
+    kind = "Integer" if kind == "Enumeration" else kind
+    ET.SubElement(parameter, qname(SSV, kind), {"value": xml_value(value)})
 
 
 def _unit_definition(fmu, unit: str):
@@ -198,7 +238,10 @@ def _write_archive(out: Path, root: ET.Element, resources) -> None:
             archive.writestr(SSD_NAME, xml)
             written = set()
             for member, path in resources.values():
-                if member not in written:
+                if isinstance(path, ET.Element):  # a parameter set written here
+                    ET.indent(path, space="  ")
+                    archive.writestr(member, ET.tostring(path, encoding="UTF-8", xml_declaration=True))
+                elif member not in written:
                     archive.write(path, member)
                     written.add(member)
         os.replace(partial, out)

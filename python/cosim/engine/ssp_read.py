@@ -155,6 +155,7 @@ class _Reader:
         self.path = path
         self.source = source
         self.variables = {}
+        self.bound = {}
 
     def refuse(self, element, what: str):
         """Raise the one-line error of an unsupported feature."""
@@ -227,7 +228,7 @@ class _Reader:
             self.refuse(element, f"{attribute}='{text}' is not a number")
 
     def refuse_system_features(self, system) -> None:
-        """What the master cannot run: subsystems, signal dictionaries, system parameters."""
+        """What the master cannot run: subsystems, signal dictionaries."""
         elements = system.find(qname(SSD, "Elements"))
         for child in ([] if elements is None else list(elements)):
             if child.tag == qname(SSD, "System"):
@@ -236,20 +237,31 @@ class _Reader:
                 self.refuse(child, "not supported (only ssd:Component elements)")
         if system.find(qname(SSD, "SignalDictionaries")) is not None:
             self.refuse(system.find(qname(SSD, "SignalDictionaries")), "signal dictionaries are not supported")
-        if system.find(qname(SSD, "ParameterBindings")) is not None:
-            self.refuse(system.find(qname(SSD, "ParameterBindings")),
-                        "parameter bindings of the system are not supported (bind them to the components)")
 
     def components(self, system) -> dict:
         """Instance name -> {fmu, period, parameters, start}."""
+        elements = system.findall(f"{qname(SSD, 'Elements')}/{qname(SSD, 'Component')}")
+        self.bound = self.system_values(system, {e.get("name") for e in elements})
         out = {}
-        for element in system.findall(f"{qname(SSD, 'Elements')}/{qname(SSD, 'Component')}"):
+        for element in elements:
             name = element.get("name")
             if name in out:
                 self.refuse(element, "is given twice")
             out[name] = self.component(element)
         if not out:
             self.refuse(system, "has no components")
+        return out
+
+    def system_values(self, system, names) -> dict[str, list[tuple[str, object]]]:
+        """Component -> (variable, value) of the system's bindings, whose parameters are named
+        ``component.variable``."""
+        out = {}
+        for name, value in self.parameter_values(system):
+            component, dot, variable = name.partition(".")
+            if not dot or component not in names:
+                self.refuse(system, f"parameter '{name}' of the system's bindings names no "
+                                    "component (write component.variable)")
+            out.setdefault(component, []).append((variable, value))
         return out
 
     def component(self, element) -> dict:
@@ -268,7 +280,8 @@ class _Reader:
         period = self.step_size_hint(element)
         if period is not None:
             component["period"] = period
-        values = self.parameter_values(element)
+        values = self.merged(element, self.bound.get(element.get("name"), []),
+                             self.parameter_values(element))
         if values:
             parameters, start = _split_settings(values, variables)
             if parameters:
@@ -285,6 +298,16 @@ class _Reader:
                 if hint is not None:
                     return self.real(hint, "value")
         return None
+
+    def merged(self, element, outer, inner) -> list[tuple[str, object]]:
+        """A component's values from the system's bindings and its own; a variable bound in
+        both must have one value."""
+        own = dict(inner)
+        for variable, value in outer:
+            if variable in own and own[variable] != value:
+                self.refuse(element, f"'{variable}' is bound to {own[variable]!r} and, by the "
+                                     f"system, to {value!r}")
+        return [(v, x) for v, x in outer if v not in own] + list(inner)
 
     def parameter_values(self, element) -> list[tuple[str, object]]:
         """(variable, value) of the component's parameter bindings, in order."""
