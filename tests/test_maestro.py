@@ -102,3 +102,19 @@ def test_a_python_component_is_refused_in_one_line(tmp_path):
     assert "not an FMU: Maestro runs FMUs only" in done.stderr
     assert len(done.stderr.strip().splitlines()) == 1
     assert not (tmp_path / "x").exists()
+
+
+def test_a_folder_with_other_files_is_left_alone(tmp_path):
+    """--out naming a folder with files of the user's and no spec.mabl: exit 2, nothing lost;
+    an earlier export there is replaced."""
+    chain = ROOT / "scenarios" / "chain_fmu.yaml"
+    (tmp_path / "notes.txt").write_text("mine")
+    done = subprocess.run([COSIM, "export-maestro", chain, "--out", tmp_path], capture_output=True,
+                          text=True, cwd=ROOT)
+    assert done.returncode == 2 and "no spec.mabl" in done.stderr
+    assert [p.name for p in tmp_path.iterdir()] == ["notes.txt"]
+    for _ in range(2):
+        again = subprocess.run([COSIM, "export-maestro", chain, "--out", tmp_path / "m"],
+                               capture_output=True, text=True, cwd=ROOT)
+        assert again.returncode == 0, again.stderr
+    assert sorted(p.name for p in (tmp_path / "m").iterdir()) == ["resources", "spec.mabl"]

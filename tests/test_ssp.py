@@ -1,5 +1,5 @@
 """SSP archives: ``cosim export-ssp`` and ``cosim run FILE.ssp``, checked against the SSP schema
-and against two other SSP masters.
+and against libcosim.
 
 - The exported SystemStructure.ssd validates against the SSP 1.0 schema FMPy ships.
 - ``cosim run`` of the archive gives the same samples as ``cosim run`` of the YAML (1e-12; the
@@ -10,12 +10,8 @@ and against two other SSP masters.
   "Non-input causality for variable arm:q[1]": the child process applies them through
   libcosim's own API (``real_initial_value``). libcosim can take the process down on misuse,
   so its part runs in a child Python process (this file run as a script).
-- FMPy's ``simulate_ssp`` runs the archive too. It does not apply the ssd's parameter bindings
-  (it takes one parameter set as an argument: the archive's bindings are passed that way), it
-  starts every connection at 0.0 in the first step instead of the outputs at t = 0, and its
-  sample at t holds the values after the step from t. The comparison accounts for the last
-  point and uses a variant of the chain whose connected signals are 0 at t = 0 (command 0, the
-  fault's bias from 0.5 s): then the first step is the same in both.
+- tests/test_ssp_importers.py runs the archives of the chain and the Section 5 loops in
+  libcosim and FMPy as they are.
 """
 
 from __future__ import annotations
@@ -40,9 +36,6 @@ COSIM = ROOT / ".venv" / "bin" / "cosim"
 STOP = 5.0
 STEPS = 5000
 AGREEMENT = 1e-9
-ZERO_START = ["components.fault.start.tauIn=[0.0, 0.0]", "components.drive.start.tauRef=[0.0, 0.0]",
-              "components.fault.parameters.bias=[2.0, 1.0]", "components.fault.parameters.tOnset=[0.5, 0.5]"]
-"""The chain with every connected signal 0 at t = 0 (for FMPy's zero start of connections)."""
 
 
 def cosim(*args) -> subprocess.CompletedProcess:
@@ -406,113 +399,6 @@ def test_libcosim_runs_the_archive_like_our_jacobi_master(tmp_path):
     names = [n for n in ours if n != "time"]
     rows = libcosim_rows(ssp, names, STEPS)
     assert compare("libcosim", rows, {n: ours[n][1:] for n in names}, names) < AGREEMENT
-
-
-def fmpy_parameter_set(ssp: Path):
-    """The archive's parameter bindings as the one parameter set FMPy's simulate_ssp takes
-    (``component.variable`` names; Python values, as its Boolean conversion needs)."""
-    from fmpy.ssp.ssd import Parameter, ParameterSet
-    from cosim.engine.settings import expand_array
-    from cosim.engine.ssp_read import read_document
-    from fmpy import read_model_description
-    parameters = ParameterSet(name="bindings")
-    for name, spec in read_document(ssp)["components"].items():
-        variables = {v.name for v in read_model_description(spec["fmu"]).modelVariables}
-        for kind in ("parameters", "start"):
-            for key, value in spec.get(kind, {}).items():
-                for scalar, item in expand_array(key, value, variables):
-                    parameters.parameters.append(Parameter(name=f"{name}.{scalar}", value=item))
-    return parameters
-
-
-def test_fmpy_runs_the_archive_like_our_jacobi_master(tmp_path):
-    """FMPy's row at t_k (the values after the step from t_k) against our sample at t_(k+1),
-    on the chain whose connected signals start at 0: 1e-9."""
-    from fmpy.ssp.simulation import simulate_ssp
-    ssp = export(tmp_path, f"time.stop={STOP}", *ZERO_START)
-    ours = signals(ssp, ["algorithm=jacobi"])
-    result = simulate_ssp(str(ssp), stop_time=STOP, step_size=0.001, parameter_set=fmpy_parameter_set(ssp))
-    names = [n for n in ours if n != "time"]
-    assert set(names) <= set(result.dtype.names)
-    # its loop `while time < stop` over a summed time takes one step more than STOP / step
-    assert len(result) in (STEPS, STEPS + 1)
-    theirs = np.array([result[n] for n in names]).T[:STEPS]
-    assert compare("fmpy", theirs, {n: ours[n][1:] for n in names}, names) < AGREEMENT
-
-
-
-# -- the Section 5 loop with every component an FMU -----------------------------------------------
-
-SECTION5_FMU = ROOT / "scenarios" / "section5_fmu" / "aftc_ism.yaml"
-WATCHED = ["arm.q[1]", "arm.q[2]", "arm.dq[1]", "arm.dq[2]", "fault.tauOut[1]", "fault.tauOut[2]"]
-
-
-def consistent_starts(scenario: Path) -> list[str]:
-    """``--set`` assignments giving each connected input the value its source has at t = 0.
-
-    A Gauss-Seidel step 0 passes the initial values through the whole chain (reference and arm
-    -> controller -> fault -> arm), as libcosim's initialization does; the values each input
-    then receives become its start value.
-    """
-    from cosim.engine.run import prepare, execute
-    built = prepare(scenario, ["time.stop=0.001"])
-    first = {n: float(v[0]) for n, v in execute(built).signals().items()}
-    return [f"components.{dst}.start.{variable}={first[f'{src}.{output}']!r}"
-            for (dst, variable), (src, output) in built.master.links.items()]
-
-
-@pytest.mark.filterwarnings("ignore:metrics.window starts at 3 s")
-def test_section5_loop_in_libcosim_is_within_the_loops_own_rounding_spread(tmp_path):
-    """The all-FMU AFTC-ISM loop of Section 5, exported and run in libcosim, against cosim's
-    Jacobi master.
-
-    As written, the scenario leaves the controller's and the fault's inputs at their start values
-    (0) until the first step: libcosim passes the initial outputs through the connections during
-    its initialization, cosim's Jacobi master does not, so their first torques differ (libcosim's
-    is the controller's output for the arm at q(0), ours the output for the inputs' start
-    values). With each connected input started at its source's value (``consistent_starts``) the
-    two masters make the same calls: equal to 1e-11 over the first steps, to 1e-9 in q over 2 s.
-    Over 20 s the switching law b(S) amplifies the last-bit difference of libcosim's integer
-    nanosecond time (1e-12 in the 100 Hz disturbance term): the difference grows to the size of
-    the loop's own response to a change of one unit in the last place of q1(0) in our master,
-    and no more.
-    """
-    for model in ("TwoLinkArm", "ActuatorFault", "Reference57", "AftcIsm"):
-        fmu_file(model)
-    as_written = tmp_path / "as_written.ssp"
-    assert cosim("export-ssp", SECTION5_FMU, "--out", as_written, "--set", "time.stop=0.002").returncode == 0
-    ours = signals(as_written, ["algorithm=jacobi"])
-    theirs = libcosim_rows(as_written, WATCHED, 2)
-    gauss_seidel = signals(SECTION5_FMU, ["time.stop=0.001"])
-    first = WATCHED.index("fault.tauOut[1]")
-    assert theirs[0, first] == gauss_seidel["controller.tau[1]"][0]
-    assert abs(theirs[0, first] - ours["fault.tauOut[1]"][1]) > 1.0
-
-    starts = consistent_starts(SECTION5_FMU)
-    ssp = export_scenario(SECTION5_FMU, tmp_path / "consistent.ssp", starts)
-    ours = signals(ssp, ["algorithm=jacobi"])
-    steps = len(ours["arm.q[1]"]) - 1
-    theirs = libcosim_rows(ssp, WATCHED, steps)
-    mine = np.array([ours[n][1:] for n in WATCHED]).T
-    difference = np.abs(theirs - mine)
-    spread = signals(ssp, ["algorithm=jacobi", "components.arm.start.q=[1.0000000000000002, 1.0]"])
-    ulp = np.array([np.abs(spread[n][1:] - ours[n][1:]) for n in WATCHED]).T
-    q = [WATCHED.index("arm.q[1]"), WATCHED.index("arm.q[2]")]
-    print(f"libcosim - cosim jacobi: first 20 steps {difference[:20].max():.1e}, q over 2 s "
-          f"{difference[:2000, q].max():.1e}, q over {steps} steps {difference[:, q].max():.1e}; "
-          f"one-ulp spread of q1(0): q {ulp[:, q].max():.1e}")
-    assert difference[:20].max() <= 1e-11
-    assert difference[:2000, q].max() < AGREEMENT
-    assert difference[:, q].max() <= 2.0 * ulp[:, q].max()
-    assert ulp[:, q].max() > 1e-7  # the loop does amplify a last-bit change
-
-
-def export_scenario(scenario: Path, out: Path, overrides) -> Path:
-    """``cosim export-ssp SCENARIO --out OUT --set ...``."""
-    sets = [a for o in overrides for a in ("--set", o)]
-    result = cosim("export-ssp", scenario, "--out", out, *sets)
-    assert result.returncode == 0, result.stderr
-    return out
 
 
 if __name__ == "__main__":

@@ -29,6 +29,7 @@ import tempfile
 from pathlib import Path
 
 from .errors import ScenarioError
+from .ssp_export import fmu_members
 
 SPEC = "spec.mabl"
 TYPES = {"Real": ("real", "setReal"), "Integer": ("int", "setInteger"),
@@ -58,41 +59,30 @@ def export(source, out, overrides=(), file=None) -> Path:
                                 "FMU: Maestro runs FMUs only", str(path))
     built = build(scenario, path)
     master = built.master
+    if scenario.time.clock != "product":
+        raise ScenarioError("time.clock", "the Maestro export computes t_k = t0 + k step "
+                            "(clock: product)", str(path))
     for name, component in master.components.items():
         if component.fmi_version != 2:
             raise ScenarioError(f"components.{name}.fmu", "is an FMI 3.0 FMU: the Maestro export "
                                 "writes FMI 2.0 specifications only", str(path))
-        if scenario.time.clock != "product":
-            raise ScenarioError("time.clock", "the Maestro export computes t_k = t0 + k step "
-                                "(clock: product)", str(path))
         if component.period != 1:
             raise ScenarioError(f"components.{name}.period", "differs from time.step: Maestro's "
                                 "fixed-step algorithm steps every FMU at the base step", str(path))
-    files = _resources(master)
+    files = fmu_members(built)
     text = Specification(master, files, scenario.initialization).text()
     _write_folder(Path(out), text, files)
     return Path(out)
 
 
-def _resources(master) -> dict[str, tuple[str, Path]]:
-    """Component name -> (``resources/<file>.fmu``, FMU file); one member per distinct FMU."""
-    members, by_file = {}, {}
-    for name, component in master.components.items():
-        path = component.path.resolve()
-        if path not in by_file:
-            member, n = f"resources/{path.name}", 1
-            while member in by_file.values():
-                n += 1
-                member = f"resources/{path.stem}_{n}.fmu"
-            by_file[path] = member
-        members[name] = (by_file[path], path)
-    return members
-
-
 def _write_folder(out: Path, text: str, files: dict[str, tuple[str, Path]]) -> None:
-    """spec.mabl and the FMUs, written into a new folder beside ``out`` and renamed into place."""
+    """spec.mabl and the FMUs, written into a new folder beside ``out`` and renamed into place
+    (an earlier export there is replaced; any other folder with files in it is left alone)."""
     if out.exists() and not out.is_dir():
         raise ScenarioError("--out", f"{out} is a file, not a folder", "command line")
+    if out.is_dir() and any(out.iterdir()) and not (out / SPEC).is_file():
+        raise ScenarioError("--out", f"{out} is a folder with files in it and no {SPEC}: give "
+                                     "a new or empty folder", "command line")
     try:
         out.parent.mkdir(parents=True, exist_ok=True)
         partial = Path(tempfile.mkdtemp(prefix=f".{out.name}.", dir=out.parent))

@@ -55,7 +55,7 @@ def export(source, out, overrides=(), file=None) -> Path:
             raise ScenarioError(f"components.{name}", f"is a {component.kind} component, not an "
                                 "FMU: an SSP archive holds FMUs only", str(path))
     built = build(scenario, path)
-    resources = _resources(built)
+    resources = fmu_members(built)
     root = _description(document, scenario, built, resources)
     member = f"resources/{scenario.name}.ssv"
     values = _system_parameter_set(scenario.name, built)
@@ -89,7 +89,7 @@ def _system_binding(root: ET.Element, member: str) -> None:
     system.insert(list(system).index(system.find(qname(SSD, "Elements"))), bindings)
 
 
-def _resources(built) -> dict[str, tuple[str, Path]]:
+def fmu_members(built) -> dict[str, tuple[str, Path]]:
     """Component name -> (archive member, FMU file); one member per distinct FMU file."""
     members, by_file = {}, {}
     for name, component in built.fmus.items():
