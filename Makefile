@@ -67,7 +67,7 @@ fmus: $(FMUS) docs
 
 # The variable tables of docs/models.md, rewritten from fmus/*/model.toml.
 docs: $(STAMP)
-	$(PY) fmus/generate.py docs docs/models.md $(MODELS:%=fmus/%)
+	$(PY) -m fmus.generate docs docs/models.md $(MODELS:%=fmus/%)
 
 # The master's compiled inner loop of FMU calls (python/cosim/engine/kernel.py), built by the
 # package's build backend (setup.py) as pip installs the package; rebuilt here when it changes.
@@ -79,8 +79,8 @@ $(KERNEL): python/cosim/engine/kernel.c python/cosim/engine/text.c setup.py $(ST
 # config.h, variables.c and modelDescription.xml, written from the model's table.
 $(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(BUILD)/%/gen/modelDescription.xml \
 $(BUILD)/%/gen/fmi3/modelDescription.xml $(BUILD)/%/gen/fmi3/buildDescription.xml: \
-    fmus/%/model.toml fmus/fmus.toml pyproject.toml fmus/generate.py $(DATE_STAMP) $(STAMP)
-	$(PY) fmus/generate.py build fmus/$* $(GEN) $(GEN_DATE)
+    fmus/%/model.toml fmus/fmus.toml pyproject.toml $(wildcard fmus/generate/*.py) $(DATE_STAMP) $(STAMP)
+	$(PY) -m fmus.generate build fmus/$* $(GEN) $(GEN_DATE)
 
 # Rewritten only when that date changes.
 $(DATE_STAMP): FORCE

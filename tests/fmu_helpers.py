@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import atexit
 import ctypes
-import importlib.util
+import importlib
 import shutil
 import sys
 import tempfile
@@ -60,12 +60,10 @@ def unzipped(name: str) -> Path:
 
 
 def model_table(name: str):
-    """The table fmus/<name>/model.toml as fmus/generate.py reads it (generate.Model)."""
-    spec = importlib.util.spec_from_file_location("fmus_generate", ROOT / "fmus" / "generate.py")
-    module = importlib.util.module_from_spec(spec)
-    sys.modules.setdefault("fmus_generate", module)
-    spec.loader.exec_module(module)
-    return module.load(ROOT / "fmus" / name)
+    """The table fmus/<name>/model.toml as fmus/generate reads it (fmus.generate.model.Model)."""
+    if str(ROOT) not in sys.path:
+        sys.path.append(str(ROOT))
+    return importlib.import_module("fmus.generate.model").load(ROOT / "fmus" / name)
 
 
 def model_description(name: str):

@@ -86,7 +86,7 @@ def test_variables_are_the_fmi2_twins(name):
         w = v3[v.name]
         assert (w.causality, w.variability, w.start, w.min, w.max, w.description) == (
             v.causality, v.variability, v.start, v.min, v.max, v.description), v.name
-        if v.type == "Real":  # the unit comes with the declared type (fmus/generate.py: type_definitions_3)
+        if v.type == "Real":  # the unit comes with the declared type (fmus/generate/fmi3_xml.py: type_definitions_3)
             assert (w.type, w.valueReference, w.declaredType.unit) == ("Float64", v.valueReference, v.unit), v.name
             assert w.declaredType.displayUnit == (v.displayUnit or None), v.name
         else:

@@ -1,4 +1,4 @@
-"""fmus/generate.py refuses a malformed model table with one line naming the file, the variable
+"""fmus/generate refuses a malformed model table with one line naming the file, the variable
 and the field, and exit code 2; and generates a table written by hand the same way as the
 project's own (a new model needs nothing but its folder)."""
 
@@ -12,7 +12,6 @@ import pytest
 
 from conftest import ROOT
 
-GENERATE = ROOT / "fmus" / "generate.py"
 HEAD = """[model]
 identifier = "Probe"
 modelName = "Probe"
@@ -68,8 +67,8 @@ def probe(tmp_path, body: str):
     (folder / "model.toml").write_text(HEAD + body)
     shutil.copy(ROOT / "fmus" / "fmus.toml", tmp_path / "fmus")
     shutil.copy(ROOT / "pyproject.toml", tmp_path)
-    return subprocess.run([sys.executable, str(GENERATE), "build", str(folder), str(tmp_path / "gen")],
-                          capture_output=True, text=True)
+    return subprocess.run([sys.executable, "-m", "fmus.generate", "build", str(folder), str(tmp_path / "gen")],
+                          capture_output=True, text=True, cwd=ROOT)
 
 
 @pytest.mark.parametrize("expected", sorted(BAD))

@@ -123,10 +123,10 @@ def test_compiled_table_holds_the_model_table(name):
 
 
 def test_docs_tables_are_generated_from_the_model_tables():
-    """docs/models.md holds exactly what fmus/generate.py writes from the model tables."""
-    run = subprocess.run([sys.executable, str(ROOT / "fmus" / "generate.py"), "docs", "--check",
+    """docs/models.md holds exactly what fmus/generate writes from the model tables."""
+    run = subprocess.run([sys.executable, "-m", "fmus.generate", "docs", "--check",
                           str(ROOT / "docs" / "models.md"), *(str(ROOT / "fmus" / m) for m in MODELS)],
-                         capture_output=True, text=True)
+                         capture_output=True, text=True, cwd=ROOT)
     assert run.returncode == 0, run.stderr
 
 
