@@ -1,7 +1,7 @@
 /* The interface between the shared FMI glue (fmi2_glue.c, fmi3_glue.c) and one model (model.c).
  *
  * Each model folder holds model.toml (the variable table) and model.c (the equations).
- * fmus/generate.py writes from model.toml the config.h that this header includes (GUID, sizes,
+ * fmus/generate writes from model.toml the config.h that this header includes (GUID, sizes,
  * the value references VR_<name> and VB_<name>), the variable table variables.c (REAL_VARS,
  * BOOL_VARS, STATE_VRS, DERIVATIVE_VRS) and modelDescription.xml. The glue owns the FMI state
  * machine, argument checks, logging and FMU state save/restore; dp54.c the embedded Runge-Kutta

@@ -8,7 +8,7 @@ from xml.sax.saxutils import quoteattr
 from .model import Model, Scalar
 from .units import DISPLAY_UNITS, base_units, number
 
-GENERATION_TOOL = "AFTC co-simulation fmus/generate.py"
+GENERATION_TOOL = "AFTC co-simulation fmus/generate"
 
 
 def attrs(**values) -> str:
