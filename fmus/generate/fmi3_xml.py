@@ -60,8 +60,10 @@ def model_structure_3(model: Model) -> list[str]:
               for s in outputs]
     lines += [f"    <ContinuousStateDerivative{attrs(valueReference=fmi3_vr(s), dependencies=dependencies_3(model, s))}/>"
               for s in derivatives]
-    lines += [f"    <InitialUnknown{attrs(valueReference=fmi3_vr(s), dependencies=dependencies_3(model, s))}/>"
-              for s in initial]
+    # An InitialUnknown lists no dependencies, that is, it depends on every known of
+    # Initialization Mode (FMI 3.0, 2.4.8): the runtime lists above name states, which are
+    # unknown there when calculated, and leave out the parameters, which are known there.
+    lines += [f"    <InitialUnknown{attrs(valueReference=fmi3_vr(s))}/>" for s in initial]
     return lines + ["  </ModelStructure>"]
 
 
