@@ -56,6 +56,10 @@ BAD = {
     "y[1] is not a variable of the model": GOOD.replace('"x[i]"', '"y[i]"'),
     "a state needs a variable with der": GOOD.replace('der = "x"\n', ""),
     "unknown unit factor 'furlong'": GOOD.replace('unit = "m/s"', 'unit = "furlong/s"'),
+    "x[1] is not a parameter of the model with the type and unit of x[1]":
+        GOOD.replace('start = 0.0\ndescription = "position', 'start = "x"\ndescription = "position'),
+    "k[1] is not a parameter of the model with the type and unit": GOOD.replace(
+        'start = 0.0\ndescription = "position', 'start = "k"\ndescription = "position'),
     "2 values for 3 elements": GOOD.replace("size = 2\nvr = 10", "size = 3\nvr = 10").replace(
         "start = 0.0\ndescription = \"position", "start = [0.0, 1.0]\ndescription = \"position"),
 }
@@ -92,3 +96,27 @@ def test_a_new_table_generates_config_variables_and_both_model_descriptions(tmp_
     assert 'derivative="2"' in xml2 and '<Unknown index="4" dependencies="1 2"/>' in xml2
     xml3 = (gen / "fmi3" / "modelDescription.xml").read_text()
     assert '<ContinuousStateDerivative valueReference="12" dependencies="0 10"/>' in xml3
+
+
+X0 = """
+[[variable]]
+name = "x0"
+size = 2
+vr = 20
+causality = "parameter"
+unit = "m"
+start = [0.5, 0.25]
+description = "initial position {i}"
+"""
+
+
+def test_a_state_takes_its_start_value_from_a_parameter(tmp_path):
+    """start = "x0": x's declared start is x0's, and the C table links the two."""
+    body = GOOD.replace('start = 0.0\ndescription = "position', 'start = "x0"\ndescription = "position')
+    run = probe(tmp_path, X0 + body)
+    assert run.returncode == 0, run.stderr
+    gen = tmp_path / "gen"
+    assert "#define N_START_LINKS 2" in (gen / "config.h").read_text()
+    assert "START_LINKS[DIM(N_START_LINKS)][2] = {{VR_x1, VR_x01}, {VR_x2, VR_x02}};" in (gen / "variables.c").read_text()
+    xml2 = (gen / "modelDescription.xml").read_text()
+    assert 'name="x[2]"' in xml2 and '<Real unit="m" start="0.25"/>' in xml2

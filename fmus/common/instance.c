@@ -130,7 +130,12 @@ static bool set_reals(ModelData *d, const char *fn, const unsigned *vr, size_t n
             return false;
         }
     }
-    for (size_t i = 0; i < nvr; i++) d->r[vr[i]] = value[i];
+    for (size_t i = 0; i < nvr; i++) {
+        d->r[vr[i]] = value[i];
+        for (int k = 0; k < N_START_LINKS; k++)  /* q's start value and q0 are one value */
+            if (START_LINKS[k][0] == vr[i] || START_LINKS[k][1] == vr[i])
+                d->r[START_LINKS[k][0]] = d->r[START_LINKS[k][1]] = value[i];
+    }
     if (nvr > 0) d->outputsValid = false;
     return true;
 }

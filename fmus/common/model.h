@@ -89,6 +89,9 @@ static const RealVar REAL_VARS[N_REALS];
 static const BoolVar BOOL_VARS[DIM(N_BOOLEANS)];
 static const unsigned STATE_VRS[DIM(N_STATES)];      /* continuous states */
 static const unsigned DERIVATIVE_VRS[DIM(N_STATES)]; /* their derivatives */
+/* {state, parameter}: a state whose start value is a parameter (model.toml start = "q0", as
+ * Modelica writes q(start = q0, fixed = true)); setting either sets both. */
+static const unsigned START_LINKS[DIM(N_START_LINKS)][2];
 
 /* Provided by model.c ------------------------------------------------------------------- */
 

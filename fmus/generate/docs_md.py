@@ -17,6 +17,8 @@ def docs_table(model: Model) -> str:
         vrs = ", ".join(str(s.vr) for s in entry.scalars)
         names = ", ".join(s.name for s in entry.scalars)
         default = ", ".join(docs_value(s.start) for s in entry.scalars if s.start is not None)
+        if first.start_parameter:
+            default = first.start_parameter.split("[")[0]
         meaning = entry.description.replace("{i}", "i").replace("|", "\\|")
         if first.type == "Boolean":
             bools.append(f"| {vrs} | {names} | {default} | {meaning} |")

@@ -46,6 +46,7 @@ class Scalar:
     description: str
     entry: "Entry"
     index: int = 0        # 1-based position in ModelVariables
+    start_parameter: str | None = None  # the parameter whose value is this state's start value
 
     @property
     def c_name(self) -> str:
@@ -131,6 +132,7 @@ def load(folder: Path) -> Model:
                   _interfaces(head, where),
                   _experiment(data.get("experiment", {}), where), entries, scalars)
     _check_model(model, where)
+    _link_starts(model, where)
     model.metadata = project_metadata(folder.parent)
     return model
 
@@ -198,13 +200,17 @@ def _entry(raw: dict, where: str) -> Entry:
         raise TableError(f"{where}: description: a non-empty string is required")
     entry = Entry(name, size, description)
     n = size or 1
-    starts = _per_element(raw.get("start"), n, type_, f"{where}: start")
+    link = raw.get("start") if isinstance(raw.get("start"), str) else None
+    # start = "q0": the parameter q0 gives the start value (resolved by _link_starts)
+    starts = [0.0] * n if link else _per_element(raw.get("start"), n, type_, f"{where}: start")
     for i in range(n):
         element = f"{name}[{i + 1}]" if size else name
         if size and name.startswith("der("):
             element = f"der({name[4:-1]}[{i + 1}])"
         entry.scalars.append(_scalar(raw, element, vr + i, i + 1 if size else None, starts[i],
                                      type_, causality, entry, where))
+        if link:
+            entry.scalars[-1].start_parameter = f"{link}[{i + 1}]" if size else link
     return entry
 
 
@@ -299,6 +305,22 @@ def _check_model(model: Model, where: str) -> None:
         if not any(d.der == s.name for d in model.scalars):
             raise TableError(f"{where}: {s.name}: a state needs a variable with der = "
                              f"\"{s.entry.name}\"")
+
+
+def _link_starts(model: Model, where: str) -> None:
+    """start = "q0" on a state: its start value is the parameter q0, element by element, as
+    Modelica writes q(start = q0, fixed = true). The FMU keeps the two equal (START_LINKS)."""
+    for s in model.scalars:
+        if s.start_parameter is None:
+            continue
+        p = next((x for x in model.scalars if x.name == s.start_parameter), None)
+        if p is None or p.causality != "parameter" or p.type != s.type or p.unit != s.unit:
+            raise TableError(f"{where}: {s.entry.name}: start: {s.start_parameter} is not a "
+                             f"parameter of the model with the type and unit of {s.name}")
+        if not (s.state and s.initial == "exact"):
+            raise TableError(f"{where}: {s.entry.name}: start: only a state with initial exact "
+                             f"takes its start value from a parameter")
+        s.start = p.start
 
 
 def expand(model: Model, ref: str) -> list[Scalar]:
