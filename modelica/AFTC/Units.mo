@@ -3,12 +3,18 @@ package Units "SI unit types of the package"
   type Angle = Real (final quantity = "Angle", final unit = "rad", displayUnit = "deg")
     "Joint angle"
     annotation (Documentation(info = "<html><p>Plane angle, rad.</p></html>"));
-  type AngularVelocity = Real (final quantity = "AngularVelocity", final unit = "rad/s")
+  type AngularVelocity = Real (final quantity = "AngularVelocity", final unit = "rad/s",
+      displayUnit = "deg/s")
     "Joint speed"
-    annotation (Documentation(info = "<html><p>Angular velocity, rad/s.</p></html>"));
-  type AngularAcceleration = Real (final quantity = "AngularAcceleration", final unit = "rad/s2")
+    annotation (Documentation(info = "<html><p>Angular velocity, rad/s, shown in deg/s.</p></html>"));
+  type AngularFrequency = Real (final quantity = "AngularFrequency", final unit = "rad/s")
+    "Angular frequency of a sinusoid"
+    annotation (Documentation(info = "<html><p>Angular frequency of a sinusoid, rad/s (the
+rate of its phase, not a joint speed: shown in rad/s).</p></html>"));
+  type AngularAcceleration = Real (final quantity = "AngularAcceleration", final unit = "rad/s2",
+      displayUnit = "deg/s2")
     "Joint acceleration"
-    annotation (Documentation(info = "<html><p>Angular acceleration, rad/s2.</p></html>"));
+    annotation (Documentation(info = "<html><p>Angular acceleration, rad/s2, shown in deg/s2.</p></html>"));
   type Torque = Real (final quantity = "Torque", final unit = "N.m")
     "Torque"
     annotation (Documentation(info = "<html><p>Torque, N.m.</p></html>"));

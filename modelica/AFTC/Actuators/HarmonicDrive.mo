@@ -45,7 +45,8 @@ equation
     saturated[i] = if noEvent(abs(tauRef[i]) > tauMax[i]) then 1 else 0;
   end for;
 
-  annotation (Documentation(info = "<html>
+  annotation (experiment(StopTime = 20, Interval = 0.001, Tolerance = 1e-10),
+    Documentation(info = "<html>
 <p>The drives of the two joints. Per joint i:</p>
 <pre>  tauSat   = clamp(tauRef, -tauMax, tauMax)
   Tlag der(tauLag) = tauSat - tauLag,  tauLag(0) = tauSat(0)   (Tlag &gt; 0)

@@ -3,7 +3,7 @@ model ArmBench "Two-link arm of Section 5 with gravity and the disturbance (56),
   AFTC.Robots.TwoLinkArm arm(
     tau = {11.4 + 3*sin(2*time), 0.8 + cos(time)},
     disturbance = true,
-    q(start = {-1.0, -0.5})) "Arm of Section 5 about a stable pose";
+    q0 = {-1.0, -0.5}) "Arm of Section 5 about a stable pose";
 
   annotation (
     experiment(StartTime = 0, StopTime = 10, Interval = 0.01, Tolerance = 1e-10),

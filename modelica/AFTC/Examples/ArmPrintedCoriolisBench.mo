@@ -4,8 +4,8 @@ model ArmPrintedCoriolisBench "Two-link arm with the Coriolis matrix (53) as pri
     tau = {14.4 + 4*sin(time), 7.3 + 2*sin(3*time)},
     d = {0.3*sin(5*time), 0.2*cos(7*time)},
     coriolisAsPrinted = true,
-    q(start = {-1.2, 0.3}),
-    dq(start = {0.4, -0.2})) "Arm of Section 5 with C of (53) as printed";
+    q0 = {-1.2, 0.3},
+    dq0 = {0.4, -0.2}) "Arm of Section 5 with C of (53) as printed";
 
   annotation (
     experiment(StartTime = 0, StopTime = 10, Interval = 0.01, Tolerance = 1e-10),

@@ -6,7 +6,7 @@ model ActuatorFault "Actuator faults per joint: loss of effectiveness (58), bias
     "Effectiveness after the onset (0: total failure)";
   parameter Units.DimensionlessRatio rippleAmplitude[2] = {0.01, 0}
     "Amplitude of the sinusoidal ripple of the effectiveness";
-  parameter Units.AngularVelocity rippleOmega[2] = {10, 0}
+  parameter Units.AngularFrequency rippleOmega[2] = {10, 0}
     "Angular frequency of the ripple";
   parameter Units.Torque bias[2] = {0, 0} "Additive torque bias after the onset";
   parameter Units.Time tOnset[2] = {8, 8} "Onset times of the faults";
@@ -60,7 +60,8 @@ equation
   tauOut[2] = if noEvent(time < tOnset[2]) then tauIn[2] elseif stuck[2] then tauStuck2
     else gamma[2]*tauIn[2] + bias[2];
 
-  annotation (Documentation(info = "<html>
+  annotation (experiment(StopTime = 20, Interval = 0.001, Tolerance = 1e-10),
+    Documentation(info = "<html>
 <p>The actuator health Gamma(t) of equation (1), per joint i. Before <code>tOnset[i]</code>:
 gamma = 1 and tauOut = tauIn. From <code>tOnset[i]</code> on:</p>
 <pre>  gamma  = effectiveness + rippleAmplitude sin(rippleOmega t)

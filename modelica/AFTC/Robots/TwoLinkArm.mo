@@ -10,20 +10,22 @@ model TwoLinkArm "Rigid two-link arm: M(q) ddq + C(q,dq) dq + G(q) = tau + d + d
   parameter Units.Inertia J2 = 5.0 "Inertia of link 2";
   parameter Units.Acceleration g = 9.8 "Gravity (0: horizontal SCARA of Section 6)";
   parameter Units.Torque dAmp[2] = {2, 1} "Low-frequency amplitudes of the disturbance (56)";
-  parameter Units.AngularVelocity dOmega[2] = {1, 2}
+  parameter Units.AngularFrequency dOmega[2] = {1, 2}
     "Low-frequency angular frequencies of the disturbance (56)";
   parameter Units.Torque dAmpHF = 0.5 "Amplitude of the 100 Hz term of the disturbance (56)";
-  parameter Units.AngularVelocity dOmegaHF = 200*AFTC.Constants.pi
+  parameter Units.AngularFrequency dOmegaHF = 200*AFTC.Constants.pi
     "Angular frequency of the 100 Hz term of the disturbance (56)";
   parameter Boolean coriolisAsPrinted = false
     "false: the passivity-consistent Coriolis matrix; true: (53) as printed";
   parameter Boolean disturbance = false "true: the built-in disturbance (56) acts (dGen)";
+  parameter Units.Angle q0[2] = zeros(2) "Initial joint positions, q(0) = q0";
+  parameter Units.AngularVelocity dq0[2] = zeros(2) "Initial joint velocities, dq(0) = dq0";
 
   input Units.Torque tau[2](start = zeros(2)) "Joint torque delivered by the actuators";
   input Units.Torque d[2] = zeros(2) "External disturbance torque";
 
-  output Units.Angle q[2](start = zeros(2), each fixed = true) "Joint positions";
-  output Units.AngularVelocity dq[2](start = zeros(2), each fixed = true) "Joint velocities";
+  output Units.Angle q[2](start = q0, each fixed = true) "Joint positions";
+  output Units.AngularVelocity dq[2](start = dq0, each fixed = true) "Joint velocities";
   output Units.AngularAcceleration ddq[2] "Joint accelerations";
   output Units.Energy Ekin "Kinetic energy 0.5 dq' M(q) dq";
   output Units.Torque dGen[2] "Built-in disturbance (56), zero when disturbance = false";
@@ -84,8 +86,13 @@ printed, C = [-W2 s2 dq1, -2 W2 s2 dq1; 0, W2 s2 dq2].</p>
 dGen = [dAmp1 sin(dOmega1 t) + dAmpHF sin(dOmegaHF t), dAmp2 cos(dOmega2 t) + dAmpHF sin(dOmegaHF t)],
 evaluated at every integrator stage. The input <code>d</code> (default 0) is an external
 disturbance torque added to it.</p>
-<p>Start values of <code>q</code> and <code>dq</code> are fixed (default 0) and set by
-modification, e.g. <code>TwoLinkArm arm(q(start = {1, 1}))</code>. With <code>g = 0</code> the model
-is the horizontal SCARA of Section 6. Parameters default to the values of Section 5.</p>
+<p>The initial state is given by the parameters <code>q0</code> (rad) and <code>dq0</code>
+(rad/s), default 0: <code>q(start = q0, fixed = true)</code>, so
+<code>TwoLinkArm arm(q0 = {1, 1})</code> starts the arm at q = [1, 1] rad, and so does a
+parameter binding of an exported FMU. A modification of the start value,
+<code>TwoLinkArm arm(q(start = {1, 1}))</code>, still works and takes the place of
+<code>q0</code>. Angles are shown in deg, speeds in deg/s, accelerations in deg/s2 (the values
+stay in SI units). With <code>g = 0</code> the model is the horizontal SCARA of Section 6.
+Parameters default to the values of Section 5.</p>
 </html>"));
 end TwoLinkArm;
