@@ -188,8 +188,10 @@ class FmuComponent:
             self.settings.append((scalar, check_value(where, variable, item)))
             self.field_of[scalar] = where
 
-    def instantiate(self, t0: float) -> None:
-        """Extract, instantiate, apply parameters and start values, initialize at ``t0``.
+    def instantiate(self, t0: float, leave_initialization: bool = True) -> None:
+        """Extract, instantiate, apply parameters and start values, initialize at ``t0``
+        (with ``leave_initialization=False`` the FMU stays in initialization mode until
+        :meth:`leave_initialization`).
 
         Raises
         ------
@@ -207,12 +209,21 @@ class FmuComponent:
         self._setup(t0)
         for name, value in self.settings:
             self._apply(name, value)
-        dll = self.slave.dll
-        for call, arguments in self._initialization(t0):
-            if getattr(dll, call)(self.comp, *arguments) > FMI_WARNING:
-                raise ScenarioError(f"components.{self.name}",
-                                    f"{call} refused the parameters or start values: "
-                                    f"{self.last_log() or 'no message'}")
+        calls = self._initialization(t0)
+        for call, arguments in calls if leave_initialization else calls[:1]:
+            self._initialization_call(call, arguments)
+
+    def leave_initialization(self, t0: float) -> None:
+        """Exit initialization mode (after ``instantiate(t0, leave_initialization=False)``)."""
+        call, arguments = self._initialization(t0)[-1]
+        self._initialization_call(call, arguments)
+
+    def _initialization_call(self, call: str, arguments: tuple) -> None:
+        """Enter or exit initialization mode; a refusal is the scenario's values'."""
+        if getattr(self.slave.dll, call)(self.comp, *arguments) > FMI_WARNING:
+            raise ScenarioError(f"components.{self.name}",
+                                f"{call} refused the parameters or start values: "
+                                f"{self.last_log() or 'no message'}")
 
     def _load(self) -> None:
         """The FMU's :class:`Library` (extracted and loaded once per process); a failure is a

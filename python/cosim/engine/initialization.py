@@ -8,10 +8,10 @@ a scenario reproduces each with its top-level ``initialization`` field:
     from the output evaluated within the step; Jacobi: from the outputs read at t_0, which the
     FMUs computed with their inputs at the start values).
 ``propagate``
-    The initial outputs are passed through the connections before the first step: as many
+    The initial outputs are passed through the connections in initialization mode: as many
     passes as there are FMUs, each reading every output and then setting every connected
-    input (libcosim's initialization). For connections without a cycle the inputs then hold
-    the values their sources settle to.
+    input, then every FMU leaves initialization mode (libcosim's initialization). For
+    connections without a cycle the inputs then hold the values their sources settle to.
 ``zero``
     Every connected input is 0.0 in the first step (FMPy's SSP simulation; algorithm jacobi
     only); from the second step on, the inputs are the outputs read at the start of the step.
@@ -37,8 +37,8 @@ def check(mode: str, algorithm: str) -> None:
                                               "inputs are 0.0, not outputs read within the step)")
 
 
-def before_first_step(master) -> None:
-    """The passes of ``initialization: propagate`` at t_0 (nothing for the other modes).
+def propagate(master) -> None:
+    """The passes of ``initialization: propagate`` at t_0, the FMUs in initialization mode.
 
     Raises
     ------
@@ -46,13 +46,12 @@ def before_first_step(master) -> None:
         An FMU call failed.
     """
     fmus = [c for c in master.components.values() if c.kind == "fmu"]
-    if master.initialization == "propagate":
-        for _ in fmus:
-            values = {}
-            for component in fmus:
-                values.update(_read(component, master.start))
-            for component in fmus:
-                _write(component, master, values)
+    for _ in fmus:
+        values = {}
+        for component in fmus:
+            values.update(_read(component, master.start))
+        for component in fmus:
+            _write(component, master, values)
 
 
 def _read(component, t0: float) -> dict[tuple[str, str], float]:

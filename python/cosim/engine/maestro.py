@@ -148,10 +148,11 @@ class Specification:
         for name in master.components:
             self.emit(f"status = {_inst(name)}.enterInitializationMode();")
             self.check(name, "fmi2EnterInitializationMode")
-            self.emit(f"status = {_inst(name)}.exitInitializationMode();")
-            self.check(name, "fmi2ExitInitializationMode")
         self.buffers()
         self.initialize()
+        for name in master.components:
+            self.emit(f"status = {_inst(name)}.exitInitializationMode();")
+            self.check(name, "fmi2ExitInitializationMode")
         self.loop()
         for name in master.components:
             self.emit(f"status = {_inst(name)}.terminate();")
@@ -218,7 +219,7 @@ class Specification:
         self.check(name, "fmi2SetReal", depth)
 
     def initialize(self) -> None:
-        """What the scenario's ``initialization`` does before the first step."""
+        """What the scenario's ``initialization`` does in initialization mode."""
         names = list(self.master.components)
         if self.initialization == "propagate":
             self.emit("int pass = 0;")

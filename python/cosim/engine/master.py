@@ -291,12 +291,17 @@ class Master:
             Show a tqdm progress bar on stderr.
         """
         try:
+            passes = self.initialization == "propagate"  # in initialization mode
             for component in self.components.values():
                 if component.kind == "fmu":
-                    component.instantiate(self.start)
+                    component.instantiate(self.start, leave_initialization=not passes)
                 else:
                     component.instantiate(self.start, component.period * self.step)
-            initial.before_first_step(self)
+            if passes:
+                initial.propagate(self)
+                for component in self.components.values():
+                    if component.kind == "fmu":
+                        component.leave_initialization(self.start)
             plan = Schedule(self)
         except ScenarioError:
             self.close()

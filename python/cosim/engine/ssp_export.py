@@ -55,6 +55,8 @@ def export(source, out, overrides=(), file=None) -> Path:
             raise ScenarioError(f"components.{name}", f"is a {component.kind} component, not an "
                                 "FMU: an SSP archive holds FMUs only", str(path))
     built = build(scenario, path)
+    for fmu in built.fmus.values():
+        fmu.settings = _as_parameters(fmu)
     resources = fmu_members(built)
     root = _description(document, scenario, built, resources)
     member = f"resources/{scenario.name}.ssv"
@@ -64,6 +66,51 @@ def export(source, out, overrides=(), file=None) -> Path:
         resources = {**resources, "": (member, values)}
     _write_archive(Path(out), root, resources)
     return Path(out)
+
+
+def _as_parameters(fmu) -> list[tuple[str, object]]:
+    """The FMU's settings, each start value of an output the FMU keeps as one value with a
+    parameter (the arm's q and q0, as Modelica's ``q(start = q0)``) given as that parameter:
+    libcosim applies no start value of an output.
+
+    The link is what the FMU does: with each such output set to a value of its own before
+    initialization, the parameter that then reads that value is its twin (FMI 2.0 FMUs)."""
+    starts = [(n, v) for n, v in fmu.settings if fmu.variables[n].causality == "output"
+              and fmu.variables[n].type == "Real"]
+    if not starts or fmu.fmi_version != 2:
+        return list(fmu.settings)
+    twins = _twin_parameters(fmu, [n for n, _ in starts])
+    return [(twins.get(n, n), v) for n, v in fmu.settings]
+
+
+def _twin_parameters(fmu, outputs: list[str]) -> dict[str, str]:
+    """Output -> the Real parameter that takes its start value, found by setting each output
+    to a distinct value in an instance of the FMU and reading the parameters back."""
+    import shutil
+    import tempfile
+    from fmpy import extract, instantiate_fmu
+    parameters = [v for v in fmu.md.modelVariables if v.causality == "parameter" and v.type == "Real"]
+    marks = {name: 0.1234567891 + 0.0011 * i for i, name in enumerate(outputs)}
+    folder = tempfile.mkdtemp(prefix="cosim-twins-")
+    slave = None
+    try:
+        slave = instantiate_fmu(extract(fmu.path, folder), fmu.md, fmi_type="CoSimulation")
+        slave.setupExperiment(startTime=0.0)
+        slave.setReal([fmu.vr(n) for n in marks], list(marks.values()))
+        slave.enterInitializationMode()
+        values = slave.getReal([p.valueReference for p in parameters])
+    except Exception:  # an FMU that refuses this keeps its start values as they are
+        return {}
+    finally:
+        if slave is not None:
+            slave.freeInstance()
+        shutil.rmtree(folder, ignore_errors=True)
+    twins = {}
+    for name, mark in marks.items():
+        found = [p.name for p, value in zip(parameters, values) if value == mark]
+        if len(found) == 1:
+            twins[name] = found[0]
+    return twins
 
 
 def _system_parameter_set(name: str, built) -> ET.Element:
