@@ -6,8 +6,8 @@ and against libcosim.
   FMU calls are the same, so they are equal).
 - libcosim (libcosimpy ``CosimExecution.from_ssp_file``) runs the archive itself; its fixed-step
   master is a Jacobi scheme, so ``--set algorithm=jacobi`` on our side must agree to 1e-9.
-  libcosim's SSP loader drops the start values of outputs (the arm's q, dq) with the warning
-  "Non-input causality for variable arm:q[1]": the child process applies them through
+  libcosim's SSP loader drops start values of outputs ("Non-input causality"): the export
+  binds the arm's q0, dq0 instead, and the child process would apply any other through
   libcosim's own API (``real_initial_value``). libcosim can take the process down on misuse,
   so its part runs in a child Python process (this file run as a script).
 - tests/test_ssp_importers.py runs the archives of the chain and the Section 5 loops in
