@@ -82,14 +82,18 @@ def test_maestro_runs_the_chain(maestro, tmp_path, initialization):
     assert difference <= AGREEMENT
 
 
-@pytest.mark.parametrize("law", ["pd", "aftc_ism", "rftc_ism", "anftsmc", "fibc"])
-def test_maestro_runs_the_section5_loop(maestro, tmp_path, law):
-    """The all-FMU Section 5 loop: Maestro = cosim, to 1e-9, every output, 20 s."""
+@pytest.mark.parametrize("law, initialization", [
+    ("pd", "start"), ("aftc_ism", "start"), ("rftc_ism", "start"), ("anftsmc", "start"),
+    ("fibc", "start"), ("fibc", "propagate")])
+def test_maestro_runs_the_section5_loop(maestro, tmp_path, law, initialization):
+    """The all-FMU Section 5 loop: Maestro = cosim, to 1e-9, every output, 20 s (FIBC also with
+    the passes in initialization mode, which its controller sees)."""
     scenario = ROOT / "scenarios" / "section5_fmu" / f"{law}.yaml"
-    header, theirs = run_in_maestro(maestro, scenario, tmp_path / law)
-    recording = ours(scenario)
+    setting = f"initialization={initialization}"
+    header, theirs = run_in_maestro(maestro, scenario, tmp_path / law, setting)
+    recording = ours(scenario, setting)
     difference = compare(header, theirs, recording)
-    print(f"section 5 {law}: |Maestro - cosim| = {difference:.1e}")
+    print(f"section 5 {law}, {initialization}: |Maestro - cosim| = {difference:.1e}")
     assert abs(recording.column("arm.q[1]")[-1] - 1.25) < 0.05, "the arm should track (57)"
     assert difference <= AGREEMENT
 

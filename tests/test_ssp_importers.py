@@ -132,7 +132,7 @@ def test_the_masters_differ_without_their_settings(tmp_path):
 def test_every_binding_has_its_connector(scenario, tmp_path):
     """Each parameter of a component's binding names one of its connectors, and each parameter
     of the system's .ssv names ``component.connector``; the chain's unconnected torque input is
-    a connector of kind parameter."""
+    a connector of kind parameter; the arm's start: {q, dq} is bound as q0, dq0."""
     ssp = exported(scenario, tmp_path)
     with zipfile.ZipFile(ssp) as archive:
         root = ET.fromstring(archive.read("SystemStructure.ssd"))
@@ -147,6 +147,8 @@ def test_every_binding_has_its_connector(scenario, tmp_path):
         values = ET.fromstring(archive.read(binding.get("source")))
     names = [p.get("name").split(".", 1) for p in values.iter(f"{SSV}Parameter")]
     assert names and all(variable in connectors[component] for component, variable in names)
+    arm = {variable for component, variable in names if component == "arm"}
+    assert {"q0[1]", "q0[2]", "dq0[1]", "dq0[2]"} <= arm and not arm & {"q[1]", "dq[1]"}
     if scenario == "chain_fmu.yaml":
         assert connectors["fault"]["tauIn[1]"] == "parameter"
 
@@ -167,6 +169,15 @@ def test_a_binding_the_system_contradicts_is_refused(tmp_path):
                           text=True, cwd=ROOT)
     assert done.returncode == 2
     assert "'fv[1]' is bound to 0.4 and, by the system, to 0.5" in done.stderr
+    assert len(done.stderr.strip().splitlines()) == 1
+
+
+def test_zero_needs_jacobi():
+    """``initialization: zero`` with Gauss-Seidel is a user's mistake: exit 2, one line."""
+    done = subprocess.run([ROOT / ".venv" / "bin" / "cosim", "validate", ROOT / "scenarios" / "chain_fmu.yaml",
+                           "--set", "initialization=zero"], capture_output=True, text=True, cwd=ROOT)
+    assert done.returncode == 2, done.stderr
+    assert "initialization: zero needs algorithm: jacobi" in done.stderr
     assert len(done.stderr.strip().splitlines()) == 1
 
 

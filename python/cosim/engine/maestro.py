@@ -29,7 +29,7 @@ import tempfile
 from pathlib import Path
 
 from .errors import ScenarioError
-from .ssp_export import fmu_members
+from .ssp_export import fmu_members, require_fmus
 
 SPEC = "spec.mabl"
 TYPES = {"Real": ("real", "setReal"), "Integer": ("int", "setInteger"),
@@ -53,10 +53,7 @@ def export(source, out, overrides=(), file=None) -> Path:
 
     document, path = read(source, [*overrides, "algorithm=jacobi"], file)
     scenario = parse(document, str(path))
-    for name, component in scenario.components.items():
-        if component.kind != "fmu":
-            raise ScenarioError(f"components.{name}", f"is a {component.kind} component, not an "
-                                "FMU: Maestro runs FMUs only", str(path))
+    require_fmus(scenario, path, "Maestro runs FMUs only")
     built = build(scenario, path)
     master = built.master
     if scenario.time.clock != "product":

@@ -50,10 +50,7 @@ def export(source, out, overrides=(), file=None) -> Path:
     """
     document, path = read(source, overrides, file)
     scenario = parse(document, str(path))
-    for name, component in scenario.components.items():
-        if component.kind != "fmu":
-            raise ScenarioError(f"components.{name}", f"is a {component.kind} component, not an "
-                                "FMU: an SSP archive holds FMUs only", str(path))
+    require_fmus(scenario, path, "an SSP archive holds FMUs only")
     built = build(scenario, path)
     for fmu in built.fmus.values():
         fmu.settings = _as_parameters(fmu)
@@ -66,6 +63,14 @@ def export(source, out, overrides=(), file=None) -> Path:
         resources = {**resources, "": (member, values)}
     _write_archive(Path(out), root, resources)
     return Path(out)
+
+
+def require_fmus(scenario, path, why: str) -> None:
+    """Refuse a scenario with a component that is not an FMU, saying ``why``."""
+    for name, component in scenario.components.items():
+        if component.kind != "fmu":
+            raise ScenarioError(f"components.{name}", f"is a {component.kind} component, not an "
+                                f"FMU: {why}", str(path))
 
 
 def _as_parameters(fmu) -> list[tuple[str, object]]:
