@@ -1,7 +1,8 @@
 """The arm's initial state as the parameters q0 and dq0, as Modelica writes
 q(start = q0, fixed = true): TwoLinkArm.fmu (FMI 2.0 and 3.0) started through q0/dq0 moves as
 scipy's solve_ivp integration of (1) from that state, and exactly as the same FMU started through
-the start values of its states q and dq, which stay settable.
+the start values of its states q and dq, which stay settable; and a scenario gives the same
+recording with the arm's initial state in start: {q, dq} or in parameters: {q0, dq0}.
 
 The arm is held by the constant torque tau = G(q*) near the stable pose q* = (-1.2, 0.4) with the
 disturbance (56) on (as in tests/test_fmu_arm.py), and started 0.1 rad away with a velocity.
@@ -14,7 +15,7 @@ import pytest
 from fmpy import simulate_fmu
 from scipy.integrate import solve_ivp
 
-from conftest import DIST, fmu_file
+from conftest import DIST, ROOT, fmu_file
 from cosim.aftc.arm import ArmModel
 from fmu_helpers import FMICallException, FmuDriver
 from test_fmu_arm import Q_TOL, SECTION5_DIST, rhs
@@ -82,3 +83,29 @@ def test_a_state_start_value_and_its_parameter_are_one_value():
         assert q01 == 0.9 and q1 != 0.9
         with pytest.raises(FMICallException):
             fmu.set({"q0[1]": 0.1})
+
+
+def test_a_scenario_sets_the_arm_through_q0_or_through_start(tmp_path):
+    """scenarios/chain_fmu.yaml as written (start: {q, dq} on the arm) and with the arm's
+    initial state moved to parameters: {q0, dq0}: the same recording, bit for bit."""
+    import yaml
+    from cosim.engine.run import run
+
+    document = yaml.safe_load((ROOT / "scenarios" / "chain_fmu.yaml").read_text())
+    for component in document["components"].values():
+        component["fmu"] = str((ROOT / "scenarios" / component["fmu"]).resolve())
+    document["time"]["stop"] = 2.0
+    arm = document["components"]["arm"]
+    start = dict(arm["start"])
+    recordings = []
+    for variant in ("start", "parameters"):
+        if variant == "parameters":
+            arm["parameters"].update({f"{name}0": value for name, value in start.items()})
+            del arm["start"]
+        path = tmp_path / f"{variant}.yaml"
+        path.write_text(yaml.safe_dump(document))
+        recordings.append(run(path).recording)
+    assert recordings[0].names == recordings[1].names
+    np.testing.assert_array_equal(recordings[0].data, recordings[1].data)
+    q1 = recordings[0].data[:, recordings[0].names.index("arm.q[1]")]
+    assert q1[0] == start["q"][0] and np.ptp(q1) > 0.05
