@@ -116,7 +116,8 @@ def test_running_the_archive_equals_running_the_yaml(tmp_path):
 
 
 def test_the_document_read_back_is_the_document_written(tmp_path):
-    """Every field survives the archive: values, arrays, periods, algorithm, record, sections."""
+    """Every field survives the archive: values, arrays, periods, algorithm, record, sections;
+    the arm's start: {q, dq} comes back as the parameters q0, dq0 it is bound as."""
     from cosim.engine.run import read
     from cosim.engine.ssp_read import read_document
     extra = ["algorithm=jacobi", "record.interval=0.002", "record.variables=[arm.q, drive.tau]",
@@ -124,6 +125,9 @@ def test_the_document_read_back_is_the_document_written(tmp_path):
              "requirements=[{name: q1, kind: bound, signal: 'arm.q[1]', max: 3.0}]"]
     ssp = export(tmp_path, *extra)
     written, _ = read(CHAIN, extra)
+    arm = written["components"]["arm"]
+    state = arm.pop("start")
+    arm["parameters"].update(q0=state["q"], dq0=state["dq"])
     back = read_document(ssp)
     for name, component in back["components"].items():
         assert Path(component.pop("fmu")).read_bytes() == (CHAIN.parent / written["components"][name].pop("fmu")).read_bytes()
