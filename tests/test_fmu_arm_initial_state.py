@@ -17,7 +17,7 @@ from scipy.integrate import solve_ivp
 
 from conftest import DIST, ROOT, fmu_file
 from cosim.aftc.arm import ArmModel
-from fmu_helpers import FMICallException, FmuDriver
+from support.fmu_helpers import FMICallException, FmuDriver
 from test_fmu_arm import Q_TOL, SECTION5_DIST, rhs
 
 STOP = 10.0
