@@ -1,7 +1,7 @@
 /* The interface between the shared FMI glue (fmi2_glue.c, fmi3_glue.c) and one model (model.c).
  *
  * Each model folder holds model.toml (the variable table) and model.c (the equations).
- * fmus/generate.py writes from model.toml the config.h that this header includes (GUID, sizes,
+ * fmus/generate writes from model.toml the config.h that this header includes (GUID, sizes,
  * the value references VR_<name> and VB_<name>), the variable table variables.c (REAL_VARS,
  * BOOL_VARS, STATE_VRS, DERIVATIVE_VRS) and modelDescription.xml. The glue owns the FMI state
  * machine, argument checks, logging and FMU state save/restore; dp54.c the embedded Runge-Kutta
@@ -89,6 +89,9 @@ static const RealVar REAL_VARS[N_REALS];
 static const BoolVar BOOL_VARS[DIM(N_BOOLEANS)];
 static const unsigned STATE_VRS[DIM(N_STATES)];      /* continuous states */
 static const unsigned DERIVATIVE_VRS[DIM(N_STATES)]; /* their derivatives */
+/* {state, parameter}: a state whose start value is a parameter (model.toml start = "q0", as
+ * Modelica writes q(start = q0, fixed = true)); setting either sets both. */
+static const unsigned START_LINKS[DIM(N_START_LINKS)][2];
 
 /* Provided by model.c ------------------------------------------------------------------- */
 

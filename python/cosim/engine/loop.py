@@ -17,6 +17,7 @@ from operator import itemgetter
 
 import numpy as np
 
+from . import clock
 from .errors import RunError
 from .interrupts import interruption
 from .kernel import (
@@ -235,6 +236,12 @@ class Schedule:
         # The FMU reads that open step k + 1 run in the same kernel call as step k's
         # fmi2DoStep calls; their failures are reported at t_k + h.
         first = self._fuse(lead[0])
+        self.evaluate_first = None
+        if master.initialization == "zero":  # step 0 without the snapshot: every input reads 0.0
+            items0 = [item for item in items[0] if not _is_snapshot(item)]
+            lead0 = self._leading_ops(items0)
+            first = self._fuse(lead0)
+            self.evaluate_first = _closures(self._fuse(items0[len(lead0):]))
         evaluate = [self._fuse(group[len(lead[r]):]) for r, group in enumerate(items)]
         advance = [self._fuse(self._due(advance, r) + [replace(op, time_offset=master.step)
                                                       for op in lead[(r + 1) % self.cycle]])
@@ -242,6 +249,11 @@ class Schedule:
         self.first = _closures(first)
         self.evaluate = [_closures(parts) for parts in evaluate]
         self.advance = [_closures(parts) for parts in advance]
+        self.times = None  # a clock other than t0 + k h: the table of t_k, and the doStep ops
+        if master.clock != "product":
+            self.times = clock.times(master.clock, master.start, master.step,
+                                     master.n_steps + 1 + max(c.period for c in components))
+            self.step_fields = clock.step_fields(master.clock, advance)
         self.whole = WholeSteps(_only_segment(first), [_only_segment(p) for p in evaluate],
                                 [_only_segment(p) for p in advance], self.values,
                                 self.snapshot if self.jacobi else self.values, master.start,
@@ -303,21 +315,22 @@ class Schedule:
         except RunError as err:
             error = err
         except KeyboardInterrupt as err:
-            t = master.start + self.k * master.step
-            error = RunError("master", "run", t, interruption(err))
+            t = master.start + self.k * master.step if self.times is None else self.times[self.k]
+            error = RunError("master", "run", float(t), interruption(err))
         finally:
             if bar is not None:
                 bar.close()
         wall = wallclock.perf_counter() - began
         rec = self.data[: self.row]
         sample_k = np.append(np.arange(0, n + 1, every), [n] if n % every else [])
-        times = master.start + sample_k[: self.row] * master.step
+        times = (master.start + sample_k[: self.row] * master.step if self.times is None
+                 else self.times[sample_k[: self.row].astype(int)])
         return Recording(times, master.record_names, rec, error, wall, min(self.k, n))
 
     def _steps(self, first: int, end: int) -> None:
         """Base steps ``first`` .. ``end - 1`` (the last one, k = n, without fmi2DoStep):
         in C where only FMUs are due, one by one in Python otherwise."""
-        if self.whole.any:
+        if self.whole.any and self.times is None:
             self._whole_steps(first, end)
         else:
             self._python_steps(first, end)
@@ -326,6 +339,9 @@ class Schedule:
         """Stretches of FMU-only steps in ``kernel_steps``, each other step in Python."""
         whole, base, evaluate = self.whole, self.data.ctypes.data, self.whole.segments[1]
         k = first
+        if k == 0 and self.evaluate_first is not None:
+            self._python_steps(0, 1)
+            k = 1
         while k < end:
             try:
                 k, self.row = whole.run(base, k, self.row, min(end, k + CHUNK))
@@ -349,17 +365,20 @@ class Schedule:
         k = first
         try:
             for k in range(first, end):
-                t = t0 + k * h
+                t = t0 + k * h if self.times is None else float(self.times[k])
                 if k == 0:
                     for op in self.first:
                         op(t)
-                for op in evaluate[k % cycle]:
+                for op in (self.evaluate_first if k == 0 and self.evaluate_first is not None
+                           else evaluate[k % cycle]):
                     op(t)
                 if k % every == 0 or k == n:
                     record(values, slots, width, data, row)  # a row of self.data
                     row += 1
                 if k == n:
                     break
+                if self.times is not None:
+                    clock.set_steps(self.step_fields[k % cycle], self.times, k)
                 for op in advance[k % cycle]:
                     op(t)
             else:
@@ -379,6 +398,11 @@ def sample_buffer(rows: int, width: int) -> np.ndarray:
         return np.empty((rows, width))
     memory = mmap.mmap(-1, size, flags=mmap.MAP_PRIVATE | mmap.MAP_ANONYMOUS | mmap.MAP_POPULATE)
     return np.frombuffer(memory, dtype=np.float64).reshape(rows, width)
+
+
+def _is_snapshot(item) -> bool:
+    """True for the Jacobi snapshot op."""
+    return isinstance(item, Op) and item.fields.get("kind") == OP_SNAPSHOT
 
 
 def _closures(parts) -> list:

@@ -36,6 +36,7 @@ import math
 import numpy as np
 
 from .errors import RunError, ScenarioError
+from . import initialization as initial
 from .interrupts import interruption
 from .loop import Schedule
 from .recording import Recording
@@ -139,6 +140,10 @@ class Master:
         Outputs to record (default: every output of every component).
     record_every : int
         Record every this many base steps (the final sample is always recorded).
+    initialization : {"start", "propagate", "zero"}
+        What connected inputs hold in the first step (:mod:`cosim.engine.initialization`).
+    clock : {"product", "nanoseconds", "sum"}
+        How t_k is computed (:mod:`cosim.engine.clock`).
 
     Raises
     ------
@@ -148,9 +153,12 @@ class Master:
     """
 
     def __init__(self, components, connections, start, stop, step, algorithm="gauss-seidel",
-                 record=None, record_every=1):
+                 record=None, record_every=1, initialization="start", clock="product"):
         if algorithm not in ALGORITHMS:
             raise ScenarioError("algorithm", f"must be one of {', '.join(ALGORITHMS)}")
+        initial.check(initialization, algorithm)
+        self.initialization = initialization
+        self.clock = clock
         self.components = {}
         for component in components:
             if component.name in self.components:
@@ -312,11 +320,17 @@ class Master:
             Show a tqdm progress bar on stderr.
         """
         try:
+            passes = self.initialization == "propagate"  # in initialization mode
             for component in self.components.values():
                 if component.kind == "fmu":
-                    component.instantiate(self.start)
+                    component.instantiate(self.start, leave_initialization=not passes)
                 else:
                     component.instantiate(self.start, component.period * self.step)
+            if passes:
+                initial.propagate(self)
+                for component in self.components.values():
+                    if component.kind == "fmu":
+                        component.leave_initialization(self.start)
             plan = Schedule(self)
         except ScenarioError:
             self.close()

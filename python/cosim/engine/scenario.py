@@ -57,6 +57,9 @@ class TimeSpan(Strict):
     start: float = Field(0.0, description="Start time, s.")
     stop: float = Field(description="Stop time, s; a multiple of `step` after `start`.")
     step: float = Field(gt=0, description="Base communication step, s.")
+    clock: Literal["product", "nanoseconds", "sum"] = Field(
+        "product", description="How t_k is computed: product: t0 + k step; nanoseconds: in "
+                               "whole nanoseconds (libcosim); sum: t + step at each step (FMPy).")
 
     @model_validator(mode="after")
     def _stop_after_start(self):
@@ -129,6 +132,11 @@ class Scenario(Strict):
     algorithm: Literal["gauss-seidel", "jacobi"] = Field(
         "gauss-seidel", description="gauss-seidel: a feedthrough chain passes a value within "
                                     "the step; jacobi: every link adds one step of delay.")
+    initialization: Literal["start", "propagate", "zero"] = Field(
+        "start", description="What connected inputs hold in the first step: start: their start "
+                             "values; propagate: the initial outputs passed through the "
+                             "connections (libcosim); zero: 0.0 (FMPy's SSP simulation, jacobi "
+                             "only).")
     components: dict[str, Component] = Field(min_length=1)
     connections: list[Connection] = Field(default_factory=list, description=(
         "`src.output -> dst.input`; `src.q -> dst.q` connects whole arrays element by element."))
