@@ -1,6 +1,6 @@
 """The ``cosim`` command: the one place that knows all three layers.
 
-``run``, ``validate``, ``info`` and ``schema`` are the engine's (:mod:`cosim.engine`);
+``run``, ``validate``, ``info``, ``schema`` and ``plot`` are the engine's (:mod:`cosim.engine`);
 ``compare`` is the paper's application (:mod:`cosim.aftc`); ``verify``, ``sweep`` and
 ``report`` are the verification layer's (:mod:`cosim.verify`).
 
@@ -64,6 +64,13 @@ def parser() -> argparse.ArgumentParser:
     info = commands.add_parser("info", help="describe an FMU's variables and dependencies")
     info.add_argument("fmu", type=Path)
     commands.add_parser("schema", help="print the scenario JSON Schema")
+    plot = commands.add_parser("plot", help="plot runs' time series, one panel per signal group")
+    plot.add_argument("results", type=Path, nargs="+", metavar="RESULT", help="a run's folder")
+    plot.add_argument("--signals", nargs="+", default=None, metavar="PATTERN",
+                      help="signals to plot: shell patterns of names, variables or groups "
+                           "(arm.q*, tau, 'dq[1]'); default: every recorded signal")
+    plot.add_argument("--out", type=Path, default=None, metavar="FILE.png|.svg",
+                      help="the figure (default: RESULT/plot.png of the first run)")
     for name, (_, _, text) in DELEGATED.items():
         commands.add_parser(name, help=text + f" (cosim {name} -h)", add_help=False)
     return top
@@ -92,7 +99,7 @@ def _dispatch(argv: list) -> int:
         return getattr(importlib.import_module(module), function)(argv[1:])
     args = parser().parse_args(argv)
     handlers = {"run": _run, "validate": _validate, "info": _info, "schema": _schema,
-                "export-ssp": _export_ssp}
+                "export-ssp": _export_ssp, "plot": _plot}
     try:
         code = handlers[args.command](args)
     except ScenarioError as err:
@@ -200,6 +207,16 @@ def _info(args) -> int:
     for output in fmu.outputs:
         deps = sorted(fmu.depends[output])
         print(f"    {output:20s} <- {', '.join(deps) if deps else '(none: not feedthrough)'}")
+    return EXIT_OK
+
+
+def _plot(args) -> int:
+    """``cosim plot``: the runs' signals, one panel per group, written to a PNG or SVG file."""
+    from .engine.plotting import plot_runs
+    from .engine.results import read_results
+    runs = [read_results(folder) for folder in args.results]
+    out = plot_runs(runs, args.out or args.results[0] / "plot.png", args.signals)
+    print(f"plot written: {out}")
     return EXIT_OK
 
 

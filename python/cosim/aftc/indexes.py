@@ -31,6 +31,8 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 from cosim.engine.documents import validate
 from cosim.engine.signals import windowed_rms
 
+from .marks import marks
+
 TRANSIENT = 3.0
 """s: the paper's indexes start after this time, (66)-(67)."""
 
@@ -99,9 +101,10 @@ class IndexBinding:
         return [s for names in self.signals.values() for s in names]
 
     def summarize(self, recording) -> dict:
-        """``metrics`` (the indexes) and ``metrics_window`` of ``summary.json``."""
+        """``metrics`` (the indexes), ``metrics_window`` and the fault onset (``marks``) of
+        ``summary.json``."""
         return {"metrics": compute(recording, self.signals, self.window),
-                "metrics_window": list(self.window)}
+                "metrics_window": list(self.window), **marks(recording)}
 
 
 class IndexSection:

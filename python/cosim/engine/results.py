@@ -1,0 +1,217 @@
+"""A run's results as a table: built from a recording, written as Parquet, read back from a
+run's folder in either format.
+
+A run's folder holds ``summary.json`` and one time series, ``timeseries.csv`` (the default) or
+``timeseries.parquet`` (``cosim run --format parquet``). Both have the same columns, ``time``
+then the recorded variables in the recording's order, and the same float64 values: the CSV's
+``%.17g`` text reads back to the very numbers the Parquet file stores.
+
+The Parquet file's schema metadata holds the units (``cosim.units``, JSON, column -> unit),
+the scenario's sha256 (``cosim.scenario_sha256``) and its name (``cosim.scenario``); each
+field's own metadata holds its ``unit`` too.
+
+Examples
+--------
+>>> import tempfile, numpy as np
+>>> from pathlib import Path
+>>> folder = Path(tempfile.mkdtemp())
+>>> table = arrow_table(np.array([0.0, 0.5]), ["r.y[1]"], np.array([[1.0], [2.0]]), {"r.y[1]": "m"})
+>>> write_parquet(folder / "timeseries.parquet", table)
+>>> results = read_results(folder)
+>>> results.names, results.column("r.y[1]").tolist(), results.units["r.y[1]"]
+(['r.y[1]'], [1.0, 2.0], 'm')
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .errors import ScenarioError
+
+FORMATS = {"csv": "timeseries.csv", "parquet": "timeseries.parquet"}
+"""Time-series formats and the file each writes in a run's folder."""
+
+UNITS_KEY, SHA_KEY, NAME_KEY = b"cosim.units", b"cosim.scenario_sha256", b"cosim.scenario"
+"""Keys of the Parquet schema metadata."""
+
+
+@dataclass
+class Results:
+    """A run's results read back from its folder.
+
+    Attributes
+    ----------
+    folder : Path
+        The run's folder.
+    time : ndarray
+        Sample times, s.
+    names : list of str
+        Recorded variables, ``component.variable``.
+    data : ndarray
+        One row per sample, one column per name.
+    units : dict of str to str
+        Unit of each column that has one (``time``: ``s``).
+    summary : dict
+        ``summary.json`` (empty when the folder has none).
+    """
+
+    folder: Path
+    time: np.ndarray
+    names: list[str]
+    data: np.ndarray
+    units: dict = field(default_factory=dict)
+    summary: dict = field(default_factory=dict)
+
+    @property
+    def label(self) -> str:
+        """The run's name for a legend: the scenario's name, else the folder's."""
+        return (self.summary.get("scenario") or {}).get("name") or self.folder.name
+
+    def column(self, name: str) -> np.ndarray:
+        """The samples of one recorded variable."""
+        try:
+            return self.data[:, self.names.index(name)]
+        except ValueError:
+            raise KeyError(f"'{name}' is not recorded") from None
+
+    def to_arrow(self):
+        """The table as a :class:`pyarrow.Table`, with the units in its metadata."""
+        sha = (self.summary.get("scenario") or {}).get("sha256")
+        return arrow_table(self.time, self.names, self.data, self.units, sha, self.label)
+
+    def to_pandas(self):
+        """The table as a :class:`pandas.DataFrame` (pandas is optional)."""
+        return to_pandas(self.to_arrow())
+
+
+def units_of(components: dict, names: list[str]) -> dict[str, str]:
+    """The declared unit of each recorded ``component.variable`` that has one, and ``time``."""
+    units = {"time": "s"}
+    for name in names:
+        component, _, variable = name.partition(".")
+        unit = getattr(components.get(component), "units", {}).get(variable, "")
+        if unit:
+            units[name] = unit
+    return units
+
+
+def arrow_table(time, names, data, units: dict, sha256: str | None = None, scenario: str | None = None):
+    """``time`` and one float64 column per name, the units in field and schema metadata."""
+    import pyarrow as pa
+
+    columns = [np.ascontiguousarray(time, dtype=np.float64)]
+    columns += [np.ascontiguousarray(data[:, i], dtype=np.float64) for i in range(len(names))]
+    fields = [pa.field(name, pa.float64(), metadata={"unit": units[name]} if units.get(name) else None)
+              for name in ["time", *names]]
+    metadata = {UNITS_KEY: json.dumps(units).encode()}
+    if sha256:
+        metadata[SHA_KEY] = sha256.encode()
+    if scenario:
+        metadata[NAME_KEY] = scenario.encode()
+    return pa.Table.from_arrays(columns, schema=pa.schema(fields, metadata=metadata))
+
+
+def to_pandas(table):
+    """A table as a pandas DataFrame, or a one-line error when pandas is not installed."""
+    try:
+        import pandas  # noqa: F401  (pyarrow converts; pandas must be importable)
+    except ImportError:
+        raise ScenarioError("", "to_pandas() needs pandas: pip install pandas (or use to_arrow())") from None
+    return table.to_pandas()
+
+
+def write_parquet(path: Path, table) -> None:
+    """Write ``table`` to ``path`` whole or not at all (temporary file, fsync, rename)."""
+    import pyarrow.parquet as pq
+
+    path = Path(path)
+    handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        mask = os.umask(0o022)
+        os.umask(mask)
+        os.fchmod(handle, 0o666 & ~mask)
+        with os.fdopen(handle, "wb") as stream:
+            pq.write_table(table, stream, compression="none", use_dictionary=False,
+                           write_statistics=False)
+            stream.flush()
+            os.fsync(stream.fileno())
+        os.replace(temporary, path)
+    except BaseException:
+        if os.path.exists(temporary):
+            os.unlink(temporary)
+        raise
+
+
+def read_results(folder) -> Results:
+    """A run's folder read back: its time series (Parquet or CSV) and ``summary.json``.
+
+    Raises
+    ------
+    ScenarioError
+        One line naming the folder when it is not a run's folder or a file cannot be read.
+    """
+    folder = Path(folder)
+    if not folder.is_dir():
+        raise ScenarioError("", "not a run's folder (no such folder)", str(folder))
+    summary = _read_summary(folder)
+    parquet, text = folder / FORMATS["parquet"], folder / FORMATS["csv"]
+    if parquet.is_file():
+        time, names, data, units = _read_parquet(parquet)
+    elif text.is_file():
+        time, names, data = _read_csv(text)
+        units = {"time": "s", **(summary.get("units") or {})}
+    else:
+        raise ScenarioError("", f"not a run's folder: neither {FORMATS['parquet']} nor "
+                                f"{FORMATS['csv']} in it", str(folder))
+    return Results(folder, time, names, data, units, summary)
+
+
+def _read_summary(folder: Path) -> dict:
+    """``summary.json`` of a run's folder, or {} when there is none."""
+    path = folder / "summary.json"
+    if not path.is_file():
+        return {}
+    try:
+        summary = json.loads(path.read_text())
+    except (OSError, ValueError) as err:
+        raise ScenarioError("", f"cannot read summary.json: {err}", str(path)) from None
+    return summary if isinstance(summary, dict) else {}
+
+
+def _read_parquet(path: Path):
+    """time, names, data and units of a ``timeseries.parquet``."""
+    import pyarrow.parquet as pq
+
+    try:
+        table = pq.read_table(path)
+    except Exception as err:  # pyarrow raises ArrowInvalid and OSError subclasses
+        raise ScenarioError("", f"not a readable Parquet file: {err}".splitlines()[0], str(path)) from None
+    names = table.column_names
+    if not names or names[0] != "time":
+        raise ScenarioError("", "its first column is not 'time'", str(path))
+    units = json.loads((table.schema.metadata or {}).get(UNITS_KEY, b"{}"))
+    data = np.column_stack([table.column(n).to_numpy() for n in names[1:]]) if len(names) > 1 \
+        else np.empty((table.num_rows, 0))
+    return table.column("time").to_numpy(), names[1:], data, units
+
+
+def _read_csv(path: Path):
+    """time, names and data of a ``timeseries.csv``."""
+    try:
+        with open(path, newline="") as handle:
+            header = next(csv.reader(handle), None)
+            if not header or header[0] != "time":
+                raise ScenarioError("", "its first column is not 'time'", str(path))
+            values = np.loadtxt(handle, delimiter=",", dtype=np.float64, ndmin=2)
+    except (OSError, ValueError) as err:
+        raise ScenarioError("", f"cannot read the time series: {err}".splitlines()[0], str(path)) from None
+    if values.size == 0:
+        values = np.empty((0, len(header)))
+    return values[:, 0].copy(), header[1:], values[:, 1:]
