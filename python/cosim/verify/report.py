@@ -4,8 +4,9 @@ It reads a campaign's table (``DIR/campaign.sqlite``) and writes into DIR: ``rep
 rate per requirement and controller variant against the campaign's ``pass_rate_goal``, run
 failures, the worst runs with the sampled values that produced them), ``metric_<name>.png``
 and ``requirement_<name>.png`` (box plots per variant), ``runs.csv`` (one line per run),
-``summary.json`` and ``junit.xml`` (one test case per variant and requirement: it fails when
-the pass rate is below the goal).
+``summary.json``, ``junit.xml`` (one test case per variant and requirement: it fails when
+the pass rate is below the goal) and ``report.html`` (all of it in one self-contained file,
+with the worst runs' traces when the campaign kept them: :mod:`cosim.verify.report_html`).
 """
 
 from __future__ import annotations
@@ -22,6 +23,7 @@ from cosim.engine.tables import markdown_table
 from .campaign import CampaignError
 from .check import figure
 from .junit import junit_xml
+from .report_html import write_html
 from .requirements import run_passed
 from .store import CampaignTable
 
@@ -188,9 +190,9 @@ def _write_report_files(folder: Path, rows: list[dict], campaign: dict) -> Path:
     lines = [f"# Campaign report: {campaign.get('name', folder.name)}", ""]
     if campaign.get("description"):
         lines += [campaign["description"].strip(), ""]
-    lines += [f"{len(rows)} runs over {len(groups)} variant(s); seed {campaign.get('seed')}; "
-              f"sign-off goal: pass rate >= {goal:.0%} on every requirement.", "",
-              "## Pass rate per requirement", ""]
+    overview = (f"{len(rows)} runs over {len(groups)} variant(s); seed {campaign.get('seed')}; "
+                f"sign-off goal: pass rate >= {goal:.0%} on every requirement.")
+    lines += [overview, "", "## Pass rate per requirement", ""]
     header = ["requirement"] + list(groups)
     table = [[n] + [_rate_cell(rates[v][n], goal, _errors(groups[v], n)) for v in groups] for n in names]
     table.append(["all requirements"] + [f"{rates[v]['all']:.1%}" for v in groups])
@@ -218,7 +220,22 @@ def _write_report_files(folder: Path, rows: list[dict], campaign: dict) -> Path:
                                   f"pass rate {rates[v][n]:.1%} below the goal {goal:.0%}") for n in names])
               for v in groups]
     (folder / "junit.xml").write_bytes(junit_xml(suites))
+    figures = [f"metric_{m}.png" for m in sorted({k for r in rows for k in r["metrics"]})]
+    write_html(folder / "report.html", lines[0][2:], overview, rates, names, goal, rows,
+               figures + [f"requirement_{n}.png" for n in names], worst_named(groups, names))
     return report
+
+
+def worst_named(groups: dict, names: list[str]) -> list[dict]:
+    """The runs the report names as worst: each variant's worst case, then the worst runs of
+    each requirement, once each."""
+    named: dict[str, dict] = {}
+    for group in groups.values():
+        named.setdefault(worst_case(group)[0]["run_id"], worst_case(group)[0])
+        for name in names:
+            for row, _ in worst_runs(group, name):
+                named.setdefault(row["run_id"], row)
+    return list(named.values())
 
 
 def _fmu_section(fmus: dict) -> list[str]:
