@@ -1,4 +1,4 @@
-"""Every bad input is exit 2 and one line, and nothing runs (issue 9, items 8-12).
+"""Every bad input is exit 2 and one line, and nothing runs.
 
 Broken FMUs are real archives made from a built FMU: an entry that would extract outside its
 folder, a real shared library that exports no fmi2 function (the master's own compiled
@@ -14,7 +14,7 @@ import zipfile
 import pytest
 
 from conftest import ROOT, fmu_file
-from robust_helpers import cosim, environment, gated_scenario, leftovers, one_line
+from support.robust_helpers import cosim, environment, gated_scenario, leftovers, one_line
 
 from cosim import cli
 from cosim.verify.campaign import CampaignError, load_campaign

@@ -1,5 +1,5 @@
 """Results are whole or clearly absent: probed with real processes, real signals, a real
-read-only folder and a real full disk (issue 9, items 1-7).
+read-only folder and a real full disk.
 
 Each test runs `cosim` as a user does (a subprocess) on a small scenario whose Python
 component can hold the run at a chosen time, so that a second run, a signal or a kill arrives
@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 
 from conftest import ROOT
-from robust_helpers import (cosim, environment, gated_scenario, leftovers, one_line, start_cosim,
+from support.robust_helpers import (cosim, environment, gated_scenario, leftovers, one_line, start_cosim,
                             strict_json, tmpfs, wait_for, as_root)
 
 from cosim import cli
