@@ -69,7 +69,8 @@ def test_two_runs_overlaid_one_panel_per_group_with_marks(runs, tmp_path, capsys
     assert len(re.findall(r'<g id="axes_\d+">', text)) == 2
     texts = svg_texts(out)
     for label in ("section5: arm.q[1]", "early: reference.qRef[2]", "early: drive.tau[1]",
-                  "section5: controller.tau[2]", "fault onset", "metrics window", "time (s)"):
+                  "section5: controller.tau[2]", "fault onset", "metrics window", "time (s)",
+                  "q (rad)", "tau (N.m)"):
         assert label in texts, label
     assert not any("dq" in t for t in texts)
 

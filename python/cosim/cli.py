@@ -52,6 +52,9 @@ def parser() -> argparse.ArgumentParser:
                      help="override a scenario field, e.g. --set time.stop=5 or "
                           "--set components.arm.parameters.m1=0.6 (VALUE is YAML)")
     run.add_argument("--no-progress", action="store_true", help="never show a progress bar")
+    run.add_argument("--format", choices=("csv", "parquet"), default=None,
+                     help="the time series' file: timeseries.csv or timeseries.parquet "
+                          "(default: the scenario's record.format, else csv)")
     validate = commands.add_parser("validate", help="check a scenario without running it")
     validate.add_argument("scenario", type=Path)
     validate.add_argument("--set", dest="overrides", action="append", default=[],
@@ -139,10 +142,10 @@ def show_progress(stream, n_steps: int, n_components: int, disabled: bool = Fals
     return not disabled and bool(isatty and isatty()) and expected > 1.0
 
 
-def _write(output, out: Path, outcome) -> None:
+def _write(output, out: Path, outcome, format) -> None:
     """Write the run's files; a write that fails (a full disk) leaves none of them."""
     try:
-        output.write(out, outcome)
+        output.write(out, outcome, format)
     except OSError as err:
         raise ScenarioError("--out", f"{out}: cannot write the results: {err.strerror or err} "
                                      "(nothing of this run is kept)", "command line") from None
@@ -161,7 +164,7 @@ def _run(args) -> int:
     with claim_folder(out, replaces=output.FILES):
         outcome = execute(built, progress)
         with held_signals() as received:
-            _write(output, out, outcome)
+            _write(output, out, outcome, args.format)
     if received:
         print(f"error: interrupted after the run; its results are written to {out}", file=sys.stderr)
         return EXIT_INTERRUPTED

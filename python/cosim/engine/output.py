@@ -1,4 +1,5 @@
-"""Writing a run's folder: ``timeseries.csv`` and ``summary.json``.
+"""Writing a run's folder: the time series (``timeseries.csv``, or ``timeseries.parquet``:
+:mod:`cosim.engine.results`) and ``summary.json``.
 
 Each file is written whole or not at all: into a temporary file of the same folder, flushed to
 disk, then renamed into place; ``summary.json`` is written last, so a folder whose summary is
@@ -23,10 +24,12 @@ import numpy as np
 
 from .fmu_archive import sha256_of
 from .kernel import csv_rows
+from .results import FORMATS, units_of, write_parquet
 
 TOP_PACKAGE = __name__.split(".")[0]
-FILES = ("summary.json", "timeseries.csv")
-"""A run's files, in the order an older run's are removed (summary first)."""
+FILES = ("summary.json", *FORMATS.values())
+"""A run's files, in the order an older run's are removed (summary first): a folder never
+holds two runs' time series, nor two formats."""
 
 
 @cache
@@ -147,6 +150,7 @@ def summary(outcome) -> dict:
                  "step": scenario.time.step, "steps_done": recording.steps},
         "wall_time": recording.wall_time,
         "metrics": {},
+        "units": units_of(built.master.components, recording.names),
         **outcome.fields,
         "components": _python_summaries(built),
     }
@@ -158,13 +162,20 @@ def summary(outcome) -> dict:
     return document
 
 
-def write(out: Path, outcome) -> None:
-    """Write ``timeseries.csv`` then ``summary.json`` into the existing folder ``out``.
+def write(out: Path, outcome, format: str | None = None) -> None:
+    """Write the time series then ``summary.json`` into the existing folder ``out``.
 
-    The summary is serialized before anything is written, so one that cannot be leaves the
-    folder as it was.
+    ``format`` (``csv`` or ``parquet``) defaults to the scenario's ``record.format``. The
+    summary is serialized before anything is written, so one that cannot be leaves the folder
+    as it was.
     """
     out = Path(out)
-    summary_data = json_bytes(summary(outcome))
-    write_atomic(out / "timeseries.csv", timeseries_chunks(outcome.recording))
+    format = format or outcome.built.scenario.record.format
+    document = summary(outcome)
+    document["timeseries"] = FORMATS[format]
+    summary_data = json_bytes(document)
+    if format == "parquet":
+        write_parquet(out / FORMATS[format], outcome.to_arrow())
+    else:
+        write_atomic(out / FORMATS[format], timeseries_chunks(outcome.recording))
     write_atomic(out / "summary.json", summary_data)

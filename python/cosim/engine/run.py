@@ -58,6 +58,23 @@ class Outcome:
         """The named figures the sections computed (the indexes (66)-(67), ...)."""
         return dict(self.fields.get("metrics", {}))
 
+    def to_arrow(self):
+        """The recording as a :class:`pyarrow.Table`: ``time`` then the recorded variables,
+        float64, the units and the scenario's sha256 in its metadata."""
+        from .fmu_archive import sha256_of
+        from .results import arrow_table, units_of
+
+        rec, built = self.recording, self.built
+        sha = sha256_of(built.file) if built.file.is_file() else None
+        return arrow_table(rec.time, rec.names, rec.data, units_of(built.master.components, rec.names),
+                           sha, built.scenario.name)
+
+    def to_pandas(self):
+        """The recording as a :class:`pandas.DataFrame` (pandas is optional)."""
+        from .results import to_pandas
+
+        return to_pandas(self.to_arrow())
+
     def signals(self) -> dict:
         """The recorded signals by name."""
         rec = self.recording

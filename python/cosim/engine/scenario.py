@@ -118,6 +118,10 @@ class Record(Strict):
     variables: Optional[list[str]] = Field(None, description=(
         "Outputs to record, `component.variable` or a whole array `component.q` "
         "(default: every output of every component)."))
+    format: Literal["csv", "parquet"] = Field("csv", description=(
+        "The time series' file: timeseries.csv (text, the default) or timeseries.parquet "
+        "(the same columns and values, the units in its metadata); `cosim run --format` "
+        "overrides it."))
 
 
 class Scenario(Strict):

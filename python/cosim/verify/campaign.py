@@ -19,6 +19,7 @@ the requirements every run is checked against::
       components.controller.parameters.alpha: {distribution: choice, values: [2, 3, 4]}
     requirements: [...]                  # added to the base scenario's own
     pass_rate_goal: 0.95                 # the sign-off threshold the report applies
+    keep_timeseries: worst               # none (default), worst or all: cosim.verify.timeseries
 
 Paths are those of ``cosim run --set PATH=VALUE`` (:mod:`cosim.engine.paths`): dotted mapping keys,
 list elements by 0-based index (``...effectiveness.1``). A path varies in one section only
@@ -156,6 +157,7 @@ class Campaign(_Strict):
     requirements: list[Requirement] = Field(default_factory=list)
     pass_rate_goal: float = Field(1.0, ge=0.0, le=1.0)
     retries: int = Field(2, ge=0)
+    keep_timeseries: Literal["none", "worst", "all"] = "none"
 
     @field_validator("name")
     @classmethod

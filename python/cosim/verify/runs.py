@@ -8,7 +8,7 @@ import os
 import socket
 import time as wallclock
 import warnings
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
 
@@ -20,6 +20,7 @@ from cosim.engine.paths import set_path
 from .plan import RunSpec
 from .requirements import evaluate_all
 from .shipping import unpack_fmus
+from .timeseries import write_run_series
 
 
 @dataclass
@@ -38,6 +39,8 @@ class RunDigest:
         ``"ok"`` or ``"failed"``.
     reason : str
         Why it failed, else empty.
+    units : dict of str to str
+        The signals' units (``time`` included), for a kept time series.
     """
 
     time: np.ndarray
@@ -45,18 +48,22 @@ class RunDigest:
     metrics: dict
     status: str = "ok"
     reason: str = ""
+    units: dict = field(default_factory=dict)
 
 
 RunFunction = Callable[[dict, Path], RunDigest]
 """``run(document, file) -> RunDigest``: runs a scenario document read from ``file``."""
 
 
-def execute_run(spec: RunSpec, document: dict, file: str, requirements: list, run: RunFunction) -> dict:
+def execute_run(spec: RunSpec, document: dict, file: str, requirements: list, run: RunFunction,
+                keep: str | None = None) -> dict:
     """Run one campaign run where it is scheduled and return its table row.
 
     Every exception of the run function becomes a failed row with the reason, and its warnings
     (e.g. a controller's gain condition not met) are kept in the row; the recorded signals
-    stay on the worker, only the metrics and the requirements' outcomes travel back.
+    stay on the worker, only the metrics and the requirements' outcomes travel back. With
+    ``keep`` (the campaign's folder, which the worker must see), the worker writes the run's
+    time series into its dataset (:mod:`cosim.verify.timeseries`).
     """
     started, cpu_started = wallclock.perf_counter(), wallclock.process_time()
     row = {"run_id": spec.run_id, "variant": spec.variant, "index": spec.index,
@@ -75,6 +82,8 @@ def execute_run(spec: RunSpec, document: dict, file: str, requirements: list, ru
         evaluations = evaluate_all(requirements, outcome.signals, outcome.time, outcome.metrics, scenario)
         row.update(metrics=json_safe(outcome.metrics), status=outcome.status, reason=outcome.reason,
                    requirements=[e.as_dict() for e in evaluations])
+        if keep is not None:
+            _keep_series(Path(keep), spec, outcome, row)
     except Exception as err:  # a run's failure is data: recorded with its reason, not raised
         row["reason"] = f"{type(err).__name__}: {err}".splitlines()[0]
     row["wall_time"] = wallclock.perf_counter() - started
@@ -83,18 +92,29 @@ def execute_run(spec: RunSpec, document: dict, file: str, requirements: list, ru
     return row
 
 
+def _keep_series(folder: Path, spec: RunSpec, outcome: RunDigest, row: dict) -> None:
+    """Write the run's time series into the campaign's dataset; a write that fails is a warning
+    of the row, not a failed run."""
+    try:
+        write_run_series(folder, spec.variant, spec.run_id, outcome.time, outcome.signals, outcome.units)
+    except OSError as err:
+        row["warnings"].append(f"time series not kept: {err.strerror or err}")
+
+
 def run_scenario_document(document: dict, file: Path) -> RunDigest:
     """The project's run function: validate, build and run a scenario document with the master.
 
     The scenario's ``requirements`` are left to the campaign (they are evaluated where the run
     ran); the metrics are those the scenario's ``metrics:`` section names, (66)-(67).
     """
+    from cosim.engine.results import units_of
     from cosim.engine.run import run
 
     document = {k: v for k, v in document.items() if k != "requirements"}
     outcome = run(document, file=file)
     reason = "" if outcome.error is None else str(outcome.error)
-    return RunDigest(outcome.recording.time, outcome.signals(), outcome.metrics, outcome.status, reason)
+    units = units_of(outcome.built.master.components, outcome.recording.names)
+    return RunDigest(outcome.recording.time, outcome.signals(), outcome.metrics, outcome.status, reason, units)
 
 
 def check_scenario_document(document: dict, file: Path) -> None:

@@ -22,9 +22,11 @@ from cosim.engine.output import json_safe
 
 from .campaign import Campaign, CampaignError, load_campaign
 from .plan import RunSpec, plan_runs
+from .report import by_variant, requirement_names, worst_named
 from .runs import RunFunction, check_scenario_document, execute_run, run_scenario_document
 from .shipping import FmuShipment, VariantSetup, prepare_variants
 from .store import CampaignTable
+from .timeseries import prune
 
 
 @dataclass
@@ -58,9 +60,10 @@ class Summary:
 
 
 def fingerprint(campaign: Campaign, setups: list[VariantSetup], specs: list[RunSpec]) -> str:
-    """Hash of what determines the table: campaign, variant documents and the run plan."""
+    """Hash of what determines the table: campaign (but which time series it keeps), variant
+    documents and the run plan."""
     content = json.dumps({
-        "campaign": campaign.model_dump(mode="json"),
+        "campaign": campaign.model_dump(mode="json", exclude={"keep_timeseries"}),
         "variants": [[s.name, s.document] for s in setups],
         "runs": [[s.run_id, json_safe(s.values)] for s in specs],
     }, sort_keys=True, default=str)
@@ -178,6 +181,8 @@ def run_campaign(campaign_file: str | Path, out: str | Path, run: RunFunction = 
             if pending:
                 _execute(campaign, by_name, pending, store, summary, run, workers, scheduler, client,
                          progress, on_row, dashboard, check)
+            if campaign.keep_timeseries == "worst":
+                keep_worst(out, store.rows())
             return summary
         finally:
             store.close()
@@ -194,6 +199,7 @@ def _execute(campaign, by_name, pending, store, summary, run, workers, scheduler
         print(f"Dask dashboard: {cluster.dashboard_link}", file=sys.stderr)
     futures = {}
     token = os.urandom(4).hex()
+    keep = None if campaign.keep_timeseries == "none" else str(summary.out)
     bar = _progress(summary.total, summary.skipped, progress, campaign.name)
     try:
         for setup in by_name.values() if check is not None else ():
@@ -204,7 +210,7 @@ def _execute(campaign, by_name, pending, store, summary, run, workers, scheduler
         for spec in pending:
             setup = by_name[spec.variant]
             future = own_client.submit(execute_run, spec, setup.document, str(setup.file),
-                                       setup.requirements, run, key=f"cosim-run-{spec.run_id}-{token}",
+                                       setup.requirements, run, keep, key=f"cosim-run-{spec.run_id}-{token}",
                                        retries=campaign.retries, pure=False)
             futures[future] = spec
         completed = as_completed(list(futures))
@@ -231,6 +237,13 @@ def _execute(campaign, by_name, pending, store, summary, run, workers, scheduler
             own_client.close()
             if cluster is not None:
                 cluster.close()
+
+
+def keep_worst(out: Path, rows: list[dict]) -> None:
+    """Of the kept time series, remove all but those of the runs the report names as worst."""
+    names = requirement_names(rows)
+    worst = worst_named(by_variant(rows), names)
+    prune(out, {(row["variant"], row["run_id"]) for row in worst})
 
 
 def _blob_key(blobs: dict) -> str:
