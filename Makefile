@@ -42,7 +42,7 @@ BINARIES3 = $(BUILD)/lib3/%.so $(if $(HAVE_MINGW),$(BUILD)/win64-3/%.dll)
 DRIVERS := $(BUILD)/driver/fmi_driver $(if $(HAVE_MINGW),$(BUILD)/driver/fmi_driver.exe)
 KERNEL  := python/cosim/engine/_kernel$(shell $(PYTHON) -c "import sysconfig; print(sysconfig.get_config_var('EXT_SUFFIX'))")
 
-.PHONY: all venv fmus docs drivers interop kernel asan run test paper benchmarks clean FORCE
+.PHONY: all venv fmus docs drivers interop kernel asan run images test paper benchmarks clean FORCE
 
 all: fmus kernel
 
@@ -161,6 +161,13 @@ $(BUILD)/asan/fuzz_%: tests/fuzz/fmi_fuzz.c fmus/%/model.c $(BUILD)/%/gen/config
 
 run: $(STAMP) fmus kernel
 	$(VENV)/bin/cosim run scenarios/section5.yaml --out results/section5
+
+# The front page's picture: `cosim plot` of `make run`'s results (committed: about 100 kB).
+images: docs/images/section5.png
+
+docs/images/section5.png: run
+	@mkdir -p $(dir $@)
+	$(VENV)/bin/cosim plot results/section5 --signals q tau gamma e --out $@
 
 test: $(STAMP) fmus kernel asan drivers
 	$(VENV)/bin/pytest -q
