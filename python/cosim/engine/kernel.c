@@ -161,9 +161,10 @@ typedef struct {
     double t0, h;              /* t_k = t0 + k h */
     long n, every;             /* last step; record when k % every == 0 or k == n */
     double *values, *snapshot; /* the slots, and the Jacobi start-of-step copy */
-    double *data;              /* the samples: rows of `width` values */
+    double *data;              /* the samples: `width` columns of `rows` values */
     long width;
     const long *record;        /* the slot of each of the `width` recorded values */
+    long rows;                 /* the samples a column holds */
 } Plan;
 
 typedef struct {
@@ -184,16 +185,17 @@ static int run_table(const Table *table, double t, const Plan *plan, Progress *a
 }
 
 /* One sample: the recorded slots of `values`, in the recording's order, into row `row` of
- * `data` (rows of `width` values). */
-void kernel_record(const double *values, const long *slots, long width, double *data, int row)
+ * `data`, column by column (`width` columns of `rows` values: each column is contiguous, as a
+ * column store such as Parquet takes it). */
+void kernel_record(const double *values, const long *slots, long width, double *data, int row, long rows)
 {
-    double *into = data + (size_t)row * (size_t)width;
-    for (long j = 0; j < width; j++) into[j] = values[slots[j]];
+    double *into = data + row;
+    for (long j = 0; j < width; j++) into[(size_t)j * (size_t)rows] = values[slots[j]];
 }
 
 static void record(const Plan *plan, Progress *at)
 {
-    kernel_record(plan->values, plan->record, plan->width, plan->data, (int)at->row);
+    kernel_record(plan->values, plan->record, plan->width, plan->data, (int)at->row, plan->rows);
     at->row++;
 }
 

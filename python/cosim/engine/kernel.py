@@ -99,8 +99,8 @@ def _function(name: str):
 
 
 def csv_rows(time, data, rows: int = 2048, threads: int = 2):
-    """CSV text of ``time`` and the rows of ``data`` (C-contiguous float64 arrays), ``rows``
-    rows at a time, as bytes: each number as ``"%.17g"`` writes it (``text.c``). ``threads``
+    """CSV text of ``time`` (a contiguous float64 array) and the rows of ``data`` (a float64
+    array, rows and columns at any stride), ``rows`` rows at a time, as bytes: each number as ``"%.17g"`` writes it (``text.c``). ``threads``
     format pieces side by side (the C function runs without the GIL); they come in order.
 
     Examples
@@ -112,6 +112,7 @@ def csv_rows(time, data, rows: int = 2048, threads: int = 2):
     function = _function("text_csv_rows")
     function.restype = ctypes.c_size_t
     n, columns = data.shape
+    row_step, column_step = (stride // data.itemsize for stride in data.strides)
     _function("text_init")()
     longest = _function("text_max")()  # the longest text of one number, bytes
     buffers = [ctypes.create_string_buffer(max(1, rows * (columns + 1) * (longest + 1)))
@@ -120,8 +121,9 @@ def csv_rows(time, data, rows: int = 2048, threads: int = 2):
     def piece(index: int) -> bytes:
         first, buffer = index * rows, buffers[index % len(buffers)]
         size = function(ctypes.c_void_p(time.ctypes.data + 8 * first),
-                        ctypes.c_void_p(data.ctypes.data + 8 * columns * first),
-                        ctypes.c_long(min(rows, n - first)), ctypes.c_long(columns), buffer)
+                        ctypes.c_void_p(data.ctypes.data + 8 * row_step * first),
+                        ctypes.c_long(min(rows, n - first)), ctypes.c_long(columns),
+                        ctypes.c_long(row_step), ctypes.c_long(column_step), buffer)
         return ctypes.string_at(buffer, size)
 
     pieces = range(-(-n // rows))
@@ -139,9 +141,9 @@ def csv_rows(time, data, rows: int = 2048, threads: int = 2):
 
 
 def kernel_record():
-    """The C function ``kernel_record(values, slots, width, data, row)``: one sample, the
-    recorded slots gathered into row ``row`` (a Python int) of ``data``; the other arguments
-    as ctypes objects."""
+    """The C function ``kernel_record(values, slots, width, data, row, rows)``: one sample, the
+    recorded slots gathered into row ``row`` (a Python int) of ``data``, ``width`` columns of
+    ``rows`` samples; the other arguments as ctypes objects."""
     return _function("kernel_record")
 
 
@@ -221,6 +223,7 @@ class PlanStruct(ctypes.Structure):
         ("data", ctypes.c_void_p),
         ("width", ctypes.c_long),
         ("record", ctypes.c_void_p),
+        ("rows", ctypes.c_long),
     ]
 
 

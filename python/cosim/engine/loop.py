@@ -288,7 +288,8 @@ class Schedule:
         master = self.master
         n, every = master.n_steps, master.record_every
         rows = n // every + 1 + (1 if n % every else 0)
-        self.data = sample_buffer(rows, self.width)
+        self.data = sample_buffer(self.width, rows)  # column by column: data[j] is column j
+        self.whole.plan.rows = rows
         self.row = 0
         self.k = 0
         bar = _progress_bar(n, progress)
@@ -309,7 +310,7 @@ class Schedule:
             if bar is not None:
                 bar.close()
         wall = wallclock.perf_counter() - began
-        rec = self.data[: self.row]
+        rec = self.data[:, : self.row].T  # rows of samples, each column contiguous
         sample_k = np.append(np.arange(0, n + 1, every), [n] if n % every else [])
         times = master.start + sample_k[: self.row] * master.step
         return Recording(times, master.record_names, rec, error, wall, min(self.k, n))
@@ -345,6 +346,7 @@ class Schedule:
         evaluate, advance, cycle = self.evaluate, self.advance, self.cycle
         values, slots, width = self.values, self.record_slots, ctypes.c_long(self.width)
         data, record = ctypes.c_void_p(self.data.ctypes.data), kernel_record()
+        rows = ctypes.c_long(self.data.shape[1])
         row = self.row
         k = first
         try:
@@ -356,7 +358,7 @@ class Schedule:
                 for op in evaluate[k % cycle]:
                     op(t)
                 if k % every == 0 or k == n:
-                    record(values, slots, width, data, row)  # a row of self.data
+                    record(values, slots, width, data, row, rows)  # row `row` of each column
                     row += 1
                 if k == n:
                     break
@@ -369,16 +371,16 @@ class Schedule:
             self.k = k
 
 
-def sample_buffer(rows: int, width: int) -> np.ndarray:
-    """An uninitialized float64 array for a run's samples. A large one is mapped with
+def sample_buffer(width: int, rows: int) -> np.ndarray:
+    """An uninitialized float64 array of ``width`` columns of ``rows`` samples. A large one is mapped with
     MAP_POPULATE where the system has it (Linux): its pages are then mapped in one call instead
     of one page fault at a time while the loop runs (on a virtual machine a first touch of
     memory costs up to 3 ns a byte, as much as the whole loop step of a small model)."""
     size = rows * width * 8
     if size < 1 << 22 or not hasattr(mmap, "MAP_POPULATE"):
-        return np.empty((rows, width))
+        return np.empty((width, rows))
     memory = mmap.mmap(-1, size, flags=mmap.MAP_PRIVATE | mmap.MAP_ANONYMOUS | mmap.MAP_POPULATE)
-    return np.frombuffer(memory, dtype=np.float64).reshape(rows, width)
+    return np.frombuffer(memory, dtype=np.float64).reshape(width, rows)
 
 
 def _closures(parts) -> list:

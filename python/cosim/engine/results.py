@@ -106,8 +106,7 @@ def arrow_table(time, names, data, units: dict, sha256: str | None = None, scena
     """``time`` and one float64 column per name, the units in field and schema metadata."""
     import pyarrow as pa
 
-    columns = [np.ascontiguousarray(time, dtype=np.float64)]
-    columns += [np.ascontiguousarray(data[:, i], dtype=np.float64) for i in range(len(names))]
+    data = np.asarray(data, dtype=np.float64)
     fields = [pa.field(name, pa.float64(), metadata={"unit": units[name]} if units.get(name) else None)
               for name in ["time", *names]]
     metadata = {UNITS_KEY: json.dumps(units).encode()}
@@ -115,7 +114,10 @@ def arrow_table(time, names, data, units: dict, sha256: str | None = None, scena
         metadata[SHA_KEY] = sha256.encode()
     if scenario:
         metadata[NAME_KEY] = scenario.encode()
-    return pa.Table.from_arrays(columns, schema=pa.schema(fields, metadata=metadata))
+    columns = [np.ascontiguousarray(time, dtype=np.float64)] + [data[:, i] for i in range(len(names))]
+    arrays = [pa.Array.from_buffers(pa.float64(), len(c), [None, pa.py_buffer(np.ascontiguousarray(c))])
+              for c in columns]  # no copy of a contiguous column (a recording's), no pandas import
+    return pa.Table.from_arrays(arrays, schema=pa.schema(fields, metadata=metadata))
 
 
 def to_pandas(table):
