@@ -156,8 +156,11 @@ def _run(args) -> int:
     metrics."""
     from .engine import output
     from .engine.claim import claim_folder
+    from .engine.results import preload
     from .engine.run import execute
     built = _prepare(args)
+    if (args.format or built.scenario.record.format) == "parquet":
+        preload()
     out = Path(args.out or Path("results") / built.scenario.name)
     master = built.master
     progress = show_progress(sys.stderr, master.n_steps, len(master.components), args.no_progress)

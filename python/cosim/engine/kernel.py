@@ -15,6 +15,8 @@ from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import numpy as np
+
 from .errors import RunError
 
 HERE = Path(__file__).parent
@@ -99,9 +101,11 @@ def _function(name: str):
 
 
 def csv_rows(time, data, rows: int = 2048, threads: int = 2):
-    """CSV text of ``time`` (a contiguous float64 array) and the rows of ``data`` (a float64
-    array, rows and columns at any stride), ``rows`` rows at a time, as bytes: each number as ``"%.17g"`` writes it (``text.c``). ``threads``
-    format pieces side by side (the C function runs without the GIL); they come in order.
+    """CSV text of ``time`` (a contiguous float64 array) and the rows of ``data`` (float64, at
+    any strides: a recording's columns), ``rows`` rows at a time, as bytes: each number as
+    ``"%.17g"`` writes it (``text.c``). Each piece's rows are first copied row by row (a block
+    that stays in the cache); ``threads`` format pieces side by side (the C function runs
+    without the GIL); they come in order.
 
     Examples
     --------
@@ -112,7 +116,6 @@ def csv_rows(time, data, rows: int = 2048, threads: int = 2):
     function = _function("text_csv_rows")
     function.restype = ctypes.c_size_t
     n, columns = data.shape
-    row_step, column_step = (stride // data.itemsize for stride in data.strides)
     _function("text_init")()
     longest = _function("text_max")()  # the longest text of one number, bytes
     buffers = [ctypes.create_string_buffer(max(1, rows * (columns + 1) * (longest + 1)))
@@ -120,10 +123,9 @@ def csv_rows(time, data, rows: int = 2048, threads: int = 2):
 
     def piece(index: int) -> bytes:
         first, buffer = index * rows, buffers[index % len(buffers)]
-        size = function(ctypes.c_void_p(time.ctypes.data + 8 * first),
-                        ctypes.c_void_p(data.ctypes.data + 8 * row_step * first),
-                        ctypes.c_long(min(rows, n - first)), ctypes.c_long(columns),
-                        ctypes.c_long(row_step), ctypes.c_long(column_step), buffer)
+        block = np.ascontiguousarray(data[first:first + rows])
+        size = function(ctypes.c_void_p(time.ctypes.data + 8 * first), ctypes.c_void_p(block.ctypes.data),
+                        ctypes.c_long(len(block)), ctypes.c_long(columns), buffer)
         return ctypes.string_at(buffer, size)
 
     pieces = range(-(-n // rows))

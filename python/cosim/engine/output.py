@@ -84,7 +84,7 @@ def timeseries_chunks(recording):
     csv.writer(header, lineterminator="\n").writerow(["time"] + list(recording.names))
     yield header.getvalue().encode()
     time = np.ascontiguousarray(recording.time, dtype=np.float64)
-    data = np.ascontiguousarray(recording.data, dtype=np.float64)
+    data = np.asarray(recording.data, dtype=np.float64)  # csv_rows copies a piece at a time
     yield from csv_rows(time, data)
 
 

@@ -41,6 +41,23 @@ FORMATS = {"csv": "timeseries.csv", "parquet": "timeseries.parquet"}
 UNITS_KEY, SHA_KEY, NAME_KEY = b"cosim.units", b"cosim.scenario_sha256", b"cosim.scenario"
 """Keys of the Parquet schema metadata."""
 
+PAGE_SIZE = 1 << 20
+"""Bytes of a Parquet data page: samples of float64 written as they are (no compression, no
+dictionary: they would not shrink), in large pages (fewer page headers to write and read)."""
+
+
+def preload():
+    """Import pyarrow's Parquet writer in a thread of its own and return the thread: started
+    before a run's loop, which runs without the GIL, the import costs the run nothing."""
+    import threading
+
+    def load():
+        import pyarrow.parquet  # noqa: F401
+
+    thread = threading.Thread(target=load, name="import pyarrow", daemon=True)
+    thread.start()
+    return thread
+
 
 @dataclass
 class Results:
@@ -141,7 +158,7 @@ def write_parquet(path: Path, table) -> None:
         os.fchmod(handle, 0o666 & ~mask)
         with os.fdopen(handle, "wb") as stream:
             pq.write_table(table, stream, compression="none", use_dictionary=False,
-                           write_statistics=False)
+                           write_statistics=False, data_page_size=PAGE_SIZE)
             stream.flush()
             os.fsync(stream.fileno())
         os.replace(temporary, path)

@@ -213,19 +213,17 @@ size_t text_double(double x, char *out)
     return format_double(x, out);
 }
 
-/* CSV rows: time[i] then the `columns` values of row i of `data` (value j of row i at
- * data[i row_step + j column_step]: a row-major or a column-major table), comma-separated,
+/* CSV rows: time[i] then the `columns` values of row i of `data` (row-major), comma-separated,
  * each row ending in '\n'. `out` holds at least rows (columns + 1) (TEXT_MAX + 1) bytes. Returns
  * the bytes written. */
-size_t text_csv_rows(const double *time, const double *data, long rows, long columns,
-                     long row_step, long column_step, char *out)
+size_t text_csv_rows(const double *time, const double *data, long rows, long columns, char *out)
 {
     char *at = out;
     for (long i = 0; i < rows; i++) {
         at += format_double(time[i], at);
         for (long j = 0; j < columns; j++) {
             *at++ = ',';
-            at += format_double(data[i * row_step + j * column_step], at);
+            at += format_double(data[i * columns + j], at);
         }
         *at++ = '\n';
     }
