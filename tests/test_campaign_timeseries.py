@@ -10,7 +10,7 @@ import numpy as np
 import pyarrow.dataset as ds
 import pytest
 import yaml
-from distributed import Client, LocalCluster
+from distributed import Client
 
 from conftest import ROOT, fmu_file
 
@@ -21,6 +21,7 @@ from cosim.verify.sweep import run_campaign
 
 STOP = 2.0
 SECTION5 = ROOT / "scenarios" / "section5"
+pytestmark = pytest.mark.slow
 
 
 def campaign_file(folder, keep):
@@ -37,13 +38,12 @@ def campaign_file(folder, keep):
 
 
 @pytest.fixture(scope="module")
-def campaigns(tmp_path_factory):
+def campaigns(tmp_path_factory, dask_cluster):
     for name in ("TwoLinkArm", "ActuatorFault"):
         fmu_file(name)
     base = tmp_path_factory.mktemp("keep")
     outs = {}
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0") as cluster, \
-            Client(cluster) as client:
+    with Client(dask_cluster) as client:
         for keep in ("all", "worst", "none"):
             outs[keep] = base / keep
             summary = run_campaign(campaign_file(base, keep), outs[keep], client=client, progress=False)

@@ -9,6 +9,7 @@ figure is written as ``null``.
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import io
 import json
@@ -55,7 +56,7 @@ def write_atomic(path: Path, data) -> None:
             os.fsync(stream.fileno())
         os.replace(temporary, path)
     except BaseException:
-        with _quiet():
+        with contextlib.suppress(OSError):
             os.unlink(temporary)
         raise
 
@@ -65,16 +66,6 @@ def _umask() -> int:
     mask = os.umask(0o022)
     os.umask(mask)
     return mask
-
-
-class _quiet:
-    """Ignore an OSError while cleaning up."""
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, kind, value, traceback):
-        return kind is not None and issubclass(kind, OSError)
 
 
 def timeseries_chunks(recording):
@@ -149,7 +140,6 @@ def summary(outcome) -> dict:
         "time": {"start": scenario.time.start, "stop": scenario.time.stop,
                  "step": scenario.time.step, "steps_done": recording.steps},
         "wall_time": recording.wall_time,
-        "metrics": {},
         "units": units_of(built.master.components, recording.names),
         **outcome.fields,
         "components": _python_summaries(built),

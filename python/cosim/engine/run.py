@@ -19,10 +19,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .build import Built, build
-from .documents import apply_override
 from .errors import RunError, ScenarioError
 from .recording import Recording
-from .scenario import load_document, parse
+from .scenario import apply_overrides, load_document, parse
 
 
 @dataclass
@@ -36,7 +35,8 @@ class Outcome:
     recording : Recording
         The samples, complete or up to a failure (``recording.error``).
     fields : dict
-        What the plug-ins' sections computed for ``summary.json`` (``metrics``, ...).
+        What the plug-ins' sections computed for ``summary.json``, by field name: what each
+        binding's ``summarize`` returned (``outcome.fields[name]``).
     """
 
     built: Built
@@ -52,11 +52,6 @@ class Outcome:
     def error(self):
         """The :class:`~cosim.engine.errors.RunError` that stopped the run, or None."""
         return self.recording.error
-
-    @property
-    def metrics(self) -> dict[str, float]:
-        """The named figures the sections computed (the indexes (66)-(67), ...)."""
-        return dict(self.fields.get("metrics", {}))
 
     def to_arrow(self):
         """The recording as a :class:`pyarrow.Table`: ``time`` then the recorded variables,
@@ -85,10 +80,7 @@ def read(source, overrides=(), file=None) -> tuple[dict, Path]:
     """The raw document of a scenario (a file, or a document read from ``file``) with the
     ``--set`` overrides applied, and the file relative paths resolve against."""
     if isinstance(source, dict):
-        document = copy.deepcopy(source)
-        for assignment in overrides:
-            apply_override(document, assignment)
-        return document, Path(file or "scenario")
+        return apply_overrides(copy.deepcopy(source), overrides), Path(file or "scenario")
     return load_document(source, overrides), Path(source)
 
 

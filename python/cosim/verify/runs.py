@@ -18,7 +18,7 @@ from cosim.engine.output import json_safe
 from cosim.engine.paths import set_path
 
 from .plan import RunSpec
-from .requirements import evaluate_all
+from .requirements import evaluate_all, figures
 from .shipping import unpack_fmus
 from .timeseries import write_run_series
 
@@ -34,7 +34,7 @@ class RunDigest:
     signals : dict of str to ndarray
         Recorded signals by name (``controller.e[1]``).
     metrics : dict of str to float
-        The run's metrics (the indexes (66)-(67) when the scenario asks for them).
+        The figures the run's sections computed (:func:`~cosim.verify.requirements.figures`).
     status : str
         ``"ok"`` or ``"failed"``.
     reason : str
@@ -105,7 +105,7 @@ def run_scenario_document(document: dict, file: Path) -> RunDigest:
     """The project's run function: validate, build and run a scenario document with the master.
 
     The scenario's ``requirements`` are left to the campaign (they are evaluated where the run
-    ran); the metrics are those the scenario's ``metrics:`` section names, (66)-(67).
+    ran); the figures are those of the sections (:func:`~cosim.verify.requirements.figures`).
     """
     from cosim.engine.results import units_of
     from cosim.engine.run import run
@@ -114,7 +114,8 @@ def run_scenario_document(document: dict, file: Path) -> RunDigest:
     outcome = run(document, file=file)
     reason = "" if outcome.error is None else str(outcome.error)
     units = units_of(outcome.built.master.components, outcome.recording.names)
-    return RunDigest(outcome.recording.time, outcome.signals(), outcome.metrics, outcome.status, reason, units)
+    return RunDigest(outcome.recording.time, outcome.signals(), figures(outcome.fields), outcome.status,
+                     reason, units)
 
 
 def check_scenario_document(document: dict, file: Path) -> None:
