@@ -181,6 +181,7 @@ paper: $(STAMP) fmus kernel
 
 benchmarks: $(STAMP) fmus kernel
 	$(PY) benchmarks/master_overhead.py
+	$(PY) benchmarks/whole_run.py
 	$(PY) benchmarks/robustness_fmu.py
 
 clean:

@@ -1,11 +1,11 @@
 """``cosim plot``: runs' time series, one panel per signal group, runs overlaid.
 
 A signal's group is its variable name without the element index and without a trailing
-``Ref`` (``arm.q[2]`` and ``reference.qRef[1]`` are both in group ``q``; ``drive.tau[1]`` and
-``controller.tau[2]`` in group ``tau``). Each panel's vertical axis names the group and its
+``Ref`` (``plant.x[2]`` and ``source.xRef[1]`` are both in group ``x``; ``gain.y[1]`` and
+``filter.y[2]`` in group ``y``). Each panel's vertical axis names the group and its
 units; each run's lines share one line style and carry the run's label in the legend. From
 each run's ``summary.json``: a field ``NAME_window: [from, to]`` is shaded, and each entry
-``label: t`` of ``marks`` (e.g. the fault onset) is a dashed vertical line.
+``label: t`` of ``marks`` (which a section's plug-in may write) is a dashed vertical line.
 """
 
 from __future__ import annotations
