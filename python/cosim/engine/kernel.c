@@ -165,6 +165,7 @@ typedef struct {
     long width;
     const long *record;        /* the slot of each of the `width` recorded values */
     long rows;                 /* the samples a column holds */
+    double *block;             /* RECORD_BLOCK rows of `width` values (kernel_record) */
 } Plan;
 
 typedef struct {
@@ -184,18 +185,47 @@ static int run_table(const Table *table, double t, const Plan *plan, Progress *a
     return code;
 }
 
-/* One sample: the recorded slots of `values`, in the recording's order, into row `row` of
- * `data`, column by column (`width` columns of `rows` values: each column is contiguous, as a
- * column store such as Parquet takes it). */
-void kernel_record(const double *values, const long *slots, long width, double *data, int row, long rows)
+/* The samples go to `data` column by column (`width` columns of `rows` values: each column is
+ * contiguous, as a column store such as Parquet takes it). A sample is first gathered into
+ * a row of `block` (RECORD_BLOCK rows of `width` values, which stay in the cache); a full
+ * block is then copied into the columns, RECORD_BLOCK values a column at a time. */
+enum { RECORD_BLOCK = 256 };
+
+/* Rows first .. first + count - 1 of the block into the columns. */
+static void flush_block(const double *block, long width, double *data, long rows, long first, long count)
 {
-    double *into = data + row;
-    for (long j = 0; j < width; j++) into[(size_t)j * (size_t)rows] = values[slots[j]];
+    for (long j = 0; j < width; j++) {
+        double *column = data + (size_t)j * (size_t)rows + first;
+        for (long i = 0; i < count; i++) column[i] = block[(size_t)i * (size_t)width + (size_t)j];
+    }
+}
+
+/* One sample: the recorded slots of `values`, in the recording's order, as row `row`. */
+void kernel_record(const double *values, const long *slots, long width, double *data, int row, long rows,
+                   double *block)
+{
+    double *into = block + (size_t)(row % RECORD_BLOCK) * (size_t)width;
+    for (long j = 0; j < width; j++) into[j] = values[slots[j]];
+    if (row % RECORD_BLOCK == RECORD_BLOCK - 1)
+        flush_block(block, width, data, rows, row - (RECORD_BLOCK - 1), RECORD_BLOCK);
+}
+
+/* After the last sample (`count` rows written): the rows still in the block into the columns. */
+void kernel_record_end(const double *block, long width, double *data, long rows, long count)
+{
+    long left = count % RECORD_BLOCK;
+    flush_block(block, width, data, rows, count - left, left);
+}
+
+long kernel_record_block(void)
+{
+    return RECORD_BLOCK;
 }
 
 static void record(const Plan *plan, Progress *at)
 {
-    kernel_record(plan->values, plan->record, plan->width, plan->data, (int)at->row, plan->rows);
+    kernel_record(plan->values, plan->record, plan->width, plan->data, (int)at->row, plan->rows,
+                  plan->block);
     at->row++;
 }
 

@@ -143,10 +143,23 @@ def csv_rows(time, data, rows: int = 2048, threads: int = 2):
 
 
 def kernel_record():
-    """The C function ``kernel_record(values, slots, width, data, row, rows)``: one sample, the
-    recorded slots gathered into row ``row`` (a Python int) of ``data``, ``width`` columns of
-    ``rows`` samples; the other arguments as ctypes objects."""
+    """The C function ``kernel_record(values, slots, width, data, row, rows, block)``: one
+    sample, the recorded slots gathered into row ``row`` (a Python int) of ``data``, ``width``
+    columns of ``rows`` samples, through ``block`` (:func:`record_block`); the other arguments
+    as ctypes objects. After the last sample, :func:`record_end`."""
     return _function("kernel_record")
+
+
+def record_block(width: int):
+    """The gathering block of :func:`kernel_record` for ``width`` recorded values."""
+    return (ctypes.c_double * (_function("kernel_record_block")() * max(1, width)))()
+
+
+def record_end(block, width: int, data, count: int) -> None:
+    """The samples still in ``block`` into the columns of ``data`` (a (width, rows) array),
+    after ``count`` samples."""
+    _function("kernel_record_end")(block, ctypes.c_long(width), ctypes.c_void_p(data.ctypes.data),
+                                   ctypes.c_long(data.shape[1]), ctypes.c_long(count))
 
 
 def kernel_run():
@@ -226,6 +239,7 @@ class PlanStruct(ctypes.Structure):
         ("width", ctypes.c_long),
         ("record", ctypes.c_void_p),
         ("rows", ctypes.c_long),
+        ("block", ctypes.c_void_p),
     ]
 
 

@@ -21,6 +21,7 @@ from .errors import RunError
 from .interrupts import interruption
 from .kernel import (
     OP_FMI3, OP_GET, OP_SET, OP_SNAPSHOT, OP_STEP, Op, Segment, WholeSteps, kernel_record,
+    record_block, record_end,
 )
 from .recording import Recording
 
@@ -289,7 +290,8 @@ class Schedule:
         n, every = master.n_steps, master.record_every
         rows = n // every + 1 + (1 if n % every else 0)
         self.data = sample_buffer(self.width, rows)  # column by column: data[j] is column j
-        self.whole.plan.rows = rows
+        self.block = record_block(self.width)
+        self.whole.plan.rows, self.whole.plan.block = rows, ctypes.addressof(self.block)
         self.row = 0
         self.k = 0
         bar = _progress_bar(n, progress)
@@ -309,6 +311,7 @@ class Schedule:
         finally:
             if bar is not None:
                 bar.close()
+        record_end(self.block, self.width, self.data, self.row)
         wall = wallclock.perf_counter() - began
         rec = self.data[:, : self.row].T  # rows of samples, each column contiguous
         sample_k = np.append(np.arange(0, n + 1, every), [n] if n % every else [])
@@ -346,7 +349,7 @@ class Schedule:
         evaluate, advance, cycle = self.evaluate, self.advance, self.cycle
         values, slots, width = self.values, self.record_slots, ctypes.c_long(self.width)
         data, record = ctypes.c_void_p(self.data.ctypes.data), kernel_record()
-        rows = ctypes.c_long(self.data.shape[1])
+        rows, block = ctypes.c_long(self.data.shape[1]), self.block
         row = self.row
         k = first
         try:
@@ -358,7 +361,7 @@ class Schedule:
                 for op in evaluate[k % cycle]:
                     op(t)
                 if k % every == 0 or k == n:
-                    record(values, slots, width, data, row, rows)  # row `row` of each column
+                    record(values, slots, width, data, row, rows, block)  # row `row` of each column
                     row += 1
                 if k == n:
                     break

@@ -140,9 +140,9 @@ def summary(outcome) -> dict:
         "time": {"start": scenario.time.start, "stop": scenario.time.stop,
                  "step": scenario.time.step, "steps_done": recording.steps},
         "wall_time": recording.wall_time,
-        "units": units_of(built.master.components, recording.names),
         **outcome.fields,
         "components": _python_summaries(built),
+        "units": units_of(built.master.components, recording.names),
     }
     if recording.error is not None:
         error = recording.error
