@@ -13,8 +13,8 @@ Over 200 s of 1 ms steps (``--stop``), interleaved, median of ``--repeat`` round
      other FMU and no master between the calls): the same FMI calls and the same work as in
      the loop;
    - with its inputs held at their start values (what benchmarks/master_overhead.py reports);
-     an FMU's cost depends on its inputs (the arm's embedded integrator takes more substeps
-     under the controller's torques than at rest), so the first is the loop's due share.
+     an FMU's cost depends on its inputs (the arm and the controller cost about twice as
+     much on the closed loop's inputs as at rest), so the first is the loop's due share.
 
 Goals: the whole run at most 0.25 times fmpy; the loop at most 1.5 times the sum of its FMUs
 alone (on the loop's inputs).
