@@ -1,6 +1,6 @@
 """The ``cosim`` command: the one place that knows all three layers.
 
-``run``, ``validate``, ``info`` and ``schema`` are the engine's (:mod:`cosim.engine`);
+``run``, ``validate``, ``info``, ``schema`` and ``plot`` are the engine's (:mod:`cosim.engine`);
 ``compare`` is the paper's application (:mod:`cosim.aftc`); ``verify``, ``sweep`` and
 ``report`` are the verification layer's (:mod:`cosim.verify`).
 
@@ -52,6 +52,9 @@ def parser() -> argparse.ArgumentParser:
                      help="override a scenario field, e.g. --set time.stop=5 or "
                           "--set components.arm.parameters.m1=0.6 (VALUE is YAML)")
     run.add_argument("--no-progress", action="store_true", help="never show a progress bar")
+    run.add_argument("--format", choices=("csv", "parquet"), default=None,
+                     help="the time series' file: timeseries.csv or timeseries.parquet "
+                          "(default: the scenario's record.format, else csv)")
     validate = commands.add_parser("validate", help="check a scenario without running it")
     validate.add_argument("scenario", type=Path)
     validate.add_argument("--set", dest="overrides", action="append", default=[],
@@ -70,6 +73,13 @@ def parser() -> argparse.ArgumentParser:
     info = commands.add_parser("info", help="describe an FMU's variables and dependencies")
     info.add_argument("fmu", type=Path)
     commands.add_parser("schema", help="print the scenario JSON Schema")
+    plot = commands.add_parser("plot", help="plot runs' time series, one panel per signal group")
+    plot.add_argument("results", type=Path, nargs="+", metavar="RESULT", help="a run's folder")
+    plot.add_argument("--signals", nargs="+", default=None, metavar="PATTERN",
+                      help="signals to plot: shell patterns of names, variables or groups "
+                           "(arm.q*, tau, 'dq[1]'); default: every recorded signal")
+    plot.add_argument("--out", type=Path, default=None, metavar="FILE.png|.svg",
+                      help="the figure (default: RESULT/plot.png of the first run)")
     for name, (_, _, text) in DELEGATED.items():
         commands.add_parser(name, help=text + f" (cosim {name} -h)", add_help=False)
     return top
@@ -98,7 +108,7 @@ def _dispatch(argv: list) -> int:
         return getattr(importlib.import_module(module), function)(argv[1:])
     args = parser().parse_args(argv)
     handlers = {"run": _run, "validate": _validate, "info": _info, "schema": _schema,
-                "export-ssp": _export_ssp, "export-maestro": _export_maestro}
+                "export-ssp": _export_ssp, "export-maestro": _export_maestro, "plot": _plot}
     try:
         code = handlers[args.command](args)
     except ScenarioError as err:
@@ -138,10 +148,10 @@ def show_progress(stream, n_steps: int, n_components: int, disabled: bool = Fals
     return not disabled and bool(isatty and isatty()) and expected > 1.0
 
 
-def _write(output, out: Path, outcome) -> None:
+def _write(output, out: Path, outcome, format) -> None:
     """Write the run's files; a write that fails (a full disk) leaves none of them."""
     try:
-        output.write(out, outcome)
+        output.write(out, outcome, format)
     except OSError as err:
         raise ScenarioError("--out", f"{out}: cannot write the results: {err.strerror or err} "
                                      "(nothing of this run is kept)", "command line") from None
@@ -152,16 +162,19 @@ def _run(args) -> int:
     metrics."""
     from .engine import output
     from .engine.claim import claim_folder
+    from .engine.results import preload
     from .engine.run import execute
     from .verify.requirements import figures
     built = _prepare(args)
+    if (args.format or built.scenario.record.format) == "parquet":
+        preload()
     out = Path(args.out or Path("results") / built.scenario.name)
     master = built.master
     progress = show_progress(sys.stderr, master.n_steps, len(master.components), args.no_progress)
     with claim_folder(out, replaces=output.FILES):
         outcome = execute(built, progress)
         with held_signals() as received:
-            _write(output, out, outcome)
+            _write(output, out, outcome, args.format)
     if received:
         print(f"error: interrupted after the run; its results are written to {out}", file=sys.stderr)
         return EXIT_INTERRUPTED
@@ -216,6 +229,16 @@ def _info(args) -> int:
     for output in fmu.outputs:
         deps = sorted(fmu.depends[output])
         print(f"    {output:20s} <- {', '.join(deps) if deps else '(none: not feedthrough)'}")
+    return EXIT_OK
+
+
+def _plot(args) -> int:
+    """``cosim plot``: the runs' signals, one panel per group, written to a PNG or SVG file."""
+    from .engine.plotting import plot_runs
+    from .engine.results import read_results
+    runs = [read_results(folder) for folder in args.results]
+    out = plot_runs(runs, args.out or args.results[0] / "plot.png", args.signals)
+    print(f"plot written: {out}")
     return EXIT_OK
 
 

@@ -15,6 +15,8 @@ from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import numpy as np
+
 from .errors import RunError
 
 HERE = Path(__file__).parent
@@ -99,9 +101,11 @@ def _function(name: str):
 
 
 def csv_rows(time, data, rows: int = 2048, threads: int = 2):
-    """CSV text of ``time`` and the rows of ``data`` (C-contiguous float64 arrays), ``rows``
-    rows at a time, as bytes: each number as ``"%.17g"`` writes it (``text.c``). ``threads``
-    format pieces side by side (the C function runs without the GIL); they come in order.
+    """CSV text of ``time`` (a contiguous float64 array) and the rows of ``data`` (float64, at
+    any strides: a recording's columns), ``rows`` rows at a time, as bytes: each number as
+    ``"%.17g"`` writes it (``text.c``). Each piece's rows are first copied row by row (a block
+    that stays in the cache); ``threads`` format pieces side by side (the C function runs
+    without the GIL); they come in order.
 
     Examples
     --------
@@ -119,9 +123,9 @@ def csv_rows(time, data, rows: int = 2048, threads: int = 2):
 
     def piece(index: int) -> bytes:
         first, buffer = index * rows, buffers[index % len(buffers)]
-        size = function(ctypes.c_void_p(time.ctypes.data + 8 * first),
-                        ctypes.c_void_p(data.ctypes.data + 8 * columns * first),
-                        ctypes.c_long(min(rows, n - first)), ctypes.c_long(columns), buffer)
+        block = np.ascontiguousarray(data[first:first + rows])
+        size = function(ctypes.c_void_p(time.ctypes.data + 8 * first), ctypes.c_void_p(block.ctypes.data),
+                        ctypes.c_long(len(block)), ctypes.c_long(columns), buffer)
         return ctypes.string_at(buffer, size)
 
     pieces = range(-(-n // rows))
@@ -139,10 +143,23 @@ def csv_rows(time, data, rows: int = 2048, threads: int = 2):
 
 
 def kernel_record():
-    """The C function ``kernel_record(values, slots, width, data, row)``: one sample, the
-    recorded slots gathered into row ``row`` (a Python int) of ``data``; the other arguments
-    as ctypes objects."""
+    """The C function ``kernel_record(values, slots, width, data, row, rows, block)``: one
+    sample, the recorded slots gathered into row ``row`` (a Python int) of ``data``, ``width``
+    columns of ``rows`` samples, through ``block`` (:func:`record_block`); the other arguments
+    as ctypes objects. After the last sample, :func:`record_end`."""
     return _function("kernel_record")
+
+
+def record_block(width: int):
+    """The gathering block of :func:`kernel_record` for ``width`` recorded values."""
+    return (ctypes.c_double * (_function("kernel_record_block")() * max(1, width)))()
+
+
+def record_end(block, width: int, data, count: int) -> None:
+    """The samples still in ``block`` into the columns of ``data`` (a (width, rows) array),
+    after ``count`` samples."""
+    _function("kernel_record_end")(block, ctypes.c_long(width), ctypes.c_void_p(data.ctypes.data),
+                                   ctypes.c_long(data.shape[1]), ctypes.c_long(count))
 
 
 def kernel_run():
@@ -221,6 +238,8 @@ class PlanStruct(ctypes.Structure):
         ("data", ctypes.c_void_p),
         ("width", ctypes.c_long),
         ("record", ctypes.c_void_p),
+        ("rows", ctypes.c_long),
+        ("block", ctypes.c_void_p),
     ]
 
 

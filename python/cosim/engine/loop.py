@@ -22,6 +22,7 @@ from .errors import RunError
 from .interrupts import interruption
 from .kernel import (
     OP_FMI3, OP_GET, OP_SET, OP_SNAPSHOT, OP_STEP, Op, Segment, WholeSteps, kernel_record,
+    record_block, record_end,
 )
 from .recording import Recording
 
@@ -300,7 +301,9 @@ class Schedule:
         master = self.master
         n, every = master.n_steps, master.record_every
         rows = n // every + 1 + (1 if n % every else 0)
-        self.data = sample_buffer(rows, self.width)
+        self.data = sample_buffer(self.width, rows)  # column by column: data[j] is column j
+        self.block = record_block(self.width)
+        self.whole.plan.rows, self.whole.plan.block = rows, ctypes.addressof(self.block)
         self.row = 0
         self.k = 0
         bar = _progress_bar(n, progress)
@@ -320,8 +323,9 @@ class Schedule:
         finally:
             if bar is not None:
                 bar.close()
+        record_end(self.block, self.width, self.data, self.row)
         wall = wallclock.perf_counter() - began
-        rec = self.data[: self.row]
+        rec = self.data[:, : self.row].T  # rows of samples, each column contiguous
         sample_k = np.append(np.arange(0, n + 1, every), [n] if n % every else [])
         times = (master.start + sample_k[: self.row] * master.step if self.times is None
                  else self.times[sample_k[: self.row].astype(int)])
@@ -361,6 +365,7 @@ class Schedule:
         evaluate, advance, cycle = self.evaluate, self.advance, self.cycle
         values, slots, width = self.values, self.record_slots, ctypes.c_long(self.width)
         data, record = ctypes.c_void_p(self.data.ctypes.data), kernel_record()
+        rows, block = ctypes.c_long(self.data.shape[1]), self.block
         row = self.row
         k = first
         try:
@@ -373,7 +378,7 @@ class Schedule:
                            else evaluate[k % cycle]):
                     op(t)
                 if k % every == 0 or k == n:
-                    record(values, slots, width, data, row)  # a row of self.data
+                    record(values, slots, width, data, row, rows, block)  # row `row` of each column
                     row += 1
                 if k == n:
                     break
@@ -388,16 +393,16 @@ class Schedule:
             self.k = k
 
 
-def sample_buffer(rows: int, width: int) -> np.ndarray:
-    """An uninitialized float64 array for a run's samples. A large one is mapped with
+def sample_buffer(width: int, rows: int) -> np.ndarray:
+    """An uninitialized float64 array of ``width`` columns of ``rows`` samples. A large one is mapped with
     MAP_POPULATE where the system has it (Linux): its pages are then mapped in one call instead
     of one page fault at a time while the loop runs (on a virtual machine a first touch of
     memory costs up to 3 ns a byte, as much as the whole loop step of a small model)."""
     size = rows * width * 8
     if size < 1 << 22 or not hasattr(mmap, "MAP_POPULATE"):
-        return np.empty((rows, width))
+        return np.empty((width, rows))
     memory = mmap.mmap(-1, size, flags=mmap.MAP_PRIVATE | mmap.MAP_ANONYMOUS | mmap.MAP_POPULATE)
-    return np.frombuffer(memory, dtype=np.float64).reshape(rows, width)
+    return np.frombuffer(memory, dtype=np.float64).reshape(width, rows)
 
 
 def _is_snapshot(item) -> bool:
