@@ -165,9 +165,10 @@ run: $(STAMP) fmus kernel
 test: $(STAMP) fmus kernel asan drivers
 	$(VENV)/bin/pytest -q
 
-# The edit loop: every package's tests but the slow ones and those needing external FMU tools.
+# The edit loop: every package's tests but the slow ones and those needing external FMU tools,
+# on two processes (pytest-xdist).
 test-fast: $(STAMP) fmus kernel
-	$(VENV)/bin/pytest -q -m "not slow and not fmu_tools"
+	$(VENV)/bin/pytest -q -n 2 -m "not slow and not fmu_tools"
 
 paper: $(STAMP) fmus kernel
 	$(PY) -m cosim.aftc.paper --out reports/paper --scenarios scenarios
