@@ -1,5 +1,7 @@
-# AFTC co-simulation: set-up, FMU build, tests.
+# AFTC co-simulation: set-up, FMU build, tests, documentation, wheel.
 # `make run` and `make test` do all set-up themselves on a fresh machine.
+# Two jobs at a time unless the command line says otherwise (`make -j1`, `make -j8`).
+MAKEFLAGS += -j2
 
 PYTHON  ?= python3.11
 VENV    := .venv
@@ -42,7 +44,7 @@ BINARIES3 = $(BUILD)/lib3/%.so $(if $(HAVE_MINGW),$(BUILD)/win64-3/%.dll)
 DRIVERS := $(BUILD)/driver/fmi_driver $(if $(HAVE_MINGW),$(BUILD)/driver/fmi_driver.exe)
 KERNEL  := python/cosim/engine/_kernel$(shell $(PYTHON) -c "import sysconfig; print(sysconfig.get_config_var('EXT_SUFFIX'))")
 
-.PHONY: all venv fmus docs drivers interop kernel asan run test paper benchmarks clean FORCE
+.PHONY: all venv fmus docs models-doc wheel drivers interop kernel asan run test paper benchmarks clean FORCE
 
 all: fmus kernel
 
@@ -62,12 +64,22 @@ $(STAMP): requirements.lock pyproject.toml
 # function declarations are fmus/common/fmi2Functions.h) and the FMI 3.0 headers.
 FMI_INC = $(shell $(PY) -c "import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), 'c-code'))")
 
-fmus: $(FMUS) docs
+fmus: $(FMUS)
 	@echo "fmus: built linux64 (FMI 3.0: x86_64-linux)$(if $(HAVE_MINGW), and win64 (x86_64-windows),; skipped win64 and x86_64-windows: $(MINGW) not found (Debian package gcc-mingw-w64-x86-64))"
 
 # The variable tables of docs/models.md, rewritten from fmus/*/model.toml.
-docs: $(STAMP)
+models-doc: $(STAMP)
 	$(PY) fmus/generate.py docs docs/models.md $(MODELS:%=fmus/%)
+
+# The documentation site: docs/ by Sphinx (docs/conf.py) into docs/_build/html, warnings as errors.
+docs: $(STAMP)
+	$(VENV)/bin/sphinx-build -q -W --keep-going -b html docs docs/_build/html
+
+# A wheel with the kernel, every FMU and the scenarios (setup.py), in dist/; `auditwheel show`
+# names its manylinux tag.
+wheel: $(STAMP)
+	$(PY) -m pip wheel --quiet --no-deps --no-build-isolation --wheel-dir dist .
+	$(VENV)/bin/auditwheel show dist/aftc_cosim-*.whl
 
 # The master's compiled inner loop of FMU calls (python/cosim/engine/kernel.py), built by the
 # package's build backend (setup.py) as pip installs the package; rebuilt here when it changes.
@@ -159,8 +171,12 @@ $(BUILD)/asan/fuzz_%: tests/fuzz/fmi_fuzz.c fmus/%/model.c $(BUILD)/%/gen/config
 	@mkdir -p $(dir $@)
 	$(CC) $(ASFLAGS) $(FMU_INC) -o $@ tests/fuzz/fmi_fuzz.c fmus/common/fmu2.c -lm
 
-run: $(STAMP) fmus kernel
-	$(VENV)/bin/cosim run scenarios/section5.yaml --out results/section5
+# Only what scenarios/section5.yaml names: the venv, the kernel and its FMUs.
+RUN_SCENARIO := scenarios/section5.yaml
+RUN_FMUS := $(patsubst ../%,%,$(shell sed -n 's/^ *fmu: *\([^ #]*\.fmu\).*/\1/p' $(RUN_SCENARIO)))
+
+run: $(STAMP) kernel $(RUN_FMUS)
+	$(VENV)/bin/cosim run $(RUN_SCENARIO) --out results/section5
 
 test: $(STAMP) fmus kernel asan drivers
 	$(VENV)/bin/pytest -q

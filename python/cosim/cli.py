@@ -2,7 +2,9 @@
 
 ``run``, ``validate``, ``info`` and ``schema`` are the engine's (:mod:`cosim.engine`);
 ``compare`` is the paper's application (:mod:`cosim.aftc`); ``verify``, ``sweep`` and
-``report`` are the verification layer's (:mod:`cosim.verify`).
+``report`` are the verification layer's (:mod:`cosim.verify`); ``examples`` and ``fmu`` show
+what the installed package ships (:mod:`cosim.examples`). A scenario argument may be the name
+of a shipped scenario (``cosim run section5``).
 
 Exit codes: 0 success, 1 the run failed (an interrupted loop included: its samples are
 written), 2 the scenario or the command line is wrong, 130 interrupted outside a run's loop.
@@ -18,6 +20,7 @@ import sys
 import warnings
 from pathlib import Path
 
+from .engine import shipped
 from .engine.errors import EXIT_OK, EXIT_RUN_FAILED, RunError, ScenarioError, exit_code
 from .engine.interrupts import held_signals, interruption, terminate_as_interrupt
 
@@ -35,6 +38,8 @@ DELEGATED = {
     "verify": ("cosim.verify.check", "main_verify", "run scenarios and check their requirements"),
     "sweep": ("cosim.verify.sweep", "main_sweep", "run a verification campaign (grid, Monte Carlo) on Dask"),
     "report": ("cosim.verify.report", "main_report", "write a campaign's report"),
+    "examples": ("cosim.examples", "main_examples", "list or copy the scenarios the package ships"),
+    "fmu": ("cosim.examples", "main_fmu", "print the path of an FMU the package ships"),
 }
 """Subcommands whose own modules parse their arguments (``cosim COMMAND -h``)."""
 
@@ -45,7 +50,8 @@ def parser() -> argparse.ArgumentParser:
                                   "step functions described by a YAML scenario.")
     commands = top.add_subparsers(dest="command", required=True, metavar="COMMAND")
     run = commands.add_parser("run", help="run a scenario and write its results")
-    run.add_argument("scenario", type=Path, help="scenario YAML file or SSP archive (.ssp)")
+    run.add_argument("scenario", type=Path, help="scenario YAML file, SSP archive (.ssp), or the "
+                                                 "name of a shipped scenario (cosim examples)")
     run.add_argument("--out", type=Path, default=None,
                      help="output folder (default: results/<scenario name>)")
     run.add_argument("--set", dest="overrides", action="append", default=[], metavar="PATH=VALUE",
@@ -91,6 +97,8 @@ def _dispatch(argv: list) -> int:
         module, function, _ = DELEGATED[argv[0]]
         return getattr(importlib.import_module(module), function)(argv[1:])
     args = parser().parse_args(argv)
+    if getattr(args, "scenario", None) is not None:
+        args.scenario = shipped.scenario_file(args.scenario)
     handlers = {"run": _run, "validate": _validate, "info": _info, "schema": _schema,
                 "export-ssp": _export_ssp}
     try:

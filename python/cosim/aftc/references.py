@@ -2,7 +2,7 @@
 
 They output the desired position with its first and second derivatives, ``qRef[i]``,
 ``dqRef[i]``, ``ddqRef[i]``, which is what the controllers read. A scenario names them as
-``source: reference57`` and ``source: reference68`` (entry points ``cosim.aftc.references``).
+``source: reference57`` and ``source: reference68`` (entry points ``cosim.sources``).
 
 Examples
 --------

@@ -21,6 +21,7 @@ from pathlib import Path
 
 from .component import StepFunction
 from .errors import ScenarioError
+from . import shipped
 from .fmu import FmuComponent, array_elements, open_fmu
 from .master import MAX_STEPS, Master, split_name
 from . import plugins
@@ -110,7 +111,10 @@ def _build(scenario: Scenario, file: Path) -> Built:
 
 def _fmu(where: str, name: str, spec, folder: Path, period: int) -> FmuComponent:
     """An FMU component with its parameters and start values checked."""
-    path = (folder / spec.fmu).resolve()
+    if shipped.is_fmu_name(spec.fmu):
+        path = shipped.fmu_file(spec.fmu, f"{where}.fmu")
+    else:
+        path = (folder / spec.fmu).resolve()
     if not path.is_file():
         raise ScenarioError(f"{where}.fmu", f"no such file: {path}")
     try:

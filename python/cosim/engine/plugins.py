@@ -3,7 +3,7 @@
 The engine knows FMI, time and signals. An application adds to it through two entry-point
 groups of its distribution's metadata (``pyproject.toml``), found here at first use:
 
-``cosim.aftc.references``
+``cosim.sources``
     ``name = "package.module:Class"``: a :class:`~cosim.engine.component.StepFunction` that a
     scenario names as ``source: name`` (the engine's own: ``step``, ``ramp``, ``sines``).
 ``cosim.sections``

@@ -68,8 +68,10 @@ class TimeSpan(Strict):
 class Component(Strict):
     """One component: exactly one of `fmu`, `python` or `source`."""
 
-    fmu: Optional[str] = Field(None, description="Path of an FMI 2.0 Co-Simulation FMU, "
-                                                 "relative to the scenario file.")
+    fmu: Optional[str] = Field(None, description="Path of an FMI 2.0 or 3.0 Co-Simulation FMU "
+                                                 "(ends in .fmu), relative to the scenario "
+                                                 "file, or the name of an FMU the installed "
+                                                 "package ships (`cosim fmu` lists them).")
     python: Optional[str] = Field(None, description="Entry point `package.module:Class` or "
                                                     "`path/to/file.py:Class` (relative to the "
                                                     "scenario file) of a StepFunction subclass.")

@@ -3,7 +3,7 @@
 Every source is a :class:`~cosim.engine.component.StepFunction` without inputs and without
 direct feedthrough, so the master evaluates it first at each sample. A scenario names one by
 ``source: NAME``; :data:`GENERIC` are the engine's own, and other packages add theirs through
-the ``cosim.aftc.references`` entry points (:mod:`cosim.engine.plugins`).
+the ``cosim.sources`` entry points (:mod:`cosim.engine.plugins`).
 
 Examples
 --------
