@@ -7,6 +7,9 @@ autodoc and autosummary (every module of the ``cosim`` package, found recursivel
 import sys
 from pathlib import Path
 
+from docutils import nodes
+from docutils.transforms import Transform
+
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "python"))
 
@@ -44,3 +47,21 @@ numpydoc_xref_param_type = False
 html_theme = "alabaster"
 html_title = f"AFTC co-simulation {release}"
 html_static_path = []
+
+
+class AbsoluteValues(Transform):
+    """``|e_i|`` in a docstring is an absolute value, not a substitution: an undefined
+    substitution reference is kept as its text."""
+
+    default_priority = 205  # before docutils resolves (and reports) substitutions
+    SPHINX = {"version", "release", "today", "translation progress"}
+
+    def apply(self):
+        known = set(self.document.substitution_names) | self.SPHINX
+        for ref in list(self.document.findall(nodes.substitution_reference)):
+            if ref["refname"] not in known:
+                ref.replace_self(nodes.Text(f"|{ref.astext()}|"))
+
+
+def setup(app):
+    app.add_transform(AbsoluteValues)

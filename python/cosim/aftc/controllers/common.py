@@ -148,7 +148,7 @@ def norm(x) -> float:
 
 
 def sig(x: float, a: float) -> float:
-    """sig^a(x) = |x|^a sign(x), (3)-(4) elementwise."""
+    """sig^a(x) = ``|x|^a sign(x)``, (3)-(4) elementwise."""
     if x > 0.0:
         return x**a
     if x < 0.0:
