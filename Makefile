@@ -72,7 +72,7 @@ models-doc: $(STAMP)
 	$(PY) fmus/generate.py docs docs/models.md $(MODELS:%=fmus/%)
 
 # The documentation site: docs/ by Sphinx (docs/conf.py) into docs/_build/html, warnings as errors.
-docs: $(STAMP)
+docs: $(STAMP) kernel
 	$(VENV)/bin/sphinx-build -q -W --keep-going -b html docs docs/_build/html
 
 # A wheel with the kernel, every FMU and the scenarios (setup.py), in dist/; `auditwheel show`
@@ -178,8 +178,10 @@ RUN_FMUS := $(patsubst ../%,%,$(shell sed -n 's/^ *fmu: *\([^ #]*\.fmu\).*/\1/p'
 run: $(STAMP) kernel $(RUN_FMUS)
 	$(VENV)/bin/cosim run $(RUN_SCENARIO) --out results/section5
 
+# The test suite, then the docstrings' examples as doctests.
 test: $(STAMP) fmus kernel asan drivers
 	$(VENV)/bin/pytest -q
+	$(VENV)/bin/pytest -q --doctest-modules python/cosim
 
 paper: $(STAMP) fmus kernel
 	$(PY) -m cosim.aftc.paper --out reports/paper --scenarios scenarios
