@@ -164,8 +164,9 @@ def test_progress_bar_is_drawn_on_a_terminal(capsys, tmp_path, monkeypatch):
     assert "/201 [" in terminal.getvalue() and "step/s" in terminal.getvalue()
 
 
-def test_readme_example_is_the_section5_scenario():
-    """The annotated example in README.md is scenarios/section5.yaml (same document)."""
-    readme = (ROOT / "README.md").read_text()
-    block = readme.split("```yaml\n", 1)[1].split("```", 1)[0]
-    assert yaml.safe_load(block) == yaml.safe_load(SECTION5.read_text())
+def test_the_guides_annotated_example_is_the_section5_scenario():
+    """The annotated example of the scenarios page is scenarios/section5.yaml itself, included
+    from the file (the site's build, tests/test_docs.py, fails on a missing file)."""
+    page = ROOT / "docs" / "guide" / "scenarios.md"
+    included = page.read_text().split("```{literalinclude} ", 1)[1].split("\n", 1)[0]
+    assert (page.parent / included).resolve() == SECTION5.resolve()
