@@ -26,12 +26,10 @@ extensions = [
     "sphinx.ext.autodoc",
     "sphinx.ext.autosummary",
     "sphinx.ext.mathjax",
-    "sphinx.ext.viewcode",
 ]
 source_suffix = {".md": "markdown", ".rst": "restructuredtext"}
 root_doc = "index"
 exclude_patterns = ["_build", "api/generated/*.md", "**/README.md"]
-templates_path = ["_templates"]
 
 myst_heading_anchors = 4
 myst_enable_extensions = ["colon_fence"]
@@ -47,6 +45,7 @@ numpydoc_xref_param_type = False
 html_theme = "alabaster"
 html_title = f"AFTC co-simulation {release}"
 html_static_path = []
+html_theme_options = {"page_width": "1100px", "sidebar_width": "260px"}
 
 
 class AbsoluteValues(Transform):
