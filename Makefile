@@ -87,6 +87,7 @@ kernel: $(KERNEL)
 
 $(KERNEL): python/cosim/engine/kernel.c python/cosim/engine/text.c setup.py $(STAMP)
 	$(PY) setup.py --quiet build_ext --inplace
+	touch $@
 
 # config.h, variables.c and modelDescription.xml, written from the model's table.
 $(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(BUILD)/%/gen/modelDescription.xml \
