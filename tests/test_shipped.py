@@ -56,3 +56,15 @@ def test_the_command_line_takes_a_shipped_scenario_by_name(capsys):
     assert "section5.yaml: ok" in capsys.readouterr().out
     assert main(["validate", "no_such_scenario"]) == 2
     assert "no_such_scenario" in capsys.readouterr().err
+
+
+def test_a_copied_campaign_finds_the_scenarios_it_varies(tmp_path, capsys):
+    from cosim.examples import main_examples
+    from cosim.verify.campaign import load_campaign
+
+    assert main_examples(["--copy", "campaigns/robustness", str(tmp_path)]) == 0
+    campaign, _ = load_campaign(tmp_path / "robustness.yaml")
+    bases = [Path(v.base) for v in campaign.variants]
+    assert bases == [ROOT / "scenarios" / "section5" / f"{n}.yaml" for n in ("aftc_ism", "anftsmc", "fibc", "pd")]
+    original = (ROOT / "scenarios" / "campaigns" / "robustness.yaml").read_text()
+    assert (tmp_path / "robustness.yaml").read_text() == original.replace("../section5/", f"{ROOT}/scenarios/section5/")

@@ -2,7 +2,7 @@
 
 ``cosim examples`` lists the shipped scenarios and campaigns (``cosim run NAME`` runs one);
 ``cosim examples --copy NAME DIR`` copies one into a folder of the user's, its FMUs named as
-shipped FMUs so that it runs from there. ``cosim fmu NAME`` prints the path of a shipped FMU
+shipped FMUs (and a campaign's scenarios by their installed paths) so that it runs from there. ``cosim fmu NAME`` prints the path of a shipped FMU
 (``--fmi 3`` for its FMI 3.0 twin), to use it in another tool; without a name it lists them.
 """
 
@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import re
 import sys
 import tempfile
 from pathlib import Path, PurePosixPath
@@ -63,6 +64,7 @@ def _copy(top: Path, name: str, folder: str) -> int:
     text = source.read_text(encoding="utf-8")
     if fmus is not None:
         text = shipped.name_fmus(text, source.parent, fmus)
+    text = _absolute_scenarios(text, source.parent)
     out = Path(folder)
     target = out / source.name
     try:
@@ -77,6 +79,21 @@ def _copy(top: Path, name: str, folder: str) -> int:
         return _fail(f"--copy: cannot write {target}: {err.strerror or err}")
     print(target)
     return EXIT_OK
+
+
+SCENARIO_PATH = re.compile(r"""(?<![\w./-])([\w./-]+\.yaml)(?![\w.])""")
+"""A scenario path in a campaign's text (its ``base:`` entries)."""
+
+
+def _absolute_scenarios(text: str, folder: Path) -> str:
+    """A campaign's text with each relative path to a shipped scenario made absolute, so that
+    the copy still finds the scenarios it varies."""
+
+    def replace(match: re.Match) -> str:
+        path = (folder / match.group(1)).resolve()
+        return str(path) if path.is_file() and not Path(match.group(1)).is_absolute() else match.group(0)
+
+    return SCENARIO_PATH.sub(replace, text)
 
 
 def main_fmu(argv: list) -> int:
