@@ -53,3 +53,8 @@ def test_the_guide_every_page_and_the_reference_pages_are_built(site):
 def test_a_docstring_reaches_its_page(site):
     page = (site / "api" / "generated" / "cosim.engine.shipped.html").read_text()
     assert "fmu_file" in page and "What the installed package ships" in page
+
+
+def test_no_page_shows_the_checkouts_own_paths(site):
+    shown = [p.name for p in site.rglob("*.html") if str(ROOT) in p.read_text()]
+    assert shown == []

@@ -28,13 +28,22 @@ from pathlib import Path
 from .errors import ScenarioError
 
 PACKAGE = Path(__file__).resolve().parents[1]
-"""The installed ``cosim`` package folder."""
+"""The installed ``cosim`` package folder.
+
+:meta hide-value:
+"""
 
 DATA = PACKAGE / "data"
-"""The shipped files' folder inside the package (present in a wheel's install)."""
+"""The shipped files' folder inside the package (present in a wheel's install).
+
+:meta hide-value:
+"""
 
 CHECKOUT = {"fmus": PACKAGE.parents[1] / "fmus" / "dist", "scenarios": PACKAGE.parents[1] / "scenarios"}
-"""The same folders in a source checkout (``python/cosim`` two levels below its root)."""
+"""The same folders in a source checkout (``python/cosim`` two levels below its root).
+
+:meta hide-value:
+"""
 
 FMU_PATH = re.compile(r"""(?<![\w./-])([\w./-]+\.fmu)(?![\w.])""")
 """An FMU path in a scenario's text: a run of path characters ending in ``.fmu``."""
