@@ -192,7 +192,7 @@ benchmarks: $(STAMP) fmus kernel
 	$(PY) benchmarks/robustness_fmu.py
 
 clean:
-	rm -rf $(BUILD) $(DIST) $(KERNEL) build results
+	rm -rf $(BUILD) $(DIST) $(KERNEL) build results dist docs/_build docs/api/generated
 
 # The FMUs exported from modelica/AFTC by rumoca: make exported, make export.
 include fmus/exported.mk
