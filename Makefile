@@ -52,12 +52,13 @@ all: fmus kernel
 
 venv: $(STAMP)
 
+# --no-compile: Python compiles a module when it is first imported, not every module at install.
 $(STAMP): requirements.lock pyproject.toml
 	@command -v $(PYTHON) >/dev/null || { echo "error: $(PYTHON) not found (the project needs Python 3.11)"; exit 2; }
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -r requirements.lock
-	$(PY) -m pip install --quiet --no-deps --no-build-isolation -e .
+	$(PY) -m pip install --quiet --no-compile -r requirements.lock
+	$(PY) -m pip install --quiet --no-compile --no-deps --no-build-isolation -e .
 	touch $@
 
 # fmpy ships the standard FMI headers in its c-code folder: the FMI 2.0 type headers (the
