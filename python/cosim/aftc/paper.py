@@ -34,6 +34,7 @@ from cosim.engine.errors import RunError, ScenarioError, exit_code
 from cosim.engine.output import write_atomic
 from cosim.engine.signals import window_mask, windowed_rms
 from cosim.engine.tables import records_markdown, write_table
+from cosim.verify.cluster import close, local_cluster
 
 from . import spread_report
 from .compare import PUBLISHED, run_scenario, saturation_rows, write_study
@@ -486,18 +487,6 @@ def readme(results: dict, wall: float) -> str:
     return "\n".join(lines)
 
 
-def dask_client(workers: int | None = None):
-    """A client of a new LocalCluster (processes, one thread each) and the cluster."""
-    import logging
-    import os
-
-    from distributed import Client, LocalCluster
-
-    cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
-                           dashboard_address=":0", silence_logs=logging.ERROR)
-    return Client(cluster), cluster
-
-
 def run_campaigns(scenarios: Path, out: Path, client, members: int, map_campaign: Path, seed: int = 2026):
     """On Dask: the ensembles of both studies (Section 5 with the sweep and the fault step) and the map."""
     from cosim.verify.campaign import load_campaign
@@ -541,7 +530,7 @@ def build_report(out: Path, scenarios: Path = Path("scenarios"), members: int = 
 
     out.mkdir(parents=True, exist_ok=True)
     started = time.perf_counter()
-    client, cluster = dask_client()
+    client, cluster = local_cluster()
     try:
         with ThreadPoolExecutor(1) as pool:
             campaigns = pool.submit(run_campaigns, scenarios, out, client, members,
@@ -556,8 +545,7 @@ def build_report(out: Path, scenarios: Path = Path("scenarios"), members: int = 
             local = time.perf_counter() - started
             done = campaigns.result()
     finally:
-        client.close()
-        cluster.close()
+        close(client, cluster)
     samples5, samples6 = done["study5"].samples, done["study6"].samples
     results = {
         "section5": s5, "section6": s6, "study5": done["study5"], "study6": done["study6"],

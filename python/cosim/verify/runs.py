@@ -51,14 +51,20 @@ RunFunction = Callable[[dict, Path], RunDigest]
 """``run(document, file) -> RunDigest``: runs a scenario document read from ``file``."""
 
 
-def execute_run(spec: RunSpec, document: dict, file: str, requirements: list, run: RunFunction) -> dict:
+def execute_run(spec: RunSpec, document: dict, file: str, requirements: list, run: RunFunction,
+                topic: str | None = None) -> dict:
     """Run one campaign run where it is scheduled and return its table row.
 
     Every exception of the run function becomes a failed row with the reason, and its warnings
     (e.g. a controller's gain condition not met) are kept in the row; the recorded signals
-    stay on the worker, only the metrics and the requirements' outcomes travel back.
+    stay on the worker, only the metrics and the requirements' outcomes travel back. The row's
+    ``worker`` (``host:pid``) marks it as the run's own result. With ``topic``, the Dask worker
+    logs a ``start`` and an ``end`` event under it, so that the client can tell a run that
+    was running when its worker died from one that never started.
     """
     started, cpu_started = wallclock.perf_counter(), wallclock.process_time()
+    where = f"{socket.gethostname()}:{os.getpid()}"
+    announce(topic, spec.run_id, where, "start")
     row = {"run_id": spec.run_id, "variant": spec.variant, "index": spec.index,
            "grid_index": spec.grid_index, "sample": spec.sample, "seed": spec.seed,
            "values": json_safe(spec.values), "metrics": {}, "requirements": [],
@@ -79,8 +85,23 @@ def execute_run(spec: RunSpec, document: dict, file: str, requirements: list, ru
         row["reason"] = f"{type(err).__name__}: {err}".splitlines()[0]
     row["wall_time"] = wallclock.perf_counter() - started
     row["cpu_time"] = wallclock.process_time() - cpu_started
-    row["worker"] = f"{socket.gethostname()}:{os.getpid()}"
+    row["worker"] = where
+    announce(topic, spec.run_id, where, "end")
     return row
+
+
+def announce(topic: str | None, run_id: str, where: str, event: str) -> None:
+    """Log ``event`` (``start`` or ``end``) of a run on the Dask worker running it (nothing
+    outside a worker or without a topic)."""
+    if topic is None:
+        return
+    from distributed import get_worker
+
+    try:
+        worker = get_worker()
+    except ValueError:  # not on a worker (a run executed in the client's process)
+        return
+    worker.log_event(topic, {"run": run_id, "process": where, "event": event})
 
 
 def run_scenario_document(document: dict, file: Path) -> RunDigest:

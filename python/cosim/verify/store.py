@@ -92,10 +92,14 @@ class CampaignTable:
             self.db.execute("INSERT OR REPLACE INTO meta VALUES (?, ?)", (key, value))
 
     def finished(self) -> set[str]:
-        """Run ids already stored as ok or failed."""
+        """Run ids whose stored row is the run's own: ok, or failed with a worker named (a
+        failed row without one was not returned by its run, e.g. a future lost with its worker
+        in an older version, and is run again)."""
         marks = ",".join("?" * len(FINISHED))
         with self._errors("read"):
-            return {r[0] for r in self.db.execute(f"SELECT run_id FROM runs WHERE status IN ({marks})", FINISHED)}
+            return {r[0] for r in self.db.execute(
+                f"SELECT run_id FROM runs WHERE status IN ({marks}) AND (status = 'ok' OR worker IS NOT NULL)",
+                FINISHED)}
 
     def insert(self, row: dict) -> None:
         """Store one run's row (replacing an older row of the same run)."""

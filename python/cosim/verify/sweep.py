@@ -1,25 +1,29 @@
 """``cosim sweep``: run (or resume) a campaign on Dask and store each run's row.
 
-Execution: a :class:`distributed.LocalCluster` (processes, one thread each) by default, or an
-existing cluster (``--scheduler``). A worker that dies has its runs rescheduled by Dask; a run
-that raises is recorded as failed with the reason.
+Execution: a local cluster (:mod:`cosim.verify.cluster`) by default, or an existing cluster
+(``--scheduler``). A row is stored only as its run returned it (its result, or the failure it
+raised); a run whose worker died is run again (:class:`Runs`), and one that was running each
+time its worker died, ``retries + 1`` times, is stored as failed with that cause.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import hashlib
 import json
 import os
 import sys
-from dataclasses import dataclass
+import time as wallclock
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
 
 from cosim.engine.claim import claim_folder
-from cosim.engine.errors import ScenarioError, exit_code
+from cosim.engine.errors import EXIT_RUN_FAILED, ScenarioError, exit_code
 from cosim.engine.output import json_safe
 
+from .cluster import ClusterError, close, connect, local_cluster, quiet_logs
 from .campaign import Campaign, CampaignError, load_campaign
 from .plan import RunSpec, plan_runs
 from .runs import RunFunction, check_scenario_document, execute_run, run_scenario_document
@@ -43,6 +47,8 @@ class Summary:
         Of those, the failed ones.
     out : Path
         The output folder.
+    unstored : list of (str, str)
+        Runs left without a row (run id, why): ``--resume`` runs them.
     """
 
     total: int
@@ -50,6 +56,7 @@ class Summary:
     executed: int = 0
     failed: int = 0
     out: Path = Path(".")
+    unstored: list = field(default_factory=list)
 
     @property
     def left(self) -> int:
@@ -91,21 +98,6 @@ def open_store(out: Path, key: str, campaign: Campaign, resume: bool, fmus: dict
         store.close()
         raise
     return store
-
-
-def _client(workers: int, scheduler: str | None, dashboard: bool = False):
-    """A client of the given scheduler, or of a new LocalCluster on 127.0.0.1 (its dashboard
-    only when asked for, on 127.0.0.1 too); returns (client, cluster)."""
-    from distributed import Client, LocalCluster
-
-    if scheduler:
-        try:
-            return Client(scheduler, timeout="10s"), None
-        except (OSError, ValueError) as err:
-            raise CampaignError("--scheduler", f"cannot reach {scheduler}: {err}") from None
-    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                           host="127.0.0.1", dashboard_address="127.0.0.1:0" if dashboard else None)
-    return Client(cluster), cluster
 
 
 def _progress(total: int, initial: int, enabled: bool, label: str):
@@ -186,71 +178,203 @@ def run_campaign(campaign_file: str | Path, out: str | Path, run: RunFunction = 
 def _execute(campaign, by_name, pending, store, summary, run, workers, scheduler, client,
              progress, on_row, dashboard=False, check=None) -> None:
     """Check each variant's scenario (``check``), submit the pending runs and store each row
-    as its future completes."""
-    from distributed import as_completed
+    as its run returns it (see :class:`Runs`)."""
+    with quiet_logs():
+        own_client, cluster = (client, None) if client is not None else _client(
+            workers, scheduler, dashboard, campaign.retries)
+        bar = None
+        try:
+            if cluster is not None and dashboard:
+                print(f"Dask dashboard: {cluster.dashboard_link}", file=sys.stderr)
+            for setup in by_name.values() if check is not None else ():
+                check(setup.source, setup.file)
+            blobs = {sha: blob for s in by_name.values() for sha, blob in s.fmus.items()}
+            if blobs:
+                own_client.register_plugin(FmuShipment(blobs), name=f"cosim-fmus-{_blob_key(blobs)}")
+            bar = _progress(summary.total, summary.skipped, progress, campaign.name)
+            runs = Runs(own_client, by_name, run, campaign.retries,
+                        idle_limit=IDLE_LIMIT if cluster is not None else None)
+            try:
+                for row in runs.rows(pending):
+                    store.insert(row)
+                    summary.executed += 1
+                    summary.failed += row["status"] != "ok"
+                    bar.update(1)
+                    bar.set_postfix(done=summary.skipped + summary.executed, failed=summary.failed,
+                                    left=summary.left)
+                    if on_row is not None:
+                        on_row(row, own_client)
+            finally:
+                summary.unstored = runs.unstored
+                runs.cancel()
+        finally:
+            if bar is not None:
+                bar.close()
+            if client is None:
+                close(own_client, cluster)
 
-    own_client, cluster = (client, None) if client is not None else _client(workers, scheduler, dashboard)
-    if cluster is not None and dashboard:
-        print(f"Dask dashboard: {cluster.dashboard_link}", file=sys.stderr)
-    futures = {}
-    token = os.urandom(4).hex()
-    bar = _progress(summary.total, summary.skipped, progress, campaign.name)
-    try:
-        for setup in by_name.values() if check is not None else ():
-            check(setup.source, setup.file)
-        blobs = {sha: blob for s in by_name.values() for sha, blob in s.fmus.items()}
-        if blobs:
-            own_client.register_plugin(FmuShipment(blobs), name=f"cosim-fmus-{_blob_key(blobs)}")
-        for spec in pending:
-            setup = by_name[spec.variant]
-            future = own_client.submit(execute_run, spec, setup.document, str(setup.file),
-                                       setup.requirements, run, key=f"cosim-run-{spec.run_id}-{token}",
-                                       retries=campaign.retries, pure=False)
-            futures[future] = spec
-        completed = as_completed(list(futures))
-        for future in completed:
-            spec = futures.pop(future)  # released once stored: a lost worker recomputes only the rest
-            if future.status == "cancelled":  # not run: left for --resume, never stored
+
+def _client(workers: int, scheduler: str | None, dashboard: bool, retries: int):
+    """``(client, cluster)``: of the given scheduler (cluster None), or of a new local cluster
+    where a task may be on a dying worker ``retries + 1`` times."""
+    if scheduler:
+        try:
+            return connect(scheduler), None
+        except ClusterError as err:
+            raise CampaignError("--scheduler", str(err), "command line") from None
+    return local_cluster(workers, dashboard, allowed_failures=retries)
+
+
+class Runs:
+    """The runs of one invocation on Dask, yielded as table rows.
+
+    A row is always the one the run returned (:func:`~cosim.verify.runs.execute_run`: its
+    result, or its own failure). A future that errs (``KilledWorker``) or is lost is not a
+    run's failure: the run is submitted again, unless it was running each time its worker
+    died (the worker's start and end events tell), ``retries + 1`` times: then its row is
+    failed with the cause, "the worker process died while running it". A run that still has no
+    row after :data:`MAX_SUBMITS` submissions is left unstored (``--resume`` runs it) and
+    counted in :attr:`unstored`.
+    """
+
+    def __init__(self, client, by_name: dict, run, retries: int, idle_limit: float | None = None):
+        self.client, self.by_name, self.run, self.retries = client, by_name, run, retries
+        self.idle_limit, self.idle_since, self.looked = idle_limit, None, 0.0
+        self.token = os.urandom(4).hex()
+        self.address = client.scheduler.address
+        self.topic = f"cosim-runs-{self.token}"
+        self.submits: dict[str, int] = {}
+        self.deaths: dict[str, list[str]] = {}   # run id -> workers it was running on when they died
+        self.running: dict[str, str] = {}        # run id -> the worker it started on
+        self.futures: dict = {}
+        self.unstored: list[tuple[str, str]] = []  # (run id, why)
+        client.subscribe_topic(self.topic, self._event)
+
+    def _event(self, event) -> None:
+        """A worker's ``start``/``end`` event of a run (in the client's event loop)."""
+        message = event[1]
+        run_id, where = message["run"], message["process"]
+        if message["event"] == "start":
+            previous = self.running.pop(run_id, None)
+            if previous is not None:   # it started again: the last start never ended
+                self.deaths.setdefault(run_id, []).append(previous)
+            self.running[run_id] = where
+        elif self.running.get(run_id) == where:
+            del self.running[run_id]
+
+    def submit(self, spec: RunSpec):
+        """Submit one run (a new key each time)."""
+        setup = self.by_name[spec.variant]
+        count = self.submits[spec.run_id] = self.submits.get(spec.run_id, 0) + 1
+        future = self.client.submit(execute_run, spec, setup.document, str(setup.file), setup.requirements,
+                                    self.run, self.topic, key=f"cosim-run-{spec.run_id}-{self.token}-{count}",
+                                    pure=False)
+        self.futures[future] = spec
+        return future
+
+    def rows(self, pending: list[RunSpec]):
+        """Submit ``pending`` and yield each run's row as it arrives.
+
+        Raises
+        ------
+        ClusterError
+            The scheduler was lost, or (``idle_limit``) no worker was up for that long.
+        """
+        from distributed import as_completed
+
+        completed = as_completed([self.submit(spec) for spec in pending])
+        while not completed.is_empty():
+            batch = completed.next_batch(block=False)
+            if not batch:
+                self._watch()
+                wallclock.sleep(POLL)
                 continue
-            row = _row_of(future, spec)
-            store.insert(row)
-            future.release()
-            del future
-            summary.executed += 1
-            summary.failed += row["status"] != "ok"
-            bar.update(1)
-            bar.set_postfix(done=summary.skipped + summary.executed, failed=summary.failed, left=summary.left)
-            if on_row is not None:
-                on_row(row, own_client)
-    finally:
-        bar.close()
-        pending_futures = [f for f in futures if not f.done()]
-        if pending_futures:
-            own_client.cancel(pending_futures)
-        if client is None:
-            own_client.close()
-            if cluster is not None:
-                cluster.close()
+            for future in batch:
+                spec = self.futures.pop(future)
+                row = self._row(future, spec)
+                future.release()  # released once stored: a lost worker recomputes only the rest
+                if row is not None:
+                    yield row
+                elif self.submits[spec.run_id] < MAX_SUBMITS:
+                    completed.add(self.submit(spec))
+
+    def _watch(self) -> None:
+        """Raise ClusterError when the scheduler is gone, or no worker was up for ``idle_limit`` s."""
+        now = wallclock.monotonic()
+        if self.idle_limit is None or now - self.looked < 1.0:
+            return
+        self.looked = now
+        try:
+            workers = len(self.client.nthreads())
+        except Exception:  # the scheduler is gone (OSError, CommClosedError, a closed client)
+            self._check_connected()
+            raise ClusterError(f"lost the connection to the Dask scheduler {self.address}") from None
+        self.idle_since = None if workers else (self.idle_since or now)
+        if self.idle_since is not None and now - self.idle_since > self.idle_limit:
+            raise ClusterError(f"no Dask worker has been up for {self.idle_limit:.0f} s")
+
+    def _row(self, future, spec: RunSpec) -> dict | None:
+        """The run's row, a row of the run that killed its worker, or None (submit again)."""
+        from distributed import CancelledError
+
+        try:
+            return future.result()
+        except CancelledError:
+            self._check_connected()
+            self.unstored.append((spec.run_id, "cancelled"))
+            self.submits[spec.run_id] = MAX_SUBMITS
+            return None
+        except Exception as err:  # KilledWorker, a lost future: not the run's failure
+            self._check_connected()
+            why = f"{type(err).__name__}: {err}".splitlines()[0]
+        deaths = self.deaths.get(spec.run_id, []) + [w for r, w in self.running.items() if r == spec.run_id]
+        self.running.pop(spec.run_id, None)
+        self.deaths[spec.run_id] = deaths
+        if len(deaths) > self.retries:
+            return worker_died_row(spec, deaths)
+        if self.submits[spec.run_id] >= MAX_SUBMITS:
+            self.unstored.append((spec.run_id, why))
+        return None
+
+    def _check_connected(self) -> None:
+        """Raise ClusterError when the client has lost its scheduler."""
+        if self.client.status != "running":   # "connecting": its futures are cancelled
+            raise ClusterError(f"lost the connection to the Dask scheduler {self.address}")
+
+    def cancel(self) -> None:
+        """Cancel the runs not yet stored (they are left for ``--resume``)."""
+        waiting = [f for f in self.futures if not f.done()]
+        if waiting:
+            with contextlib.suppress(Exception):
+                self.client.cancel(waiting)
+        with contextlib.suppress(Exception):
+            self.client.unsubscribe_topic(self.topic)
+
+
+POLL = 0.05
+"""Seconds between two looks at the finished futures when none is ready."""
+
+IDLE_LIMIT = 300.0
+"""Seconds a local cluster may have no worker up (each keeps failing to start) before the sweep
+ends with an error (the stored rows kept)."""
+
+MAX_SUBMITS = 20
+"""Submissions of one run whose future keeps erring without its worker dying while it runs
+(e.g. queued on workers that others kill): then it is left for ``--resume``."""
+
+
+def worker_died_row(spec: RunSpec, workers: list[str]) -> dict:
+    """The failed row of a run that was running each time its worker died (``workers``)."""
+    return {"run_id": spec.run_id, "variant": spec.variant, "index": spec.index,
+            "grid_index": spec.grid_index, "sample": spec.sample, "seed": spec.seed,
+            "values": json_safe(spec.values), "metrics": {}, "requirements": [], "status": "failed",
+            "reason": "the worker process died while running it",
+            "warnings": [], "wall_time": None, "worker": workers[-1]}
 
 
 def _blob_key(blobs: dict) -> str:
     """A short key naming a set of shipped FMUs."""
     return hashlib.sha256("".join(sorted(blobs)).encode()).hexdigest()[:12]
-
-
-def _row_of(future, spec: RunSpec) -> dict:
-    """The row of a completed future; a future that errored (a worker lost too often) is a failed row."""
-    if future.status == "finished":
-        return future.result()
-    try:
-        error = future.exception()
-        reason = f"{type(error).__name__}: {error}".splitlines()[0]
-    except Exception as err:  # cancelled or lost: still recorded, never dropped
-        reason = f"{type(err).__name__}: {err}".splitlines()[0]
-    return {"run_id": spec.run_id, "variant": spec.variant, "index": spec.index,
-            "grid_index": spec.grid_index, "sample": spec.sample, "seed": spec.seed,
-            "values": json_safe(spec.values), "metrics": {}, "requirements": [],
-            "status": "failed", "reason": reason, "warnings": [], "wall_time": None, "worker": None}
 
 
 def sweep_parser() -> argparse.ArgumentParser:
@@ -271,7 +395,8 @@ def sweep_parser() -> argparse.ArgumentParser:
 
 
 def main_sweep(argv=None) -> int:
-    """``cosim sweep``: exit 0 when every run is stored, 2 on bad input, 130 when interrupted."""
+    """``cosim sweep``: exit 0 when every run is stored, 1 when some could not be (a lost
+    scheduler), 2 on bad input, 130 when interrupted."""
     args = sweep_parser().parse_args(argv)
     out = args.out
     try:
@@ -283,10 +408,19 @@ def main_sweep(argv=None) -> int:
                                check=check_scenario_document, dashboard=args.dashboard)
     except ScenarioError as err:
         return exit_code(err)
+    except ClusterError as err:
+        print(f"error: {err}; the finished runs are stored in {out}: run again with --resume",
+              file=sys.stderr)
+        return EXIT_RUN_FAILED
     except KeyboardInterrupt:
         print(f"interrupted: the finished runs are stored in {out or 'the output folder'}; "
               "run again with --resume", file=sys.stderr)
         return 130
     print(f"{args.campaign}: {summary.total} runs, {summary.skipped} already done, "
           f"{summary.executed} run now ({summary.failed} failed); table {summary.out / 'campaign.sqlite'}")
+    if summary.unstored:
+        run_id, why = summary.unstored[0]
+        print(f"error: {len(summary.unstored)} run(s) not stored (e.g. {run_id}: {why}): run again with "
+              "--resume", file=sys.stderr)
+        return EXIT_RUN_FAILED
     return 0
