@@ -160,34 +160,47 @@ def test_a_lost_worker_does_not_recompute_stored_runs(tmp_path, workers):
 # -- 16. the dashboard ----------------------------------------------------------------------------
 
 PROBE_CLUSTER = """
-import json, sys, urllib.error, urllib.request
+import json, socket, sys, time, urllib.request
 import psutil
-from cosim.verify.sweep import _client
+from cosim.verify.cluster import close, local_cluster
 
-client, cluster = _client(1, None, {dashboard})
-me = psutil.Process()
-addresses = sorted({{c.laddr.ip for p in [me] + me.children(recursive=True)
-                    for c in p.net_connections(kind="inet") if c.status == psutil.CONN_LISTEN}})
-(host, port), = [s.getsockname()[:2] for s in cluster.scheduler.http_server._sockets.values()]
-try:
-    status = urllib.request.urlopen(f"http://{{host}}:{{port}}/status", timeout=10).status
-except urllib.error.HTTPError as err:
-    status = err.code
-print(json.dumps({{"addresses": addresses, "status": status}}))
-client.close()
-cluster.close()
+if __name__ == "__main__":
+    client, cluster = local_cluster(1, {dashboard})
+    me = psutil.Process()
+    listening = sorted({{c.laddr[:2] for p in [me] + me.children(recursive=True)
+                        for c in p.net_connections(kind="inet") if c.status == psutil.CONN_LISTEN}})
+    http = []
+    for host, port in listening:   # an HTTP request, and junk, to every listening port
+        with socket.create_connection((host, port), timeout=5) as s:
+            s.sendall(b"GET /status HTTP/1.0\\r\\n\\r\\n")
+            s.settimeout(2)
+            try:
+                answer = s.recv(16)
+            except (socket.timeout, ConnectionError):
+                answer = b""
+        if answer.startswith(b"HTTP/"):
+            http.append(urllib.request.urlopen(f"http://{{host}}:{{port}}/status", timeout=10).status)
+        with socket.create_connection((host, port), timeout=5) as s:
+            s.sendall(bytes(range(256)) * 64)
+    time.sleep(2)
+    assert client.submit(sum, [1, 2]).result() == 3   # the cluster still works
+    print(json.dumps({{"addresses": sorted({{h for h, _ in listening}}), "http": http}}))
+    close(client, cluster)
 """
 
 
 @pytest.mark.parametrize("dashboard", [False, True])
-def test_the_local_cluster_listens_on_loopback_only(private_tmp, dashboard):
-    """In a process of its own, so that only this cluster's sockets are seen."""
-    done = subprocess.run([sys.executable, "-c", PROBE_CLUSTER.format(dashboard=dashboard)],
-                          capture_output=True, text=True, timeout=300)
+def test_the_local_cluster_listens_on_loopback_only(private_tmp, tmp_path, dashboard):
+    """In a process of its own, so that only this cluster's sockets are seen: every port on
+    127.0.0.1, an HTTP server only with the dashboard, junk on the ports costs no traceback."""
+    probe = tmp_path / "probe.py"
+    probe.write_text(PROBE_CLUSTER.format(dashboard=dashboard))
+    done = subprocess.run([sys.executable, str(probe)], capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr
     found = json.loads(done.stdout.strip().splitlines()[-1])
     assert found["addresses"] == ["127.0.0.1"], found
-    assert found["status"] == (200 if dashboard else 404)   # the dashboard only when asked for
+    assert found["http"] == ([200] if dashboard else []), found   # the dashboard only when asked for
+    assert "Traceback" not in done.stderr and len(done.stderr.strip().splitlines()) <= 1, done.stderr
 
 
 # -- 1. two sweeps into one folder --------------------------------------------------------------

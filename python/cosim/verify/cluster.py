@@ -2,9 +2,9 @@
 
 A local cluster (:func:`local_cluster`) runs its scheduler in this process and one worker
 process per core, one thread each, all listening on 127.0.0.1 only. No HTTP server listens
-unless the dashboard is asked for (then on 127.0.0.1, port chosen by the system): Dask starts
-one on every node, :class:`NoHttpServer` stops it on each worker (restarted ones too) and
-:func:`local_cluster` on the scheduler. Dask's own log lines (a peer that closed, bytes that are
+but the scheduler's when the dashboard is asked for (then on 127.0.0.1, port chosen by the
+system): Dask starts one on every node, :class:`NoHttpServer` stops it on each worker
+(restarted ones too) and :func:`local_cluster` on the scheduler. Dask's own log lines (a peer that closed, bytes that are
 not Dask's protocol sent to a port) are silenced below ``CRITICAL``, so junk on a port never
 fills the terminal; the command reports what went wrong in one line.
 
@@ -96,9 +96,9 @@ def local_cluster(workers: int | None = None, dashboard: bool = False, allowed_f
                                processes=True, host="127.0.0.1", silence_logs=QUIET,
                                dashboard_address="127.0.0.1:0", worker_dashboard_address="127.0.0.1:0")
         client = Client(cluster)
+        client.register_plugin(NoHttpServer())  # the dashboard is the scheduler's
         if not dashboard:
             cluster.scheduler.http_server.stop()
-            client.register_plugin(NoHttpServer())
     if received:
         close(client, cluster)
         raise Terminated("by SIGTERM") if received[-1] == signal.SIGTERM else KeyboardInterrupt()
