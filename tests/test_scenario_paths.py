@@ -1,6 +1,6 @@
 """Paths in a scenario are relative to the scenario file, not to the working directory;
 ``--set`` overrides and array shorthands expand as documented; ``--set``, campaigns and
-requirements follow one set of dotted-path rules (:mod:`cosim.engine.paths`)."""
+requirements follow one set of dotted-path rules (:mod:`cosim.engine.keypaths`)."""
 
 from __future__ import annotations
 
@@ -12,7 +12,7 @@ import yaml
 
 from conftest import ROOT, fmu_file
 
-from cosim.engine import paths
+from cosim.engine import keypaths
 from cosim.verify import plan
 from cosim.engine.build import build
 from cosim.engine.errors import ScenarioError
@@ -82,10 +82,10 @@ def nested():
 
 def test_get_and_set_follow_keys_and_list_indexes():
     doc = nested()
-    assert paths.get_path(doc, "components.fault.parameters.eff.1") == 0.8
-    assert paths.get_path(doc, " time.stop ") == 5.0
-    paths.set_path(doc, "components.fault.parameters.eff.0", 0.5)
-    paths.set_path(doc, "components.arm.parameters.m1", 0.6)  # missing mappings are created
+    assert keypaths.get_path(doc, "components.fault.parameters.eff.1") == 0.8
+    assert keypaths.get_path(doc, " time.stop ") == 5.0
+    keypaths.set_path(doc, "components.fault.parameters.eff.0", 0.5)
+    keypaths.set_path(doc, "components.arm.parameters.m1", 0.6)  # missing mappings are created
     assert doc["components"]["fault"]["parameters"]["eff"] == [0.5, 0.8]
     assert doc["components"]["arm"] == {"parameters": {"m1": 0.6}}
 
@@ -100,9 +100,9 @@ def test_get_and_set_follow_keys_and_list_indexes():
     ("components.fault.parameters.eff.-1", "'-1' is not an index of the list"),
 ])
 def test_bad_paths_are_refused_alike_by_get_set_and_override(path, message):
-    for call in (lambda d: paths.get_path(d, path), lambda d: paths.set_path(d, path, 1.0)):
+    for call in (lambda d: keypaths.get_path(d, path), lambda d: keypaths.set_path(d, path, 1.0)):
         doc = nested()
-        with pytest.raises(paths.PathError) as info:
+        with pytest.raises(keypaths.PathError) as info:
             call(doc)
         assert str(info.value) == message
         assert doc == nested()  # nothing half-set
@@ -112,11 +112,11 @@ def test_bad_paths_are_refused_alike_by_get_set_and_override(path, message):
 
 
 def test_get_names_the_missing_key_and_campaigns_use_the_same_helpers():
-    with pytest.raises(paths.PathError, match="no 'm9' there"):
-        paths.get_path(nested(), "components.fault.parameters.m9")
-    with pytest.raises(paths.PathError, match="PATH has an empty key"):
-        paths.get_path(nested(), " ")
-    assert plan.get_path is paths.get_path and plan.set_path is paths.set_path
+    with pytest.raises(keypaths.PathError, match="no 'm9' there"):
+        keypaths.get_path(nested(), "components.fault.parameters.m9")
+    with pytest.raises(keypaths.PathError, match="PATH has an empty key"):
+        keypaths.get_path(nested(), " ")
+    assert plan.get_path is keypaths.get_path and plan.set_path is keypaths.set_path
 
 
 def test_settling_event_uses_the_same_rules():

@@ -145,7 +145,7 @@ def _run(args) -> int:
     """``cosim run``: check, claim the output folder, run, write the results, print the
     metrics."""
     from .engine import output
-    from .engine.claim import claim_folder
+    from .engine.outfolder import claim_folder
     from .engine.run import execute
     built = _prepare(args)
     out = Path(args.out or Path("results") / built.scenario.name)

@@ -30,7 +30,7 @@ from pathlib import Path
 
 import numpy as np
 
-from cosim.engine.claim import claim_folder
+from cosim.engine.outfolder import claim_folder
 from cosim.engine.errors import RunError, ScenarioError, exit_code
 from cosim.engine.signals import window_mask
 from cosim.engine.tables import records_markdown, write_table

@@ -28,7 +28,7 @@ from typing import Optional, Union
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from cosim.engine.documents import validate
+from cosim.engine.yamlfile import validate
 from cosim.engine.signals import windowed_rms
 
 TRANSIENT = 3.0

@@ -29,7 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
-from cosim.engine.claim import claim_folder
+from cosim.engine.outfolder import claim_folder
 from cosim.engine.errors import RunError, ScenarioError, exit_code
 from cosim.engine.output import write_atomic
 from cosim.engine.signals import window_mask, windowed_rms

@@ -12,7 +12,7 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
-from cosim.engine.documents import parse_yaml
+from cosim.engine.yamlfile import parse_yaml
 
 from .compare import LABELS, PUBLISHED, TABLE_INDEXES
 from .ensembles import (INDEXES, SHIFT, THRESHOLD, Variant, compare, effect_word, max_change, needs_ensemble,

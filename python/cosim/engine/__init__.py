@@ -6,7 +6,7 @@ entry points (:mod:`cosim.engine.plugins`). Its modules import nothing from ``co
 ``cosim.verify``; ``tests/test_layers.py`` checks it.
 
 - :mod:`~cosim.engine.run`: the one way to run a scenario (``prepare``, ``execute``, ``run``);
-- :mod:`~cosim.engine.scenario`, :mod:`~cosim.engine.documents`: the schema and the YAML reader;
+- :mod:`~cosim.engine.scenario`, :mod:`~cosim.engine.yamlfile`: the schema and the YAML reader;
 - :mod:`~cosim.engine.build`, :mod:`~cosim.engine.master`, :mod:`~cosim.engine.loop`,
   :mod:`~cosim.engine.kernel`: from a scenario to a compiled schedule and its loop, and
   :mod:`~cosim.engine.recording`, what it records;

@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .build import Built, build
-from .documents import apply_override
+from .yamlfile import apply_override
 from .errors import RunError, ScenarioError
 from .recording import Recording
 from .scenario import load_document, parse

@@ -1,6 +1,6 @@
 """The scenario schema: the one place that says what a scenario file may contain.
 
-A scenario is a YAML file (read by :mod:`cosim.engine.documents`) validated by
+A scenario is a YAML file (read by :mod:`cosim.engine.yamlfile`) validated by
 :class:`Scenario`; ``cosim schema`` prints the same definition as JSON Schema. Structural
 errors (unknown field, wrong type, missing field) are reported as
 :class:`~cosim.engine.errors.ScenarioError` with the field path; what needs the FMUs or the
@@ -21,8 +21,8 @@ from typing import Annotated, Any, Literal, Optional, Union
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field, PrivateAttr, field_validator, model_validator
 
 from . import plugins
-from .claim import plain_name
-from .documents import apply_override, read_yaml, validate
+from .outfolder import plain_name
+from .yamlfile import apply_override, read_yaml, validate
 from .errors import ScenarioError
 from .ssp_read import is_ssp, read_document
 

@@ -20,7 +20,7 @@ the requirements every run is checked against::
     requirements: [...]                  # added to the base scenario's own
     pass_rate_goal: 0.95                 # the sign-off threshold the report applies
 
-Paths are those of ``cosim run --set PATH=VALUE`` (:mod:`cosim.engine.paths`): dotted mapping keys,
+Paths are those of ``cosim run --set PATH=VALUE`` (:mod:`cosim.engine.keypaths`): dotted mapping keys,
 list elements by 0-based index (``...effectiveness.1``). A path varies in one section only
 (not in both ``grid`` and ``monte_carlo``, nor inside another varied path), and grid values
 are finite.
@@ -46,10 +46,10 @@ from typing import Annotated, Any, Literal, Union
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
-from cosim.engine.claim import plain_name
-from cosim.engine.documents import read_mapping, validate
+from cosim.engine.outfolder import plain_name
+from cosim.engine.yamlfile import read_mapping, validate
 from cosim.engine.errors import ScenarioError
-from cosim.engine.paths import PathError, split_path
+from cosim.engine.keypaths import PathError, split_path
 
 from .requirements import KINDS, Requirement
 

@@ -11,7 +11,7 @@ import argparse
 from dataclasses import dataclass
 from pathlib import Path
 
-from cosim.engine.claim import claim_folder
+from cosim.engine.outfolder import claim_folder
 from cosim.engine.errors import RunError, ScenarioError, exit_code
 from cosim.engine.scenario import load_document
 from cosim.engine.tables import cell, markdown_table, text_table

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cosim.engine.paths import PathError, get_path, set_path
+from cosim.engine.keypaths import PathError, get_path, set_path
 
 from .campaign import Campaign, CampaignError, Relative
 

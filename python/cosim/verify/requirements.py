@@ -43,9 +43,9 @@ from pydantic import (
     model_validator,
 )
 
-from cosim.engine.documents import validate
+from cosim.engine.yamlfile import validate
 from cosim.engine.errors import ScenarioError
-from cosim.engine.paths import PathError, get_path, split_path
+from cosim.engine.keypaths import PathError, get_path, split_path
 from cosim.engine.signals import rms_of_norms, window_mask, window_text
 
 @dataclass(frozen=True)

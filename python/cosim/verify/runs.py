@@ -15,7 +15,7 @@ from typing import Callable
 import numpy as np
 
 from cosim.engine.output import json_safe
-from cosim.engine.paths import set_path
+from cosim.engine.keypaths import set_path
 
 from .plan import RunSpec
 from .requirements import evaluate_all

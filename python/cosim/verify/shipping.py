@@ -12,8 +12,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from cosim.engine import cache
-from cosim.engine.documents import read_mapping
-from cosim.engine.paths import PathError, set_path
+from cosim.engine.yamlfile import read_mapping
+from cosim.engine.keypaths import PathError, set_path
 from cosim.engine.ssp_read import is_ssp, read_document
 
 from .campaign import Campaign, CampaignError

@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
 
-from cosim.engine.claim import claim_folder
+from cosim.engine.outfolder import claim_folder
 from cosim.engine.errors import EXIT_RUN_FAILED, ScenarioError, exit_code
 from cosim.engine.output import json_safe
 

@@ -25,7 +25,7 @@ import yaml
 from pydantic import BaseModel, ValidationError
 
 from .errors import ScenarioError
-from .paths import PathError, set_path
+from .keypaths import PathError, set_path
 
 MAX_NODES = 1_000_000
 """Most values (mapping entries, list items, scalars) a document may expand to."""
@@ -110,7 +110,7 @@ def read_mapping(path: str | Path) -> dict:
 def apply_override(document: dict, assignment: str) -> None:
     """Apply one ``--set PATH=VALUE`` (VALUE parsed as YAML) to a raw document.
 
-    PATH follows the rules of :mod:`cosim.engine.paths` (dotted keys, list elements by index).
+    PATH follows the rules of :mod:`cosim.engine.keypaths` (dotted keys, list elements by index).
     """
     path, eq, text = assignment.partition("=")
     where = f"--set {assignment if len(assignment) < 80 else assignment[:77] + '...'}"
