@@ -20,6 +20,7 @@ from pathlib import Path
 
 from .engine.errors import EXIT_OK, EXIT_RUN_FAILED, RunError, ScenarioError, exit_code
 from .engine.interrupts import held_signals, interruption, terminate_as_interrupt
+from .engine.outfolder import folder_argument
 
 EXIT_INTERRUPTED = 130
 """Exit code of a command stopped by Ctrl-C or SIGTERM before (or after) a run's loop."""
@@ -46,7 +47,7 @@ def parser() -> argparse.ArgumentParser:
     commands = top.add_subparsers(dest="command", required=True, metavar="COMMAND")
     run = commands.add_parser("run", help="run a scenario and write its results")
     run.add_argument("scenario", type=Path, help="scenario YAML file or SSP archive (.ssp)")
-    run.add_argument("--out", type=Path, default=None,
+    run.add_argument("--out", type=folder_argument, default=None,
                      help="output folder (default: results/<scenario name>)")
     run.add_argument("--set", dest="overrides", action="append", default=[], metavar="PATH=VALUE",
                      help="override a scenario field, e.g. --set time.stop=5 or "

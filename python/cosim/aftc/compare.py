@@ -30,8 +30,9 @@ from pathlib import Path
 
 import numpy as np
 
-from cosim.engine.outfolder import claim_folder
+from cosim.engine.outfolder import claim_folder, folder_argument
 from cosim.engine.errors import RunError, ScenarioError, exit_code
+from cosim.engine.output import write_atomic, write_figure
 from cosim.engine.signals import window_mask
 from cosim.engine.tables import records_markdown, write_table
 
@@ -321,9 +322,8 @@ def write_study(runs, out: Path, table: str, prefix: str = "", onset: float = 8.
         tables[f"{prefix}saturation"] = saturation
     for stem, rows in tables.items():
         write_table(rows, out, stem)
-    with open(out / f"{prefix}runs.json", "w") as handle:
-        json.dump(run_records(runs), handle, indent=2, default=float)
-        handle.write("\n")
+    write_atomic(out / f"{prefix}runs.json",
+                 (json.dumps(run_records(runs), indent=2, default=float) + "\n").encode())
     study_figures(runs, out, prefix if figure_prefix is None else figure_prefix, onset)
     return tables
 
@@ -403,7 +403,7 @@ def _figure(runs, series_of, names, units, title, path, onset=None, zoom=None, l
     axes[-1].set_xlabel("time (s)")
     axes[0].legend(loc="lower left", fontsize=7)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    write_figure(fig, path)
     plt.close(fig)
 
 
@@ -420,7 +420,7 @@ def _positions_figure(run, path):
     axes[0].set_title(f"Joint positions, {run.label} ({run.name})")
     axes[-1].set_xlabel("time (s)")
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    write_figure(fig, path)
     plt.close(fig)
 
 
@@ -458,7 +458,7 @@ def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="cosim compare", description="Run several scenarios and write "
                                 "the paper's Table 2 / Table 4 layout and figures.")
     p.add_argument("scenarios", nargs="+", type=Path, metavar="SCENARIO", help="scenario YAML files")
-    p.add_argument("--out", type=Path, default=Path("results/compare"), help="output folder (default results/compare)")
+    p.add_argument("--out", type=folder_argument, default=Path("results/compare"), help="output folder (default results/compare)")
     p.add_argument("--published", choices=("auto", "table2", "table4", "none"), default="auto",
                    help="published values to compare with (default: from the scenario names)")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="PATH=VALUE",
@@ -471,7 +471,7 @@ def main_compare(argv=None) -> int:
     """Entry point of ``cosim compare``; returns the exit code (0 ok, 1 a run failed, 2 bad input)."""
     args = parser().parse_args(argv)
     try:
-        claim = claim_folder(args.out)
+        claim = claim_folder(args.out, kind="compare")
     except ScenarioError as err:
         return exit_code(err)
     with claim:

@@ -29,7 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
-from cosim.engine.outfolder import claim_folder
+from cosim.engine.outfolder import claim_folder, folder_argument
 from cosim.engine.errors import RunError, ScenarioError, exit_code
 from cosim.engine.output import write_atomic
 from cosim.engine.signals import window_mask, windowed_rms
@@ -596,7 +596,7 @@ def main(argv=None) -> int:
     """Entry point: ``python -m cosim.aftc.paper --out reports/paper``."""
     p = argparse.ArgumentParser(prog="python -m cosim.aftc.paper", description="Rerun both studies of the "
                                 "AFTC-ISM paper and write the report.")
-    p.add_argument("--out", type=Path, default=Path("reports/paper"), help="output folder (default reports/paper)")
+    p.add_argument("--out", type=folder_argument, default=Path("reports/paper"), help="output folder (default reports/paper)")
     p.add_argument("--scenarios", type=Path, default=Path("scenarios"),
                    help="folder holding section5/, section6/ and campaigns/ (default: scenarios)")
     p.add_argument("--members", type=int, default=MEMBERS,
@@ -611,7 +611,7 @@ def main(argv=None) -> int:
         print(f"error: --members: {err}", file=sys.stderr)
         return 2
     try:
-        claim = claim_folder(args.out)
+        claim = claim_folder(args.out, kind="paper")
     except ScenarioError as err:
         return exit_code(err)
     with claim:

@@ -1,17 +1,25 @@
-"""Claiming an output folder: one writer at a time, writable, and never two runs' files.
+"""Claiming an output folder: one writer at a time, writable, one kind of results, and no
+file written or removed outside it.
 
-A command that writes into a folder (``cosim run``, ``cosim sweep``) first claims it with
-:func:`claim_folder`:
+A command that writes into a folder (``cosim run``, ``sweep``, ``report``, ``verify``,
+``compare``, the paper) first claims it with :func:`claim_folder`:
 
-1. the folder is created;
+1. the folder is created; an empty ``--out`` (the current folder) and a ``--out`` that is a
+   symbolic link are refused: results are written into the folder named, never through a link
+   to another place (give the folder the link points to, if that is meant);
 2. an exclusive lock is taken on its ``.cosim.lock`` file (``fcntl.flock``: the system releases
-   it when the holder exits, however it exits, even killed); the file holds the holder's pid,
-   host and command, so a second command into the folder is refused with one line naming it;
-3. a real write probe: a small file is written, flushed to disk and removed, so a read-only or
-   full folder is refused before the first step;
-4. the files of an earlier run named in ``replaces`` are removed, ``summary.json`` first (see
+   it when the holder exits, however it exits, even killed), opened without following a
+   symbolic link; the file holds the holder's pid, host, command and the folder's kind, so a
+   second command into the folder is refused with one line naming it;
+3. the folder belongs to one kind of command (:data:`KINDS`: ``run``; ``campaign`` for
+   ``sweep`` and ``report``; ``verify``; ``compare``; ``paper``), the kind the lock file names
+   (or, in a folder written before kinds were kept, the one its files show); a command of
+   another kind is refused;
+4. a real write probe: a small file is created (never through an existing file or link),
+   flushed to disk and removed, so a read-only or full folder is refused before the first step;
+5. the files of an earlier run named in ``replaces`` are removed, ``summary.json`` first (see
    :mod:`cosim.engine.output`): a folder whose summary is present holds the results of the
-   run that wrote it, and of no other.
+   run that wrote it, and of no other. A file of that name that is a symbolic link is refused.
 
 Examples
 --------
@@ -27,6 +35,7 @@ True
 
 from __future__ import annotations
 
+import argparse
 import contextlib
 import fcntl
 import json
@@ -44,6 +53,15 @@ starting with a dot (so neither ``..`` nor a hidden folder), at most 200 charact
 
 LOCK_NAME = ".cosim.lock"
 """The lock file of a claimed folder (left in place: it is only a lock while held)."""
+
+KINDS = {"run": "cosim run", "campaign": "cosim sweep and cosim report", "verify": "cosim verify",
+         "compare": "cosim compare", "paper": "the paper's report"}
+"""The kinds of output folder, and the commands that write each."""
+
+SHOWN_BY = (("campaign.sqlite", "campaign"), ("timeseries.csv", "run"))
+"""A file that shows the kind of a folder whose lock file names none."""
+
+NO_FOLLOW = os.O_NOFOLLOW | getattr(os, "O_CLOEXEC", 0)
 
 
 class Claim:
@@ -88,34 +106,68 @@ def _holder(handle: int) -> str:
         return "another process (which has not yet written its name)"
 
 
-def _lock(folder: Path) -> int:
-    """The descriptor of the folder's lock file, exclusively locked, with our name written."""
+def _written(handle: int) -> dict:
+    """What the last holder wrote into the lock file (empty when nothing readable)."""
+    try:
+        data = json.loads(os.pread(handle, 4096, 0).decode("utf-8", "replace") or "{}")
+    except (OSError, ValueError):
+        return {}
+    return data if isinstance(data, dict) else {}
+
+
+def _open_lock(folder: Path) -> int:
+    """The folder's lock file, opened without following a link."""
     path = folder / LOCK_NAME
     try:
-        handle = os.open(path, os.O_RDWR | os.O_CREAT | getattr(os, "O_CLOEXEC", 0), 0o644)
+        return os.open(path, os.O_RDWR | os.O_CREAT | NO_FOLLOW, 0o644)
     except OSError as err:
+        if path.is_symlink():
+            raise _refuse(folder, f"{LOCK_NAME} is a symbolic link: remove it") from None
         raise _refuse(folder, f"cannot write into the folder: {err.strerror or err}") from None
+
+
+def _lock(folder: Path, kind: str) -> int:
+    """The descriptor of the folder's lock file, exclusively locked, with our name written."""
+    handle = _open_lock(folder)
     try:
         fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
     except OSError:
         holder = _holder(handle)
         os.close(handle)
         raise _refuse(folder, f"is in use by {holder}: wait for it, or choose another --out") from None
-    me = {"pid": os.getpid(), "host": socket.gethostname(), "command": " ".join(sys.argv)[:300]}
     try:
+        _check_kind(folder, _written(handle).get("kind"), kind)
+        me = {"pid": os.getpid(), "host": socket.gethostname(), "command": " ".join(sys.argv)[:300],
+              "kind": kind}
         os.ftruncate(handle, 0)
         os.pwrite(handle, json.dumps(me).encode(), 0)
     except OSError as err:
         os.close(handle)
         raise _refuse(folder, f"cannot write into the folder: {err.strerror or err}") from None
+    except BaseException:
+        os.close(handle)
+        raise
     return handle
 
 
+def _check_kind(folder: Path, written, kind: str) -> None:
+    """Refuse a folder of another kind than ``kind`` (the lock file's, or shown by its files)."""
+    held = written if written in KINDS else next((k for name, k in SHOWN_BY if (folder / name).exists()), None)
+    if held is not None and held != kind:
+        raise _refuse(folder, f"holds the results of {KINDS[held]}, not of {KINDS[kind]}: "
+                              "choose another --out")
+
+
 def probe(folder: Path, size: int = 4096) -> None:
-    """Write ``size`` bytes into a file of ``folder``, flush them to disk, remove the file."""
+    """Write ``size`` bytes into a new file of ``folder`` (refused when the name exists, a link
+    included), flush them to disk, remove the file."""
     path = folder / f".cosim-probe-{os.getpid()}"
     try:
-        with open(path, "wb") as stream:
+        handle = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL | NO_FOLLOW, 0o600)
+    except OSError as err:
+        raise _refuse(folder, f"cannot write into the folder: {err.strerror or err}") from None
+    try:
+        with os.fdopen(handle, "wb") as stream:
             stream.write(b"\0" * size)
             stream.flush()
             os.fsync(stream.fileno())
@@ -128,7 +180,10 @@ def probe(folder: Path, size: int = 4096) -> None:
 
 def _clear(folder: Path, replaces) -> None:
     """Remove an earlier run's files (in the order given) and any temporary file left by a
-    writer that was killed."""
+    writer that was killed; a file of those names that is a symbolic link is refused."""
+    for name in replaces:
+        if (folder / name).is_symlink():
+            raise _refuse(folder, f"{name} is a symbolic link: remove it, or choose another --out")
     leftovers = [p for name in replaces for p in folder.glob(f".{name}.*.tmp")]
     for path in [folder / name for name in replaces] + leftovers:
         try:
@@ -139,8 +194,17 @@ def _clear(folder: Path, replaces) -> None:
             raise _refuse(folder, f"cannot replace {path.name}: {err.strerror or err}") from None
 
 
-def claim_folder(folder, replaces=()) -> Claim:
-    """Create, lock, probe and clear an output folder (see the module docstring).
+def folder_argument(text: str) -> Path:
+    """The ``type`` of an ``--out`` argument: a Path, refusing an empty one (``Path("")`` is
+    the current folder)."""
+    if not text.strip():
+        raise argparse.ArgumentTypeError("must name a folder (an empty --out would write into "
+                                         "the current folder; give . for that)")
+    return Path(text)
+
+
+def claim_folder(folder, replaces=(), kind: str = "run") -> Claim:
+    """Create, lock, check, probe and clear an output folder (see the module docstring).
 
     Parameters
     ----------
@@ -148,14 +212,22 @@ def claim_folder(folder, replaces=()) -> Claim:
         The output folder.
     replaces : sequence of str
         File names of an earlier run to remove once the folder is held, in that order.
+    kind : str
+        The kind of results the command writes (a key of :data:`KINDS`).
 
     Raises
     ------
     ScenarioError
-        ``--out``: the folder cannot be created or written, or another command holds it.
+        ``--out``: empty, a symbolic link, of another kind, cannot be created or written, or
+        another command holds it.
     """
+    if isinstance(folder, str) and not folder.strip():
+        raise ScenarioError("--out", "must name a folder (empty: give . for the current folder)",
+                            "command line")
+    if Path(folder).is_symlink():
+        raise _refuse(Path(folder), "is a symbolic link: give the folder it points to")
     folder = output_folder(folder)
-    claim = Claim(folder, _lock(folder))
+    claim = Claim(folder, _lock(folder, kind))
     try:
         probe(folder)
         _clear(folder, replaces)

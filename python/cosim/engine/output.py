@@ -40,7 +40,7 @@ def distribution() -> dict:
 
 def write_atomic(path: Path, data) -> None:
     """Write ``data`` (bytes, or an iterable of bytes written one after the other) to ``path``
-    whole or not at all (temporary file, fsync, rename)."""
+    whole or not at all (temporary file, fsync, rename); an OSError names ``path``."""
     path = Path(path)
     handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     try:
@@ -51,10 +51,19 @@ def write_atomic(path: Path, data) -> None:
             stream.flush()
             os.fsync(stream.fileno())
         os.replace(temporary, path)
-    except BaseException:
+    except BaseException as err:
         with _quiet():
             os.unlink(temporary)
+        if isinstance(err, OSError) and err.errno is not None:  # named by the file meant
+            raise OSError(err.errno, err.strerror, str(path)) from None
         raise
+
+
+def write_figure(figure, path: Path, dpi: int = 110) -> None:
+    """Save a matplotlib figure to ``path`` whole or not at all (format from the suffix)."""
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format=Path(path).suffix.lstrip(".") or "png", dpi=dpi)
+    write_atomic(path, buffer.getvalue())
 
 
 def _umask() -> int:

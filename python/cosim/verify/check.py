@@ -11,8 +11,9 @@ import argparse
 from dataclasses import dataclass
 from pathlib import Path
 
-from cosim.engine.outfolder import claim_folder
+from cosim.engine.outfolder import claim_folder, folder_argument
 from cosim.engine.errors import RunError, ScenarioError, exit_code
+from cosim.engine.output import write_atomic
 from cosim.engine.scenario import load_document
 from cosim.engine.tables import cell, markdown_table, text_table
 
@@ -102,13 +103,13 @@ def write_verify_outputs(out: Path, results: list[Verified]) -> None:
                  for e in r.evaluations]
         cases.append(("run completed", "pass" if r.status == "ok" else "fail", r.reason))
         suites.append((r.name, cases))
-    (out / "junit.xml").write_bytes(junit_xml(suites))
+    write_atomic(out / "junit.xml", junit_xml(suites))
     passed = sum(e.passed for r in results for e in r.evaluations)
     total = sum(len(r.evaluations) for r in results)
     lines = ["# Verification report", "",
              f"{passed} of {total} checks pass over {len(results)} scenario(s).", "",
              markdown_table(VERIFY_HEADER, verify_rows(results)), ""]
-    (out / "report.md").write_text("\n".join(lines))
+    write_atomic(out / "report.md", "\n".join(lines).encode())
 
 
 def verify_parser() -> argparse.ArgumentParser:
@@ -116,7 +117,7 @@ def verify_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="cosim verify", description="Run scenarios and check "
                                 "their requirements.")
     p.add_argument("scenarios", type=Path, nargs="+", metavar="SCENARIO")
-    p.add_argument("--out", type=Path, default=Path("results") / "verify",
+    p.add_argument("--out", type=folder_argument, default=Path("results") / "verify",
                    help="folder for junit.xml and report.md (default: results/verify)")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="PATH=VALUE",
                    help="override a field of every scenario (VALUE is YAML)")
@@ -128,7 +129,7 @@ def main_verify(argv=None, run=None) -> int:
     args = verify_parser().parse_args(argv)
     try:
         read = [read_verified(path, args.overrides) for path in args.scenarios]  # every file first
-        claim = claim_folder(args.out)  # then the folder, before anything runs
+        claim = claim_folder(args.out, kind="verify")  # then the folder, before anything runs
     except ScenarioError as err:
         return exit_code(err)
     with claim:

@@ -12,11 +12,14 @@ from __future__ import annotations
 
 import argparse
 import csv
+import io
 import json
 import math
 from pathlib import Path
 
 from cosim.engine.errors import ScenarioError, exit_code
+from cosim.engine.outfolder import claim_folder, folder_argument
+from cosim.engine.output import write_atomic, write_figure
 from cosim.engine.tables import markdown_table
 
 from .campaign import CampaignError
@@ -29,13 +32,20 @@ WORST_PER_REQUIREMENT = 3
 """How many worst runs the campaign report lists per variant and requirement."""
 
 
-def load_table(folder: Path) -> tuple[list[dict], dict]:
-    """The campaign rows and the campaign definition stored in ``folder``."""
+def table_path(folder: Path) -> Path:
+    """``folder``'s campaign table, or CampaignError when there is none."""
     path = folder / "campaign.sqlite"
     if folder.exists() and not folder.is_dir():
         raise CampaignError("", "not a folder (give the campaign's --out folder)", str(folder))
     if not path.is_file():
         raise CampaignError("", f"no campaign table here (expected {path}; run cosim sweep first)", str(folder))
+    return path
+
+
+def load_table(folder: Path) -> tuple[list[dict], dict]:
+    """The campaign rows and the campaign definition stored in ``folder`` (with ``fmus``, the
+    FMU digests, and ``planned``, the number of runs the sweep planned, None when unknown)."""
+    path = table_path(folder)
     store = CampaignTable(path)
     try:
         text = store.meta("campaign") or "{}"
@@ -51,6 +61,8 @@ def load_table(folder: Path) -> tuple[list[dict], dict]:
         except ValueError:
             raise CampaignError("", "cannot read the campaign table: its stored FMU digests are "
                                     "not JSON", str(path)) from None
+        planned = store.meta("planned")
+        campaign["planned"] = int(planned) if planned and planned.isdecimal() else None
         return store.rows(), campaign
     finally:
         store.close()
@@ -133,7 +145,7 @@ def box_plot(path: Path, title: str, unit_label: str, groups: dict[str, list[flo
     ax.set_ylabel(unit_label)
     ax.grid(True, axis="y", alpha=0.3)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    write_figure(fig, path)
     plt.close(fig)
 
 
@@ -144,35 +156,45 @@ def _write_csv(path: Path, rows: list[dict]) -> None:
     names = requirement_names(rows)
     header = (["run_id", "variant", "index", "seed", "status", "passed", "reason"] + value_keys
               + metric_keys + [f"{n}.value" for n in names] + [f"{n}.verdict" for n in names])
-    with open(path, "w", newline="") as handle:
-        writer = csv.writer(handle)
-        writer.writerow(header)
-        for r in rows:
-            evaluations = {e["name"]: e for e in r["requirements"]}
-            writer.writerow([r["run_id"], r["variant"], r["index"], r["seed"], r["status"], int(r["passed"]),
-                             r["reason"]] + [r["values"].get(k, "") for k in value_keys]
-                            + [r["metrics"].get(k, "") for k in metric_keys]
-                            + [evaluations.get(n, {}).get("value", "") for n in names]
-                            + [evaluations.get(n, {}).get("verdict", "") for n in names])
+    handle = io.StringIO()
+    writer = csv.writer(handle)
+    writer.writerow(header)
+    for r in rows:
+        evaluations = {e["name"]: e for e in r["requirements"]}
+        writer.writerow([r["run_id"], r["variant"], r["index"], r["seed"], r["status"], int(r["passed"]),
+                         r["reason"]] + [r["values"].get(k, "") for k in value_keys]
+                        + [r["metrics"].get(k, "") for k in metric_keys]
+                        + [evaluations.get(n, {}).get("value", "") for n in names]
+                        + [evaluations.get(n, {}).get("verdict", "") for n in names])
+    write_atomic(path, handle.getvalue().encode())
 
 
 def write_campaign_report(folder: Path) -> Path:
-    """Write the campaign report files into ``folder``; returns the Markdown file.
+    """Write the campaign report files into ``folder``, holding its lock (a sweep still
+    running into it is waited for by refusing); returns the Markdown file. Each file is written
+    whole or not at all.
 
     Raises
     ------
     CampaignError
-        No readable table in ``folder``, no runs in it, or a file that cannot be written.
+        No readable table in ``folder``, no runs in it, the folder in use or of another kind,
+        or a file that cannot be written.
     """
-
-    rows, campaign = load_table(folder)
-    if not rows:
-        raise CampaignError("", "the campaign table has no runs yet", str(folder))
+    folder = Path(folder)
+    table_path(folder)
     try:
-        return _write_report_files(folder, rows, campaign)
-    except OSError as err:
-        raise CampaignError("", f"cannot write {err.filename or 'the report'}: {err.strerror or err}",
-                            str(folder)) from None
+        claim = claim_folder(folder, kind="campaign")
+    except ScenarioError as err:
+        raise CampaignError("", err.message, "command line") from None
+    with claim:
+        rows, campaign = load_table(folder)
+        if not rows:
+            raise CampaignError("", "the campaign table has no runs yet", str(folder))
+        try:
+            return _write_report_files(folder, rows, campaign)
+        except OSError as err:
+            raise CampaignError("", f"cannot write {err.filename or 'the report'}: {err.strerror or err}",
+                                str(folder)) from None
 
 
 def _write_report_files(folder: Path, rows: list[dict], campaign: dict) -> Path:
@@ -188,6 +210,7 @@ def _write_report_files(folder: Path, rows: list[dict], campaign: dict) -> Path:
     lines = [f"# Campaign report: {campaign.get('name', folder.name)}", ""]
     if campaign.get("description"):
         lines += [campaign["description"].strip(), ""]
+    lines += _unfinished(rows, campaign.get("planned"))
     lines += [f"{len(rows)} runs over {len(groups)} variant(s); seed {campaign.get('seed')}; "
               f"sign-off goal: pass rate >= {goal:.0%} on every requirement.", "",
               "## Pass rate per requirement", ""]
@@ -209,16 +232,25 @@ def _write_report_files(folder: Path, rows: list[dict], campaign: dict) -> Path:
         lines += ["## Failed runs", "", markdown_table(
             ["run", "reason", "values"], [[r["run_id"], r["reason"], _values_text(r["values"])] for r in failures[:50]]), ""]
     report = folder / "report.md"
-    report.write_text("\n".join(lines))
+    write_atomic(report, "\n".join(lines).encode())
     _write_csv(folder / "runs.csv", rows)
-    (folder / "summary.json").write_text(json.dumps({"runs": len(rows), "pass_rate_goal": goal,
-                                                     "pass_rates": rates,
-                                                     "fmus": campaign.get("fmus") or {}}, indent=2) + "\n")
+    planned = campaign.get("planned")
+    write_atomic(folder / "summary.json", (json.dumps({
+        "runs": len(rows), "runs_planned": planned, "unfinished": bool(planned and len(rows) < planned),
+        "pass_rate_goal": goal, "pass_rates": rates, "fmus": campaign.get("fmus") or {}}, indent=2) + "\n").encode())
     suites = [(f"campaign.{v}", [(n, "pass" if rates[v][n] >= goal else "fail",
                                   f"pass rate {rates[v][n]:.1%} below the goal {goal:.0%}") for n in names])
               for v in groups]
-    (folder / "junit.xml").write_bytes(junit_xml(suites))
+    write_atomic(folder / "junit.xml", junit_xml(suites))
     return report
+
+
+def _unfinished(rows: list[dict], planned) -> list[str]:
+    """The mark of a campaign with runs not yet stored (none when complete or unknown)."""
+    if not planned or len(rows) >= planned:
+        return []
+    return [f"**Unfinished campaign: {len(rows)} of {planned} runs stored.** `cosim sweep ... --resume` "
+            "into this folder runs the rest; the rates below are of the stored runs only.", ""]
 
 
 def _fmu_section(fmus: dict) -> list[str]:
@@ -347,7 +379,7 @@ def _warnings_section(groups) -> list[str]:
 def report_parser() -> argparse.ArgumentParser:
     """Arguments of ``cosim report``."""
     p = argparse.ArgumentParser(prog="cosim report", description="Write a campaign's report.")
-    p.add_argument("folder", type=Path, metavar="DIR", help="the campaign's --out folder")
+    p.add_argument("folder", type=folder_argument, metavar="DIR", help="the campaign's --out folder")
     return p
 
 

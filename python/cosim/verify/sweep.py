@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
 
-from cosim.engine.outfolder import claim_folder
+from cosim.engine.outfolder import claim_folder, folder_argument
 from cosim.engine.errors import EXIT_RUN_FAILED, ScenarioError, exit_code
 from cosim.engine.output import json_safe
 
@@ -74,9 +74,10 @@ def fingerprint(campaign: Campaign, setups: list[VariantSetup], specs: list[RunS
     return hashlib.sha256(content.encode()).hexdigest()
 
 
-def open_store(out: Path, key: str, campaign: Campaign, resume: bool, fmus: dict | None = None) -> CampaignTable:
+def open_store(out: Path, key: str, campaign: Campaign, resume: bool, fmus: dict | None = None,
+               planned: int = 0) -> CampaignTable:
     """The output folder's table, checked against the campaign and ``--resume``; ``fmus``
-    (variant -> FMU file name -> sha256) is stored with it."""
+    (variant -> FMU file name -> sha256) and ``planned`` (the number of runs) are stored with it."""
     store = CampaignTable(out / "campaign.sqlite")
     try:
         stored_key = store.meta("fingerprint")
@@ -94,6 +95,7 @@ def open_store(out: Path, key: str, campaign: Campaign, resume: bool, fmus: dict
         store.set_meta("fingerprint", key)
         store.set_meta("campaign", json.dumps(campaign.model_dump(mode="json")))
         store.set_meta("fmus", json.dumps(fmus or {}))
+        store.set_meta("planned", str(planned))
     except BaseException:
         store.close()
         raise
@@ -156,13 +158,13 @@ def run_campaign(campaign_file: str | Path, out: str | Path, run: RunFunction = 
         err.file = err.file or str(campaign_file)
         raise
     try:
-        claim = claim_folder(out)
+        claim = claim_folder(out, kind="campaign")
     except ScenarioError as err:
         raise CampaignError(err.field, err.message, err.file) from None
     with claim:
         out = claim.folder
         fmus = {s.name: s.fmu_digests() for s in setups}
-        store = open_store(out, fingerprint(campaign, setups, specs), campaign, resume, fmus)
+        store = open_store(out, fingerprint(campaign, setups, specs), campaign, resume, fmus, len(specs))
         try:
             done = store.finished()
             pending = [s for s in specs if s.run_id not in done]
@@ -382,7 +384,7 @@ def sweep_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="cosim sweep", description="Run a verification campaign "
                                 "(grid and Monte Carlo over scenario values) on Dask.")
     p.add_argument("campaign", type=Path, help="campaign YAML file")
-    p.add_argument("--out", type=Path, default=None, help="output folder (default: results/<campaign name>)")
+    p.add_argument("--out", type=folder_argument, default=None, help="output folder (default: results/<campaign name>)")
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1,
                    help="workers of the local Dask cluster (default: the number of cores)")
     p.add_argument("--scheduler", default=None, metavar="ADDRESS",
