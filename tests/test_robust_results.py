@@ -225,7 +225,7 @@ def test_sigterm_during_start_is_a_failed_run_with_its_summary(tmp_path):
 
 # -- 5. BaseException from a component --------------------------------------------------------------
 
-@pytest.mark.parametrize("action, message", [("exit", "SystemExit: 0"), ("interrupt", "interrupted by the user")])
+@pytest.mark.parametrize("action, message", [("exit", "SystemExit: 0"), ("interrupt", "KeyboardInterrupt")])
 def test_a_base_exception_in_step_is_a_failed_run_with_its_results(tmp_path, action, message):
     scenario = gated_scenario(tmp_path / "s", action=action, at=0.25)
     out, tmp = tmp_path / "out", tmp_path / "tmp"

@@ -210,3 +210,58 @@ def test_a_run_that_kills_its_worker_is_failed_with_the_cause(tmp_path, crash_fi
             assert row["reason"] == "the worker process died while running it", row
     again = sweep(path, "--out", out, "--workers", 1, "--resume", env=env)
     assert again.returncode == 0 and "12 already done" in again.stdout, again.stderr
+
+
+# -- signals and a lost scheduler -----------------------------------------------------------------
+
+def test_sigterm_while_the_cluster_starts_is_one_line_and_resume_completes(tmp_path):
+    path = chain_campaign(tmp_path / "c", runs=3, stop=0.2)
+    out, env = tmp_path / "out", environment(tmp_path / "tmp")
+    process = start_sweep(path, "--out", out, "--workers", 2, env=env)
+    wait_until(lambda: any("spawn_main" in " ".join(p.cmdline())
+                           for p in psutil.Process(process.pid).children(recursive=True)), process)
+    process.send_signal(signal.SIGTERM)
+    _, stderr = process.communicate(timeout=300)
+    assert process.returncode == 130
+    assert last_line(stderr) == f"interrupted: the finished runs are stored in {out}; run again with --resume"
+    again = sweep(path, "--out", out, "--workers", 1, "--resume", env=env)
+    assert again.returncode == 0 and "3 runs, 0 already done, 3 run now (0 failed)" in again.stdout, again.stderr
+
+
+def dask_process(*argv, env) -> subprocess.Popen:
+    return subprocess.Popen([str(ROOT / ".venv" / "bin" / "dask"), *map(str, argv)], env=env,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+
+
+def test_a_killed_scheduler_is_one_line_the_rows_kept_and_resume_completes(tmp_path):
+    path = chain_campaign(tmp_path / "c", runs=30, stop=2.0)
+    out, env = tmp_path / "out", environment(tmp_path / "tmp")
+    address_file = tmp_path / "scheduler.json"
+    scheduler = dask_process("scheduler", "--host", "127.0.0.1", "--port", 0, "--no-dashboard",
+                             "--scheduler-file", address_file, env=env)
+    worker = None
+    try:
+        deadline = time.monotonic() + 120
+        while not address_file.exists() or not address_file.read_text().strip():
+            assert time.monotonic() < deadline and scheduler.poll() is None
+            time.sleep(0.1)
+        address = json.loads(address_file.read_text())["address"]
+        worker = dask_process("worker", address, "--host", "127.0.0.1", "--nworkers", 1, "--nthreads", 1,
+                              "--no-dashboard", env=env)
+        process = start_sweep(path, "--out", out, "--scheduler", address, env=env)
+        wait_until(lambda: stored(out) >= 3, process)
+        scheduler.kill()
+        _, stderr = process.communicate(timeout=300)
+    finally:
+        for started in (scheduler, worker):
+            if started is not None:
+                started.kill()
+                started.wait()
+    assert process.returncode == 1
+    assert last_line(stderr).startswith(f"error: lost the connection to the Dask scheduler {address}; "
+                                        f"the finished runs are stored in {out}: run again with --resume")
+    kept = table(out)
+    assert len(kept) >= 3 and all(r["status"] == "ok" for r in kept.values())
+    again = sweep(path, "--out", out, "--workers", 1, "--resume", env=env)
+    assert again.returncode == 0, again.stderr
+    assert f"{len(kept)} already done, {30 - len(kept)} run now (0 failed)" in again.stdout

@@ -31,7 +31,7 @@ from pathlib import Path
 import numpy as np
 
 from cosim.engine.outfolder import claim_folder, folder_argument
-from cosim.engine.errors import RunError, ScenarioError, exit_code
+from cosim.engine.errors import Interrupted, RunError, ScenarioError, exit_code
 from cosim.engine.output import write_atomic, write_figure
 from cosim.engine.signals import window_mask
 from cosim.engine.tables import records_markdown, write_table
@@ -93,6 +93,8 @@ class Run:
         Ep, Ev, Es, Etau over the scenario's metrics window.
     info : dict
         The controller's readings: class, coupling, warnings.
+    interrupted : bool
+        Stopped by Ctrl-C or SIGTERM.
     """
 
     file: Path
@@ -114,6 +116,7 @@ class Run:
     wall_time: float
     error: str | None = None
     extra: dict = field(default_factory=dict)
+    interrupted: bool = False
 
     @property
     def tracks(self) -> bool:
@@ -213,7 +216,7 @@ def run_scenario(path, overrides=(), name=None) -> Run:
         tau_max=_tau_max(built, drive) if drive else None, indexes=indexes, info=info,
         window=tuple(window), wall_time=result.wall_time,
         error=str(result.error) if result.error is not None else None,
-        extra=_extras(result, ctrl.name),
+        extra=_extras(result, ctrl.name), interrupted=isinstance(result.error, Interrupted),
     )
 
 
@@ -480,8 +483,15 @@ def main_compare(argv=None) -> int:
 
 def _compare(args) -> int:
     """Run the scenarios and write the study into the claimed ``--out``."""
+    runs = []
     try:
-        runs = [run_scenario(path, args.overrides) for path in args.scenarios]
+        for path in args.scenarios:
+            runs.append(run_scenario(path, args.overrides))
+            if runs[-1].interrupted:   # stop at once, as cosim run does
+                left = len(args.scenarios) - len(runs)
+                print(f"error: {runs[-1].name}: {runs[-1].error}; {left} scenario(s) not run, "
+                      "no table written", file=sys.stderr)
+                return 1
     except (ScenarioError, RunError) as err:
         return exit_code(err)
     table = published_table(runs, args.published)

@@ -65,6 +65,10 @@ class RunError(Exception):
         return f"{self.component}: {self.call} at t = {self.time:.6g} s: {self.message}"
 
 
+class Interrupted(RunError):
+    """A run stopped by Ctrl-C or SIGTERM (not by a failure of its own)."""
+
+
 def output_folder(out) -> Path:
     """Create the output folder ``out`` (a path) before anything runs, or raise a
     :class:`ScenarioError` naming ``--out`` (an existing file, no permission, ...)."""

@@ -21,8 +21,16 @@ class Terminated(KeyboardInterrupt):
     """The process received SIGTERM (``str()``: ``by SIGTERM``)."""
 
 
+class UserInterrupt(KeyboardInterrupt):
+    """The process received SIGINT, Ctrl-C (``str()``: ``by the user``)."""
+
+
 def _raise_terminated(signum, frame):
     raise Terminated(f"by {signal.Signals(signum).name}")
+
+
+def _raise_user_interrupt(signum, frame):
+    raise UserInterrupt("by the user")
 
 
 def interruption(err: BaseException) -> str:
@@ -30,17 +38,28 @@ def interruption(err: BaseException) -> str:
     return f"interrupted {err}" if isinstance(err, Terminated) else "interrupted by the user"
 
 
+def is_signal(err: BaseException) -> bool:
+    """Whether a KeyboardInterrupt came from a signal (under :func:`terminate_as_interrupt`,
+    which raises its own kinds), not from code that raised it (a component's own failure).
+    Without those handlers a KeyboardInterrupt cannot be told apart and counts as a signal."""
+    return (isinstance(err, (Terminated, UserInterrupt))
+            or signal.getsignal(signal.SIGINT) is not _raise_user_interrupt)
+
+
 @contextlib.contextmanager
 def terminate_as_interrupt():
-    """Within the block, SIGTERM raises :class:`Terminated` (main thread only)."""
+    """Within the block, SIGTERM raises :class:`Terminated` and SIGINT :class:`UserInterrupt`
+    (main thread only)."""
     if threading.current_thread() is not threading.main_thread():
         yield
         return
-    previous = signal.signal(signal.SIGTERM, _raise_terminated)
+    previous = {number: signal.signal(number, handler) for number, handler in
+                ((signal.SIGTERM, _raise_terminated), (signal.SIGINT, _raise_user_interrupt))}
     try:
         yield
     finally:
-        signal.signal(signal.SIGTERM, previous)
+        for number, handler in previous.items():
+            signal.signal(number, handler)
 
 
 @contextlib.contextmanager

@@ -17,8 +17,8 @@ from operator import itemgetter
 
 import numpy as np
 
-from .errors import RunError
-from .interrupts import interruption
+from .errors import Interrupted, RunError
+from .interrupts import interruption, is_signal
 from .kernel import (
     OP_FMI3, OP_GET, OP_SET, OP_SNAPSHOT, OP_STEP, Op, Segment, WholeSteps, kernel_record,
 )
@@ -193,9 +193,9 @@ class Schedule:
         def evaluate(t):
             try:
                 values[first:last] = step(t, gather(source))
-            except KeyboardInterrupt:  # Ctrl-C or SIGTERM: the loop keeps the samples
-                raise
             except BaseException as err:  # a user's component may raise anything, SystemExit too
+                if isinstance(err, KeyboardInterrupt) and is_signal(err):
+                    raise   # Ctrl-C or SIGTERM: the loop keeps the samples
                 raise _python_failure(name, t, err, n_out) from err
             total = sum(checked(values))
             if total - total != 0.0:
@@ -304,7 +304,7 @@ class Schedule:
             error = err
         except KeyboardInterrupt as err:
             t = master.start + self.k * master.step
-            error = RunError("master", "run", t, interruption(err))
+            error = Interrupted("master", "run", t, interruption(err))
         finally:
             if bar is not None:
                 bar.close()
@@ -400,7 +400,7 @@ def _python_failure(name, t, err, n_out) -> RunError:
     """The :class:`RunError` of a Python component's failed step."""
     if isinstance(err, (TypeError, ValueError)) and "same size" in str(err):
         return RunError(name, "step", t, f"returned the wrong number of outputs (expected {n_out})")
-    return RunError(name, "step", t, f"{type(err).__name__}: {err}")
+    return RunError(name, "step", t, f"{type(err).__name__}: {err}" if str(err) else type(err).__name__)
 
 
 def _progress_bar(n: int, enabled: bool):

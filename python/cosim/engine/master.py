@@ -35,7 +35,7 @@ import math
 
 import numpy as np
 
-from .errors import RunError, ScenarioError
+from .errors import Interrupted, RunError, ScenarioError
 from .interrupts import interruption
 from .loop import Schedule
 from .recording import Recording
@@ -297,7 +297,7 @@ class Master:
             return Recording(np.zeros(0), self.record_names, np.zeros((0, len(self.record))), err)
         except KeyboardInterrupt as err:  # Ctrl-C or SIGTERM while the FMUs load
             self.close()
-            failure = RunError("master", "start", self.start, interruption(err))
+            failure = Interrupted("master", "start", self.start, interruption(err))
             return Recording(np.zeros(0), self.record_names, np.zeros((0, len(self.record))), failure)
         except BaseException:
             self.close()

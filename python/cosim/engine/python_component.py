@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 from .component import StepFunction
-from .errors import RunError
-from .interrupts import interruption
+from .errors import Interrupted, RunError
+from .interrupts import interruption, is_signal
 
 
 class PythonComponent:
@@ -41,9 +41,9 @@ class PythonComponent:
         """Call ``start(t0, period)``; an exception becomes a :class:`RunError`."""
         try:
             self.function.start(t0, period_seconds)
-        except KeyboardInterrupt as err:  # Ctrl-C or SIGTERM during start: a failed run
-            raise RunError(self.name, "start", t0, interruption(err)) from err
         except BaseException as err:  # a user's component may raise anything, SystemExit too
+            if isinstance(err, KeyboardInterrupt) and is_signal(err):  # Ctrl-C or SIGTERM
+                raise Interrupted(self.name, "start", t0, interruption(err)) from err
             raise RunError(self.name, "start", t0, f"{type(err).__name__}: {err}") from err
 
     def close(self) -> None:

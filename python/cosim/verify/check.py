@@ -8,6 +8,7 @@ input.
 from __future__ import annotations
 
 import argparse
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -72,6 +73,9 @@ def verify_scenario(path: Path, overrides=(), run=None, read=None) -> Verified:
     except RunError as err:  # failed before its first sample: a failed run, the others still run
         return Verified(path, str(document.get("name", path.stem)), "failed", f"run failed: {err}",
                         [], requirements)
+    if getattr(outcome, "interrupted", False):   # cut short: no verdict on what it did not run
+        return Verified(path, str(document.get("name", path.stem)), "interrupted", outcome.reason, [],
+                        requirements)
     evaluations = evaluate_all(requirements, outcome.signals, outcome.time, outcome.metrics, document)
     return Verified(path, str(document.get("name", path.stem)), outcome.status, outcome.reason,
                     evaluations, requirements)
@@ -86,7 +90,8 @@ def verify_rows(results: list[Verified]) -> list[list[str]]:
             rows.append([result.name, e.name, e.kind, by_name[e.name].window_label(), figure(e.value),
                          figure(e.limit), figure(e.margin), e.verdict.upper(), e.note])
         if result.status != "ok":
-            rows.append([result.name, "(run)", "", "", "", "", "", "FAIL", result.reason])
+            verdict = "INTERRUPTED" if result.status == "interrupted" else "FAIL"
+            rows.append([result.name, "(run)", "", "", "", "", "", verdict, result.reason])
     return rows
 
 
@@ -142,6 +147,8 @@ def _verify(args, read, out: Path, run) -> int:
     try:
         for path, known in zip(args.scenarios, read):
             results.append(verify_scenario(path, args.overrides, run, read=known))
+            if results[-1].status == "interrupted":   # stop at once, as cosim run does
+                break
     except ScenarioError as err:
         if results:  # the scenarios verified before the wrong one are not lost
             print(text_table(VERIFY_HEADER, verify_rows(results)))
@@ -152,6 +159,11 @@ def _verify(args, read, out: Path, run) -> int:
     except OSError as err:  # the table above is printed: nothing computed is lost
         return exit_code(ScenarioError("--out", f"cannot write {err.filename or out}: "
                                                 f"{err.strerror or err}", "command line"))
+    if results[-1].status == "interrupted":
+        left = len(args.scenarios) - len(results)
+        print(f"error: {results[-1].name}: {results[-1].reason}; {left} scenario(s) not run; "
+              f"junit.xml and report.md in {args.out}", file=sys.stderr)
+        return 1
     ok = all(r.status == "ok" and all(e.passed for e in r.evaluations) for r in results)
     failing = sum(not e.passed for r in results for e in r.evaluations)
     print(f"{'PASS' if ok else 'FAIL'}: {failing} check(s) not passing; junit.xml and report.md in {args.out}")

@@ -55,8 +55,10 @@ class NoHttpServer(WorkerPlugin):
 
 @contextlib.contextmanager
 def quiet_logs():
-    """Within the block, Dask's loggers print nothing below CRITICAL (no tracebacks)."""
-    loggers = [logging.getLogger(name) for name in LOGGERS]
+    """Within the block, Dask's loggers (and their children, which Dask gives levels of their
+    own) print nothing below CRITICAL (no tracebacks)."""
+    names = [n for n in list(logging.root.manager.loggerDict) if n.split(".")[0] in LOGGERS]
+    loggers = [logging.getLogger(name) for name in set(names) | set(LOGGERS)]
     levels = [lg.level for lg in loggers]
     for lg in loggers:
         lg.setLevel(QUIET)

@@ -14,6 +14,7 @@ from typing import Callable
 
 import numpy as np
 
+from cosim.engine.errors import Interrupted
 from cosim.engine.output import json_safe
 from cosim.engine.keypaths import set_path
 
@@ -38,6 +39,8 @@ class RunDigest:
         ``"ok"`` or ``"failed"``.
     reason : str
         Why it failed, else empty.
+    interrupted : bool
+        Stopped by Ctrl-C or SIGTERM (its status is then ``"failed"``).
     """
 
     time: np.ndarray
@@ -45,6 +48,7 @@ class RunDigest:
     metrics: dict
     status: str = "ok"
     reason: str = ""
+    interrupted: bool = False
 
 
 RunFunction = Callable[[dict, Path], RunDigest]
@@ -115,7 +119,8 @@ def run_scenario_document(document: dict, file: Path) -> RunDigest:
     document = {k: v for k, v in document.items() if k != "requirements"}
     outcome = run(document, file=file)
     reason = "" if outcome.error is None else str(outcome.error)
-    return RunDigest(outcome.recording.time, outcome.signals(), outcome.metrics, outcome.status, reason)
+    return RunDigest(outcome.recording.time, outcome.signals(), outcome.metrics, outcome.status, reason,
+                     isinstance(outcome.error, Interrupted))
 
 
 def check_scenario_document(document: dict, file: Path) -> None:
