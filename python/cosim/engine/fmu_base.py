@@ -194,14 +194,16 @@ class FmuComponent:
         Raises
         ------
         ScenarioError
-            The FMU refused a parameter or start value (its log message is quoted).
+            The FMU gave no instance, or refused a parameter or start value (its log message is
+            quoted).
         RunError
             Any other FMI call failed.
         """
         self._load()
         self.comp = self._new_instance()
-        if not self.comp:
-            raise RunError(self.name, self.calls["instantiate"], t0, self.last_log() or "returned NULL")
+        if not self.comp:  # the FMU cannot be used as given (its token, its resources): a wrong scenario
+            raise ScenarioError(f"components.{self.name}", f"{self.calls['instantiate']} returned no "
+                                f"instance: {self.last_log() or 'no message'}")
         self.slave.component = self.comp
         self._bind_raw_functions()
         self._setup(t0)

@@ -138,8 +138,9 @@ class Master:
         self.order = self._order()
 
     def _check_record_size(self) -> None:
-        """Refuse a run whose samples would not fit in memory (the loop keeps every signal)."""
-        columns = max(1, sum(len(c.outputs) for c in self.components.values()))
+        """Refuse a run whose samples would not fit in memory: the loop keeps one column per
+        recorded signal (``record.variables``, every output by default)."""
+        columns = max(1, len(self.record))
         rows = self.n_steps // self.record_every + 2
         need = 8.0 * rows * columns
         if need > MAX_RECORD_BYTES:

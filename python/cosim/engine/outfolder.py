@@ -38,6 +38,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import fcntl
+import glob
 import json
 import os
 import re
@@ -84,11 +85,13 @@ class Claim:
         self.release()
 
 
-def plain_name(name: str) -> str:
-    """``name`` when it may be a folder name (the default ``results/<name>``), else ValueError."""
+def plain_name(name: str, names: str = "the default output folder results/<name>") -> str:
+    """``name`` when it may be a file or folder name (it ``names`` one), else ValueError (the
+    name shown cut to 60 characters)."""
     if not PLAIN_NAME.match(name):
-        raise ValueError(f"{name!r} must be a plain name (no / or \\, not starting with a dot): "
-                         "it names the default output folder results/<name>")
+        shown = repr(name) if len(name) <= 60 else repr(name[:60]) + "..."
+        raise ValueError(f"{shown} must be a plain name (no / or \\, not starting with a dot, at most "
+                         f"200 characters): it names {names}")
     return name
 
 
@@ -98,12 +101,42 @@ def _refuse(folder: Path, what: str) -> ScenarioError:
 
 
 def _holder(handle: int) -> str:
-    """The holder written in a lock file: ``pid N on HOST (COMMAND)``."""
+    """The holder written in a lock file: ``pid N on HOST (COMMAND)``; when that process is
+    gone on this host (a child it forked keeps the lock), the pid that holds it now."""
+    data = _written(handle)
     try:
-        data = json.loads(os.pread(handle, 4096, 0).decode("utf-8", "replace") or "{}")
-        return f"pid {data['pid']} on {data['host']} ({data['command']})"
-    except (OSError, ValueError, KeyError, TypeError):
+        said = f"pid {data['pid']} on {data['host']} ({data['command']})"
+    except KeyError:
         return "another process (which has not yet written its name)"
+    if data["host"] != socket.gethostname() or _alive(data["pid"]):
+        return said
+    holders = [pid for pid in _flock_holders(handle) if pid != data["pid"]]
+    now = f"pid {holders[0]}" if holders else "a process that inherited the lock"
+    return f"{now}, which inherited the lock of {said}, a process no longer running"
+
+
+def _alive(pid) -> bool:
+    """Whether a process of that pid runs on this host."""
+    try:
+        os.kill(int(pid), 0)
+    except ProcessLookupError:
+        return False
+    except (PermissionError, ValueError, TypeError, OverflowError):
+        return True
+    return True
+
+
+def _flock_holders(handle: int) -> list[int]:
+    """The pids of the processes that have the file of ``handle`` open, from ``/proc`` (Linux;
+    empty elsewhere, and for processes of other users)."""
+    st = os.fstat(handle)
+    found = []
+    for entry in glob.glob("/proc/[0-9]*/fd/*"):
+        with contextlib.suppress(OSError, ValueError):
+            other = os.stat(entry)
+            if (other.st_dev, other.st_ino) == (st.st_dev, st.st_ino):
+                found.append(int(entry.split("/")[2]))
+    return sorted(set(found) - {os.getpid()})
 
 
 def _written(handle: int) -> dict:

@@ -92,6 +92,12 @@ class Normal(_Strict):
     low: float | None = None
     high: float | None = None
 
+    @model_validator(mode="after")
+    def _ordered(self):
+        if self.low is not None and self.high is not None and not self.high >= self.low:
+            raise ValueError(f"high ({self.high}) is below low ({self.low})")
+        return self
+
     def draw(self, rng: np.random.Generator, nominal) -> float:
         """One sample, clipped when bounds are given."""
         x = float(rng.normal(self.mean, self.std))

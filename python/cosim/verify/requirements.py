@@ -46,6 +46,7 @@ from pydantic import (
 from cosim.engine.yamlfile import validate
 from cosim.engine.errors import ScenarioError
 from cosim.engine.keypaths import PathError, get_path, split_path
+from cosim.engine.outfolder import plain_name
 from cosim.engine.signals import rms_of_norms, window_mask, window_text
 
 @dataclass(frozen=True)
@@ -102,6 +103,12 @@ class _Check(BaseModel):
     description: str = ""
     t_from: float | None = None
     t_to: float | None = None
+
+    @field_validator("name")
+    @classmethod
+    def _plain_name(cls, name):
+        """The name is a file name: the report's ``requirement_<name>.png``."""
+        return plain_name(name, "the report's figure requirement_<name>.png")
 
     @model_validator(mode="after")
     def _window_is_ordered(self):
