@@ -24,6 +24,7 @@ from distributed import Client, LocalCluster
 
 from test_campaign import FMU_BYTES, logged, run_key, stand_in_run, write_campaign
 
+from cosim.engine.errors import ScenarioError
 from cosim.verify.campaign import CampaignError
 from cosim.verify.plan import sample_seed
 from cosim.verify.report import write_campaign_report
@@ -81,14 +82,14 @@ def test_the_cache_is_a_private_folder(private_tmp):
 def test_a_cache_folder_of_another_user_or_a_link_is_refused(private_tmp, tmp_path):
     folder = private_tmp / f"cosim-fmu-cache-{os.getuid()}"
     folder.symlink_to(tmp_path)
-    with pytest.raises(RuntimeError, match="is not a private folder of this user"):
+    with pytest.raises(ScenarioError, match="is not a private folder of this user"):
         fmu_cache()
     folder.unlink()
     if os.geteuid() != 0:
         pytest.skip("a folder owned by another user needs root to make")
     folder.mkdir(mode=0o700)
     os.chown(folder, 65534, 65534)
-    with pytest.raises(RuntimeError, match="owner uid 65534"):
+    with pytest.raises(ScenarioError, match="owner uid 65534"):
         fmu_cache()
 
 

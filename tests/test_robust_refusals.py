@@ -16,6 +16,7 @@ import sys
 import zipfile
 from pathlib import Path
 
+import pytest
 import yaml
 from fmpy import read_model_description
 
@@ -112,3 +113,45 @@ def test_a_lock_kept_by_a_child_of_a_dead_holder_names_the_live_one(tmp_path):
         assert "a process no longer running" in line
     finally:
         os.kill(child, 9)
+
+
+def test_a_set_path_with_a_superscript_digit_is_one_line(tmp_path):
+    done = cosim("validate", CHAIN, "--set", "connections.²=x")
+    assert done.returncode == 2
+    assert "'²' is not an index of the list" in one_line(done.stderr)
+
+
+@pytest.mark.parametrize("size", ["grid", "runs"])
+def test_a_campaign_too_large_to_plan_is_refused_at_once(tmp_path, size):
+    campaign = {"name": "big", "base": str(CHAIN)}
+    if size == "grid":   # 10 paths x 10 values: 1e10 grid points
+        campaign["grid"] = {f"components.arm.parameters.p{i}": list(range(10)) for i in range(10)}
+    else:
+        campaign["runs"] = 100_000_000
+    (tmp_path / "c.yaml").write_text(yaml.safe_dump(campaign))
+    done = cosim("sweep", tmp_path / "c.yaml", "--out", tmp_path / "out", "--workers", 1, timeout=60)
+    assert done.returncode == 2
+    assert "at most 1,000,000 are planned at once" in one_line(done.stderr)
+    assert not (tmp_path / "out").exists()
+
+
+def test_a_scenario_file_that_never_ends_is_refused(tmp_path):
+    done = cosim("validate", "/dev/zero", timeout=60)
+    assert done.returncode == 2
+    assert "larger than 16 MiB" in one_line(done.stderr)
+
+
+@pytest.mark.parametrize("planted", ["file", "link"])
+def test_an_ssp_cache_that_is_not_a_private_folder_is_one_line(tmp_path, planted):
+    archive = tmp_path / "chain.ssp"
+    assert cosim("export-ssp", CHAIN, "--out", archive).returncode == 0
+    tmp = tmp_path / "tmp"
+    tmp.mkdir()
+    cache = tmp / f"cosim-ssp-{os.getuid()}"
+    if planted == "file":
+        cache.write_text("x")
+    else:
+        cache.symlink_to(tmp_path)
+    done = cosim("run", archive, "--out", tmp_path / "out", "--set", "time.stop=0.05", env=environment(tmp))
+    assert done.returncode == 2
+    assert "is not a private folder of this user" in one_line(done.stderr)

@@ -11,9 +11,12 @@ from __future__ import annotations
 
 import hashlib
 import os
+import shutil
 import stat
 import tempfile
 from pathlib import Path
+
+from .errors import ScenarioError
 
 
 def sha256_bytes(data: bytes) -> str:
@@ -34,8 +37,9 @@ def private_folder(name: str) -> Path:
         os.chmod(folder, 0o700)  # ours but open to others (an older version's): close it
         info = os.lstat(folder)
     if not stat.S_ISDIR(info.st_mode) or info.st_uid != os.getuid() or info.st_mode & 0o077:
-        raise RuntimeError(f"the cache {folder} is not a private folder of this user "
-                           f"(owner uid {info.st_uid}, mode {stat.S_IMODE(info.st_mode):o}): remove it")
+        raise ScenarioError("", f"the cache {folder} is not a private folder of this user (a link, a "
+                                f"file, or owner uid {info.st_uid}, mode {stat.S_IMODE(info.st_mode):o}): "
+                                "remove it", "TMPDIR")
     return folder
 
 
@@ -58,7 +62,11 @@ def keep(folder: Path, name: str, data: bytes, sha: str | None = None) -> Path:
     if found is not None:
         return found
     target = folder / digest / name
+    if target.parent.is_symlink() or target.parent.exists() and not target.parent.is_dir():
+        target.parent.unlink()  # in our private folder: a cache entry that is not a folder
     target.parent.mkdir(mode=0o700, exist_ok=True)
+    if target.is_dir() and not target.is_symlink():
+        shutil.rmtree(target)  # a cached file replaced by a folder, in our private folder
     partial = target.with_name(f".{name}.{os.getpid()}.part")
     partial.write_bytes(data)
     os.replace(partial, target)

@@ -47,7 +47,7 @@ def split_path(path: str) -> list[str]:
 
 def _index(node: list, key: str) -> int:
     """``key`` as an index of the list ``node``, else :class:`PathError`."""
-    if key.isdigit() and int(key) < len(node):
+    if key.isascii() and key.isdecimal() and int(key) < len(node):  # not '²', which isdigit()
         return int(key)
     raise PathError(f"'{key}' is not an index of the list")
 

@@ -87,11 +87,20 @@ def parse_yaml(text: str, where: str):
     return document
 
 
+MAX_FILE_BYTES = 16 * 2**20
+"""Largest YAML file read (a scenario or campaign is a few kB; ``/dev/zero`` never ends)."""
+
+
 def read_yaml(path: str | Path):
     """The YAML document of a file, or a :class:`ScenarioError` naming the file."""
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
+        with open(path, "rb") as stream:
+            data = stream.read(MAX_FILE_BYTES + 1)
+        if len(data) > MAX_FILE_BYTES:
+            raise ScenarioError("", f"larger than {MAX_FILE_BYTES // 2**20} MiB: not a scenario or "
+                                    "campaign file", str(path))
+        text = data.decode("utf-8")
     except OSError as err:
         raise ScenarioError("", f"cannot read: {err.strerror or err}", str(path)) from None
     except UnicodeDecodeError as err:

@@ -121,7 +121,7 @@ def connect(scheduler: str, timeout: str = "10s"):
         with held_signals() as received:
             client = Client(scheduler, timeout=timeout)
     except (OSError, ValueError, TimeoutError) as err:
-        raise ClusterError(f"cannot reach the Dask scheduler {scheduler}: {err}") from None
+        raise ClusterError(f"cannot reach {scheduler}: {err}") from None
     if received:
         close(client, None)
         raise KeyboardInterrupt()

@@ -9,6 +9,7 @@ or on the order runs finish in.
 from __future__ import annotations
 
 import copy
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -77,6 +78,10 @@ def _nominal(document: dict, path: str) -> float:
     return float(value)
 
 
+MAX_RUNS = 1_000_000
+"""Most runs in one campaign (each is a row of the plan in memory and of the table)."""
+
+
 def plan_runs(campaign: Campaign, bases: dict[str, dict]) -> list[RunSpec]:
     """Every run of the campaign, in a fixed order.
 
@@ -96,6 +101,10 @@ def plan_runs(campaign: Campaign, bases: dict[str, dict]) -> list[RunSpec]:
                 except PathError as err:
                     raise CampaignError(f"{section}.{path}", f"cannot be set in the scenario of "
                                                              f"variant {variant.name}: {err}") from None
+    total = math.prod(len(v) for v in campaign.grid.values()) * campaign.runs * len(campaign.variant_list())
+    if total > MAX_RUNS:
+        raise CampaignError("runs", f"the campaign has {total:.3g} runs (variants x grid points x runs); "
+                                    f"at most {MAX_RUNS:,} are planned at once: split it")
     specs = []
     points = campaign.grid_points()
     for variant in campaign.variant_list():

@@ -223,7 +223,7 @@ def _client(workers: int, scheduler: str | None, dashboard: bool, retries: int):
         try:
             return connect(scheduler), None
         except ClusterError as err:
-            raise CampaignError("--scheduler", str(err), "command line") from None
+            raise CampaignError("--scheduler", str(err)) from None
     return local_cluster(workers, dashboard, allowed_failures=retries)
 
 
