@@ -19,7 +19,58 @@ import threading
 import zipfile
 from pathlib import Path
 
-from fmpy import extract, read_model_description
+from fmpy import read_model_description
+
+MAX_INFLATED_DEFAULT = 1 << 30
+"""Most bytes the entries of one archive (an FMU, an SSP) may inflate to: 1 GiB, raised with
+the environment variable ``COSIM_MAX_INFLATED`` (bytes)."""
+
+EXTRACTED = ("modelDescription.xml", "resources/")
+"""What is extracted of an FMU besides its binary folder for this platform (no sources, no
+documentation, no other platform's binaries)."""
+
+EXTRACTION_PREFIX = "cosim-fmu-"
+"""Extraction folders are ``$TMPDIR/cosim-fmu-<pid>-<name>-<random>``."""
+
+
+def max_inflated() -> int:
+    """The inflation cap in bytes (:data:`MAX_INFLATED_DEFAULT` or ``COSIM_MAX_INFLATED``)."""
+    text = os.environ.get("COSIM_MAX_INFLATED", "")
+    return int(text) if text.isascii() and text.isdecimal() else MAX_INFLATED_DEFAULT
+
+
+def inflation_problem(archive: zipfile.ZipFile, names=None) -> str:
+    """Why the entries ``names`` (default all) of an archive inflate too much, or ''."""
+    total = sum(i.file_size for i in archive.infolist() if names is None or i.filename in names)
+    cap = max_inflated()
+    if total > cap:
+        return (f"inflates to {total / 2**30:.3g} GiB, more than the {cap / 2**30:.3g} GiB allowed "
+                "(raise it with the environment variable COSIM_MAX_INFLATED, in bytes)")
+    return ""
+
+
+def used_entries(archive: zipfile.ZipFile, binary: str) -> list[str]:
+    """The entries an FMU needs here: its model description, resources and this platform's
+    binary folder."""
+    folder = binary.rsplit("/", 1)[0] + "/"
+    return [n for n in archive.namelist() if not n.endswith("/")
+            and (n == EXTRACTED[0] or n.startswith(EXTRACTED[1]) or n.startswith(folder))]
+
+
+def remove_dead_extractions() -> None:
+    """Remove the extraction folders that processes of this user no longer running left in
+    the temporary folder (killed while extracting or running)."""
+    root = Path(tempfile.gettempdir())
+    for folder in root.glob(f"{EXTRACTION_PREFIX}[0-9]*-*"):
+        pid = folder.name[len(EXTRACTION_PREFIX):].split("-", 1)[0]
+        try:
+            if folder.is_symlink() or not folder.is_dir() or folder.stat().st_uid != os.getuid():
+                continue
+            os.kill(int(pid), 0)
+        except ProcessLookupError:
+            shutil.rmtree(folder, ignore_errors=True)
+        except (OSError, ValueError):
+            continue
 
 
 class Library:
@@ -32,9 +83,11 @@ class Library:
     _lock = threading.Lock()
 
     def __init__(self, component):
-        self.unzipdir = tempfile.mkdtemp(prefix=f"cosim-fmu-{component.path.stem}-")
+        remove_dead_extractions()
+        self.unzipdir = tempfile.mkdtemp(prefix=f"{EXTRACTION_PREFIX}{os.getpid()}-{component.path.stem}-")
         try:
-            extract(str(component.path), unzipdir=self.unzipdir)
+            with zipfile.ZipFile(component.path) as archive:
+                archive.extractall(self.unzipdir, used_entries(archive, component.binary_entry()))
             self.slave = component.slave_class(
                 guid=component.md.guid, unzipDirectory=self.unzipdir,
                 modelIdentifier=component.md.coSimulation.modelIdentifier,
@@ -107,6 +160,9 @@ def archive_problem(path: str, mtime_ns: int, size: int, binary: str) -> str:
             return (f"has no binary for this platform ({binary}); rebuild it from its sources/ "
                     "(see fmus/README.md)")
         header = archive.open(binary).read(64)
+        too_much = inflation_problem(archive, set(used_entries(archive, binary)))
+    if too_much:
+        return too_much
     problem = native_library_problem(header)
     return f"{binary} {problem}" if problem else ""
 

@@ -118,11 +118,15 @@ class FmuComponent:
 
     # -- shared ------------------------------------------------------------------------------
 
+    def binary_entry(self) -> str:
+        """The archive entry of this platform's binary."""
+        return (f"binaries/{self.platform()}/{self.md.coSimulation.modelIdentifier}"
+                f"{fmpy.sharedLibraryExtension}")
+
     def check_binary(self) -> None:
         """The FMU must carry a binary for this platform (its sources are not built here), and
         every entry must extract inside its folder (checked once per file version)."""
-        binary = (f"binaries/{self.platform()}/{self.md.coSimulation.modelIdentifier}"
-                  f"{fmpy.sharedLibraryExtension}")
+        binary = self.binary_entry()
         stat = os.stat(self.path)
         problem = archive_problem(str(self.path.resolve()), stat.st_mtime_ns, stat.st_size, binary)
         if problem:

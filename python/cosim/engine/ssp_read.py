@@ -22,6 +22,7 @@ from pathlib import Path, PurePosixPath
 
 from . import cache
 from .errors import ScenarioError
+from .fmu_archive import inflation_problem
 from .settings import INDEXED, is_whole_array, join_arrays
 
 SSD = "http://ssp-standard.org/SSP1/SystemStructureDescription"
@@ -90,6 +91,9 @@ class _Source:
         if self.archive is None:
             return self.path.read_bytes()
         try:
+            too_much = inflation_problem(self.archive, {SSD_NAME})
+            if too_much:
+                raise ScenarioError("", f"{SSD_NAME} {too_much}", str(self.path))
             return self.archive.read(SSD_NAME)
         except KeyError:
             raise ScenarioError("", f"the archive has no {SSD_NAME}", str(self.path)) from None
@@ -105,6 +109,9 @@ class _Source:
         if self.archive is None:
             return (self.path.parent / relative).resolve()
         try:
+            too_much = inflation_problem(self.archive, {str(relative)})
+            if too_much:
+                raise ScenarioError("", f"{where} source='{source}' {too_much}", str(self.path))
             data = self.archive.read(str(relative))
         except KeyError:
             raise ScenarioError("", f"{where} source='{source}': no such file in the archive",
