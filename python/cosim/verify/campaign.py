@@ -19,6 +19,7 @@ the requirements every run is checked against::
       components.controller.parameters.alpha: {distribution: choice, values: [2, 3, 4]}
     requirements: [...]                  # added to the base scenario's own
     pass_rate_goal: 0.95                 # the sign-off threshold the report applies
+    retries: 2                           # a run whose worker dies is tried retries + 1 times
 
 Paths are those of ``cosim run --set PATH=VALUE`` (:mod:`cosim.engine.keypaths`): dotted mapping keys,
 list elements by 0-based index (``...effectiveness.1``). A path varies in one section only
