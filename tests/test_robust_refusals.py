@@ -155,3 +155,34 @@ def test_an_ssp_cache_that_is_not_a_private_folder_is_one_line(tmp_path, planted
     done = cosim("run", archive, "--out", tmp_path / "out", "--set", "time.stop=0.05", env=environment(tmp))
     assert done.returncode == 2
     assert "is not a private folder of this user" in one_line(done.stderr)
+
+
+def rewritten_fmu(tmp_path: Path, change) -> Path:
+    """ActuatorFault.fmu with its modelDescription.xml passed through ``change``."""
+    source, path = fmu_file("ActuatorFault"), tmp_path / "ActuatorFault.fmu"
+    with zipfile.ZipFile(source) as src, zipfile.ZipFile(path, "w") as dst:
+        for item in src.infolist():
+            data = src.read(item)
+            dst.writestr(item, change(data) if item.filename == "modelDescription.xml" else data)
+    return path
+
+
+def test_an_fmu_schema_error_is_one_line(tmp_path):
+    fmu = rewritten_fmu(tmp_path, lambda xml: xml.replace(b"<fmiModelDescription", b"<fmiModelDescription bogus=\"1\"", 1))
+    done = cosim("info", fmu)
+    assert done.returncode == 2
+    line = one_line(done.stderr)
+    assert "Failed to validate modelDescription.xml: " in line and "bogus" in line, line
+
+
+def test_a_hundred_kilobyte_name_is_not_echoed_whole(tmp_path):
+    scenario = yaml.safe_load(CHAIN.read_text())
+    for name in ("fault", "drive", "arm"):
+        scenario["components"][name]["fmu"] = str(fmu_file(Path(scenario["components"][name]["fmu"]).stem))
+    scenario["connections"] = [f"{'n' * 100_000}.y -> arm.tau[1]"]
+    path = tmp_path / "s.yaml"
+    path.write_text(yaml.safe_dump(scenario))
+    done = cosim("validate", path)
+    assert done.returncode == 2
+    line = one_line(done.stderr)
+    assert len(line) < 2000 and "characters)" in line, line[:300]

@@ -18,7 +18,7 @@ import sys
 import warnings
 from pathlib import Path
 
-from .engine.errors import EXIT_OK, EXIT_RUN_FAILED, RunError, ScenarioError, exit_code
+from .engine.errors import EXIT_OK, EXIT_RUN_FAILED, RunError, ScenarioError, exit_code, failure_text
 from .engine.interrupts import held_signals, interruption, terminate_as_interrupt
 from .engine.outfolder import folder_argument
 
@@ -187,7 +187,7 @@ def _info(args) -> int:
     try:
         fmu = open_fmu(args.fmu.stem, args.fmu)
     except Exception as err:  # fmpy raises plain exceptions on a malformed FMU
-        raise ScenarioError("", f"not a usable FMU: {err}", str(args.fmu)) from None
+        raise ScenarioError("", f"not a usable FMU: {failure_text(err)}", str(args.fmu)) from None
     md = fmu.md
     print(f"{md.modelName} (FMI {md.fmiVersion}, GUID {md.guid})")
     print("  kinds: " + ", ".join(k for k, v in (("co-simulation", md.coSimulation),

@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .component import StepFunction
-from .errors import ScenarioError
+from .errors import ScenarioError, failure_text
 from .fmu import FmuComponent, open_fmu
 from .settings import array_elements
 from .master import MAX_STEPS, Master, split_name
@@ -117,7 +117,7 @@ def _fmu(where: str, name: str, spec, folder: Path, period: int) -> FmuComponent
     try:
         component = open_fmu(name, path, period)
     except Exception as err:  # fmpy raises plain exceptions on a malformed FMU
-        raise ScenarioError(f"{where}.fmu", f"{path.name} is not a usable FMU: {err}") from None
+        raise ScenarioError(f"{where}.fmu", f"{path.name} is not a usable FMU: {failure_text(err)}") from None
     for kind in ("parameters", "start"):
         for variable, value in getattr(spec, kind).items():
             component.add_setting(f"{where}.{kind}", variable, value, kind)

@@ -35,8 +35,29 @@ class ScenarioError(Exception):
         super().__init__(str(self))
 
     def __str__(self) -> str:
-        parts = [p for p in (self.file, self.field) if p]
-        return ": ".join(parts + [self.message])
+        parts = [one_line(p, MAX_FIELD) for p in (self.file, self.field) if p]
+        return ": ".join(parts + [one_line(self.message, MAX_MESSAGE)])
+
+
+MAX_FIELD, MAX_MESSAGE = 300, 600
+"""Most characters of a file or field path, and of a message, in an error line (a 100 kB name
+is not echoed whole)."""
+
+
+def one_line(text: str, limit: int = MAX_MESSAGE) -> str:
+    """``text`` on one line (each run of whitespace holding a line break becomes one space), cut
+    to ``limit`` characters."""
+    text = " ".join(str(text).split()) if "\n" in str(text) or "\r" in str(text) else str(text)
+    return text if len(text) <= limit else text[:limit] + f"... ({len(text)} characters)"
+
+
+def failure_text(err: BaseException) -> str:
+    """What an exception of a library says, with its kind where its text alone means little
+    (``KeyError: 777``, not ``777``)."""
+    text = str(err)
+    if not text or isinstance(err, (KeyError, IndexError, LookupError)):
+        return f"{type(err).__name__}: {text}" if text else type(err).__name__
+    return text
 
 
 class RunError(Exception):
