@@ -186,3 +186,17 @@ def test_a_hundred_kilobyte_name_is_not_echoed_whole(tmp_path):
     assert done.returncode == 2
     line = one_line(done.stderr)
     assert len(line) < 2000 and "characters)" in line, line[:300]
+
+
+def test_an_ssp_component_without_a_name_is_one_useful_line(tmp_path):
+    archive, broken = tmp_path / "chain.ssp", tmp_path / "broken.ssp"
+    assert cosim("export-ssp", CHAIN, "--out", archive).returncode == 0
+    with zipfile.ZipFile(archive) as src, zipfile.ZipFile(broken, "w") as dst:
+        for item in src.infolist():
+            data = src.read(item)
+            if item.filename == "SystemStructure.ssd":
+                data = data.replace(b'name="fault"', b"", 1)
+            dst.writestr(item, data)
+    done = cosim("validate", broken, env=environment(tmp_path / "tmp"))
+    assert done.returncode == 2
+    assert "ssd:Component: has no name (the attribute name is required)" in one_line(done.stderr)

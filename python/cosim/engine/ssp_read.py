@@ -252,6 +252,8 @@ class _Reader:
         out = {}
         for element in system.findall(f"{qname(SSD, 'Elements')}/{qname(SSD, 'Component')}"):
             name = element.get("name")
+            if not name:
+                self.refuse(element, "has no name (the attribute name is required)")
             if name in out:
                 self.refuse(element, "is given twice")
             out[name] = self.component(element)
