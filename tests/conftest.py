@@ -31,8 +31,9 @@ def dask_cluster():
     """The one Dask cluster of the test session: two worker processes, one thread each. A
     test that kills a worker, needs another number of workers or environment of its own
     starts its own."""
-    from distributed import LocalCluster
-    cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0")
+    from cosim.verify.cluster import local_cluster
+    client, cluster = local_cluster(workers=2)
+    client.close()
     yield cluster
     cluster.close()
 

@@ -21,8 +21,9 @@ import warnings
 from pathlib import Path
 
 from .engine import shipped
-from .engine.errors import EXIT_OK, EXIT_RUN_FAILED, RunError, ScenarioError, exit_code
+from .engine.errors import EXIT_OK, EXIT_RUN_FAILED, RunError, ScenarioError, exit_code, failure_text
 from .engine.interrupts import held_signals, interruption, terminate_as_interrupt
+from .engine.outfolder import folder_argument
 
 EXIT_INTERRUPTED = 130
 """Exit code of a command stopped by Ctrl-C or SIGTERM before (or after) a run's loop."""
@@ -52,7 +53,7 @@ def parser() -> argparse.ArgumentParser:
     run = commands.add_parser("run", help="run a scenario and write its results")
     run.add_argument("scenario", type=Path, help="scenario YAML file, SSP archive (.ssp), or the "
                                                  "name of a shipped scenario (cosim examples)")
-    run.add_argument("--out", type=Path, default=None,
+    run.add_argument("--out", type=folder_argument, default=None,
                      help="output folder (default: results/<scenario name>)")
     run.add_argument("--set", dest="overrides", action="append", default=[], metavar="PATH=VALUE",
                      help="override a scenario field, e.g. --set time.stop=5 or "
@@ -169,7 +170,7 @@ def _run(args) -> int:
     """``cosim run``: check, claim the output folder, run, write the results, print the
     metrics."""
     from .engine import output
-    from .engine.claim import claim_folder
+    from .engine.outfolder import claim_folder
     from .engine.results import preload
     from .engine.run import execute
     from .verify.requirements import figures
@@ -223,7 +224,7 @@ def _info(args) -> int:
     try:
         fmu = open_fmu(args.fmu.stem, args.fmu)
     except Exception as err:  # fmpy raises plain exceptions on a malformed FMU
-        raise ScenarioError("", f"not a usable FMU: {err}", str(args.fmu)) from None
+        raise ScenarioError("", f"not a usable FMU: {failure_text(err)}", str(args.fmu)) from None
     md = fmu.md
     print(f"{md.modelName} (FMI {md.fmiVersion}, GUID {md.guid})")
     print("  kinds: " + ", ".join(k for k, v in (("co-simulation", md.coSimulation),

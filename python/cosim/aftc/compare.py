@@ -30,8 +30,9 @@ from pathlib import Path
 
 import numpy as np
 
-from cosim.engine.claim import claim_folder
-from cosim.engine.errors import RunError, ScenarioError, exit_code
+from cosim.engine.outfolder import claim_folder, folder_argument
+from cosim.engine.errors import Interrupted, RunError, ScenarioError, exit_code
+from cosim.engine.output import write_atomic, write_figure
 from cosim.engine.signals import window_mask
 from cosim.engine.tables import records_markdown, write_table
 
@@ -92,6 +93,8 @@ class Run:
         Ep, Ev, Es, Etau over the scenario's metrics window.
     info : dict
         The controller's readings: class, coupling, warnings.
+    interrupted : bool
+        Stopped by Ctrl-C or SIGTERM.
     """
 
     file: Path
@@ -113,6 +116,7 @@ class Run:
     wall_time: float
     error: str | None = None
     extra: dict = field(default_factory=dict)
+    interrupted: bool = False
 
     @property
     def tracks(self) -> bool:
@@ -212,7 +216,7 @@ def run_scenario(path, overrides=(), name=None) -> Run:
         tau_max=_tau_max(built, drive) if drive else None, indexes=indexes, info=info,
         window=tuple(window), wall_time=result.wall_time,
         error=str(result.error) if result.error is not None else None,
-        extra=_extras(result, ctrl.name),
+        extra=_extras(result, ctrl.name), interrupted=isinstance(result.error, Interrupted),
     )
 
 
@@ -321,9 +325,8 @@ def write_study(runs, out: Path, table: str, prefix: str = "", onset: float = 8.
         tables[f"{prefix}saturation"] = saturation
     for stem, rows in tables.items():
         write_table(rows, out, stem)
-    with open(out / f"{prefix}runs.json", "w") as handle:
-        json.dump(run_records(runs), handle, indent=2, default=float)
-        handle.write("\n")
+    write_atomic(out / f"{prefix}runs.json",
+                 (json.dumps(run_records(runs), indent=2, default=float) + "\n").encode())
     study_figures(runs, out, prefix if figure_prefix is None else figure_prefix, onset)
     return tables
 
@@ -403,7 +406,7 @@ def _figure(runs, series_of, names, units, title, path, onset=None, zoom=None, l
     axes[-1].set_xlabel("time (s)")
     axes[0].legend(loc="lower left", fontsize=7)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    write_figure(fig, path)
     plt.close(fig)
 
 
@@ -420,7 +423,7 @@ def _positions_figure(run, path):
     axes[0].set_title(f"Joint positions, {run.label} ({run.name})")
     axes[-1].set_xlabel("time (s)")
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    write_figure(fig, path)
     plt.close(fig)
 
 
@@ -458,7 +461,7 @@ def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="cosim compare", description="Run several scenarios and write "
                                 "the paper's Table 2 / Table 4 layout and figures.")
     p.add_argument("scenarios", nargs="+", type=Path, metavar="SCENARIO", help="scenario YAML files")
-    p.add_argument("--out", type=Path, default=Path("results/compare"), help="output folder (default results/compare)")
+    p.add_argument("--out", type=folder_argument, default=Path("results/compare"), help="output folder (default results/compare)")
     p.add_argument("--published", choices=("auto", "table2", "table4", "none"), default="auto",
                    help="published values to compare with (default: from the scenario names)")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="PATH=VALUE",
@@ -471,7 +474,7 @@ def main_compare(argv=None) -> int:
     """Entry point of ``cosim compare``; returns the exit code (0 ok, 1 a run failed, 2 bad input)."""
     args = parser().parse_args(argv)
     try:
-        claim = claim_folder(args.out)
+        claim = claim_folder(args.out, kind="compare")
     except ScenarioError as err:
         return exit_code(err)
     with claim:
@@ -480,8 +483,15 @@ def main_compare(argv=None) -> int:
 
 def _compare(args) -> int:
     """Run the scenarios and write the study into the claimed ``--out``."""
+    runs = []
     try:
-        runs = [run_scenario(path, args.overrides) for path in args.scenarios]
+        for path in args.scenarios:
+            runs.append(run_scenario(path, args.overrides))
+            if runs[-1].interrupted:   # stop at once, as cosim run does
+                left = len(args.scenarios) - len(runs)
+                print(f"error: {runs[-1].name}: {runs[-1].error}; {left} scenario(s) not run, "
+                      "no table written", file=sys.stderr)
+                return 1
     except (ScenarioError, RunError) as err:
         return exit_code(err)
     table = published_table(runs, args.published)

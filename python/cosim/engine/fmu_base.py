@@ -118,11 +118,15 @@ class FmuComponent:
 
     # -- shared ------------------------------------------------------------------------------
 
+    def binary_entry(self) -> str:
+        """The archive entry of this platform's binary."""
+        return (f"binaries/{self.platform()}/{self.md.coSimulation.modelIdentifier}"
+                f"{fmpy.sharedLibraryExtension}")
+
     def check_binary(self) -> None:
         """The FMU must carry a binary for this platform (its sources are not built here), and
         every entry must extract inside its folder (checked once per file version)."""
-        binary = (f"binaries/{self.platform()}/{self.md.coSimulation.modelIdentifier}"
-                  f"{fmpy.sharedLibraryExtension}")
+        binary = self.binary_entry()
         stat = os.stat(self.path)
         problem = archive_problem(str(self.path.resolve()), stat.st_mtime_ns, stat.st_size, binary)
         if problem:
@@ -196,14 +200,16 @@ class FmuComponent:
         Raises
         ------
         ScenarioError
-            The FMU refused a parameter or start value (its log message is quoted).
+            The FMU gave no instance, or refused a parameter or start value (its log message is
+            quoted).
         RunError
             Any other FMI call failed.
         """
         self._load()
         self.comp = self._new_instance()
-        if not self.comp:
-            raise RunError(self.name, self.calls["instantiate"], t0, self.last_log() or "returned NULL")
+        if not self.comp:  # the FMU cannot be used as given (its token, its resources): a wrong scenario
+            raise ScenarioError(f"components.{self.name}", f"{self.calls['instantiate']} returned no "
+                                f"instance: {self.last_log() or 'no message'}")
         self.slave.component = self.comp
         self._bind_raw_functions()
         self._setup(t0)

@@ -35,7 +35,7 @@ import math
 
 import numpy as np
 
-from .errors import RunError, ScenarioError
+from .errors import Interrupted, RunError, ScenarioError
 from . import initialization as initial
 from .interrupts import interruption
 from .loop import Schedule
@@ -182,8 +182,9 @@ class Master:
         self.order = self._order()
 
     def _check_record_size(self) -> None:
-        """Refuse a run whose samples would not fit in memory (the loop keeps every signal)."""
-        columns = max(1, sum(len(c.outputs) for c in self.components.values()))
+        """Refuse a run whose samples would not fit in memory: the loop keeps one column per
+        recorded signal (``record.variables``, every output by default)."""
+        columns = max(1, len(self.record))
         rows = self.n_steps // self.record_every + 2
         need = 8.0 * rows * columns
         if need > MAX_RECORD_BYTES:
@@ -340,7 +341,7 @@ class Master:
             return Recording(np.zeros(0), self.record_names, np.zeros((0, len(self.record))), err)
         except KeyboardInterrupt as err:  # Ctrl-C or SIGTERM while the FMUs load
             self.close()
-            failure = RunError("master", "start", self.start, interruption(err))
+            failure = Interrupted("master", "start", self.start, interruption(err))
             return Recording(np.zeros(0), self.record_names, np.zeros((0, len(self.record))), failure)
         except BaseException:
             self.close()

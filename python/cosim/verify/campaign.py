@@ -20,8 +20,9 @@ the requirements every run is checked against::
     requirements: [...]                  # added to the base scenario's own
     pass_rate_goal: 0.95                 # the sign-off threshold the report applies
     keep_timeseries: worst               # none (default), worst or all: cosim.verify.timeseries
+    retries: 2                           # a run whose worker dies is tried retries + 1 times
 
-Paths are those of ``cosim run --set PATH=VALUE`` (:mod:`cosim.engine.paths`): dotted mapping keys,
+Paths are those of ``cosim run --set PATH=VALUE`` (:mod:`cosim.engine.keypaths`): dotted mapping keys,
 list elements by 0-based index (``...effectiveness.1``). A path varies in one section only
 (not in both ``grid`` and ``monte_carlo``, nor inside another varied path), and grid values
 are finite.
@@ -47,10 +48,10 @@ from typing import Annotated, Any, Literal, Union
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
-from cosim.engine.claim import plain_name
-from cosim.engine.documents import read_mapping, validate
+from cosim.engine.outfolder import plain_name
+from cosim.engine.yamlfile import read_mapping, validate
 from cosim.engine.errors import ScenarioError
-from cosim.engine.paths import PathError, split_path
+from cosim.engine.keypaths import PathError, split_path
 
 from .requirements import KINDS, Requirement
 
@@ -92,6 +93,12 @@ class Normal(_Strict):
     std: float = Field(ge=0.0)
     low: float | None = None
     high: float | None = None
+
+    @model_validator(mode="after")
+    def _ordered(self):
+        if self.low is not None and self.high is not None and not self.high >= self.low:
+            raise ValueError(f"high ({self.high}) is below low ({self.low})")
+        return self
 
     def draw(self, rng: np.random.Generator, nominal) -> float:
         """One sample, clipped when bounds are given."""

@@ -8,11 +8,13 @@ input.
 from __future__ import annotations
 
 import argparse
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 
-from cosim.engine.claim import claim_folder
+from cosim.engine.outfolder import claim_folder, folder_argument
 from cosim.engine.errors import RunError, ScenarioError, exit_code
+from cosim.engine.output import write_atomic
 from cosim.engine.scenario import load_document
 from cosim.engine.tables import cell, markdown_table, text_table
 
@@ -71,6 +73,9 @@ def verify_scenario(path: Path, overrides=(), run=None, read=None) -> Verified:
     except RunError as err:  # failed before its first sample: a failed run, the others still run
         return Verified(path, str(document.get("name", path.stem)), "failed", f"run failed: {err}",
                         [], requirements)
+    if getattr(outcome, "interrupted", False):   # cut short: no verdict on what it did not run
+        return Verified(path, str(document.get("name", path.stem)), "interrupted", outcome.reason, [],
+                        requirements)
     evaluations = evaluate_all(requirements, outcome.signals, outcome.time, outcome.metrics, document)
     return Verified(path, str(document.get("name", path.stem)), outcome.status, outcome.reason,
                     evaluations, requirements)
@@ -85,7 +90,8 @@ def verify_rows(results: list[Verified]) -> list[list[str]]:
             rows.append([result.name, e.name, e.kind, by_name[e.name].window_label(), figure(e.value),
                          figure(e.limit), figure(e.margin), e.verdict.upper(), e.note])
         if result.status != "ok":
-            rows.append([result.name, "(run)", "", "", "", "", "", "FAIL", result.reason])
+            verdict = "INTERRUPTED" if result.status == "interrupted" else "FAIL"
+            rows.append([result.name, "(run)", "", "", "", "", "", verdict, result.reason])
     return rows
 
 
@@ -102,13 +108,13 @@ def write_verify_outputs(out: Path, results: list[Verified]) -> None:
                  for e in r.evaluations]
         cases.append(("run completed", "pass" if r.status == "ok" else "fail", r.reason))
         suites.append((r.name, cases))
-    (out / "junit.xml").write_bytes(junit_xml(suites))
+    write_atomic(out / "junit.xml", junit_xml(suites))
     passed = sum(e.passed for r in results for e in r.evaluations)
     total = sum(len(r.evaluations) for r in results)
     lines = ["# Verification report", "",
              f"{passed} of {total} checks pass over {len(results)} scenario(s).", "",
              markdown_table(VERIFY_HEADER, verify_rows(results)), ""]
-    (out / "report.md").write_text("\n".join(lines))
+    write_atomic(out / "report.md", "\n".join(lines).encode())
 
 
 def verify_parser() -> argparse.ArgumentParser:
@@ -116,7 +122,7 @@ def verify_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="cosim verify", description="Run scenarios and check "
                                 "their requirements.")
     p.add_argument("scenarios", type=Path, nargs="+", metavar="SCENARIO")
-    p.add_argument("--out", type=Path, default=Path("results") / "verify",
+    p.add_argument("--out", type=folder_argument, default=Path("results") / "verify",
                    help="folder for junit.xml and report.md (default: results/verify)")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="PATH=VALUE",
                    help="override a field of every scenario (VALUE is YAML)")
@@ -128,7 +134,7 @@ def main_verify(argv=None, run=None) -> int:
     args = verify_parser().parse_args(argv)
     try:
         read = [read_verified(path, args.overrides) for path in args.scenarios]  # every file first
-        claim = claim_folder(args.out)  # then the folder, before anything runs
+        claim = claim_folder(args.out, kind="verify")  # then the folder, before anything runs
     except ScenarioError as err:
         return exit_code(err)
     with claim:
@@ -141,6 +147,8 @@ def _verify(args, read, out: Path, run) -> int:
     try:
         for path, known in zip(args.scenarios, read):
             results.append(verify_scenario(path, args.overrides, run, read=known))
+            if results[-1].status == "interrupted":   # stop at once, as cosim run does
+                break
     except ScenarioError as err:
         if results:  # the scenarios verified before the wrong one are not lost
             print(text_table(VERIFY_HEADER, verify_rows(results)))
@@ -151,6 +159,11 @@ def _verify(args, read, out: Path, run) -> int:
     except OSError as err:  # the table above is printed: nothing computed is lost
         return exit_code(ScenarioError("--out", f"cannot write {err.filename or out}: "
                                                 f"{err.strerror or err}", "command line"))
+    if results[-1].status == "interrupted":
+        left = len(args.scenarios) - len(results)
+        print(f"error: {results[-1].name}: {results[-1].reason}; {left} scenario(s) not run; "
+              f"junit.xml and report.md in {args.out}", file=sys.stderr)
+        return 1
     ok = all(r.status == "ok" and all(e.passed for e in r.evaluations) for r in results)
     failing = sum(not e.passed for r in results for e in r.evaluations)
     print(f"{'PASS' if ok else 'FAIL'}: {failing} check(s) not passing; junit.xml and report.md in {args.out}")

@@ -14,8 +14,9 @@ from typing import Callable
 
 import numpy as np
 
+from cosim.engine.errors import Interrupted
 from cosim.engine.output import json_safe
-from cosim.engine.paths import set_path
+from cosim.engine.keypaths import set_path
 
 from .plan import RunSpec
 from .requirements import evaluate_all, figures
@@ -41,6 +42,8 @@ class RunDigest:
         Why it failed, else empty.
     units : dict of str to str
         The signals' units (``time`` included), for a kept time series.
+    interrupted : bool
+        Stopped by Ctrl-C or SIGTERM (its status is then ``"failed"``).
     """
 
     time: np.ndarray
@@ -49,6 +52,7 @@ class RunDigest:
     status: str = "ok"
     reason: str = ""
     units: dict = field(default_factory=dict)
+    interrupted: bool = False
 
 
 RunFunction = Callable[[dict, Path], RunDigest]
@@ -56,16 +60,21 @@ RunFunction = Callable[[dict, Path], RunDigest]
 
 
 def execute_run(spec: RunSpec, document: dict, file: str, requirements: list, run: RunFunction,
-                keep: str | None = None) -> dict:
+                topic: str | None = None, keep: str | None = None) -> dict:
     """Run one campaign run where it is scheduled and return its table row.
 
     Every exception of the run function becomes a failed row with the reason, and its warnings
     (e.g. a controller's gain condition not met) are kept in the row; the recorded signals
-    stay on the worker, only the metrics and the requirements' outcomes travel back. With
+    stay on the worker, only the metrics and the requirements' outcomes travel back. The row's
+    ``worker`` (``host:pid``) marks it as the run's own result. With ``topic``, the Dask worker
+    logs a ``start`` and an ``end`` event under it, so that the client can tell a run that
+    was running when its worker died from one that never started. With
     ``keep`` (the campaign's folder, which the worker must see), the worker writes the run's
     time series into its dataset (:mod:`cosim.verify.timeseries`).
     """
     started, cpu_started = wallclock.perf_counter(), wallclock.process_time()
+    where = f"{socket.gethostname()}:{os.getpid()}"
+    announce(topic, spec.run_id, where, "start")
     row = {"run_id": spec.run_id, "variant": spec.variant, "index": spec.index,
            "grid_index": spec.grid_index, "sample": spec.sample, "seed": spec.seed,
            "values": json_safe(spec.values), "metrics": {}, "requirements": [],
@@ -88,7 +97,8 @@ def execute_run(spec: RunSpec, document: dict, file: str, requirements: list, ru
         row["reason"] = f"{type(err).__name__}: {err}".splitlines()[0]
     row["wall_time"] = wallclock.perf_counter() - started
     row["cpu_time"] = wallclock.process_time() - cpu_started
-    row["worker"] = f"{socket.gethostname()}:{os.getpid()}"
+    row["worker"] = where
+    announce(topic, spec.run_id, where, "end")
     return row
 
 
@@ -99,6 +109,20 @@ def _keep_series(folder: Path, spec: RunSpec, outcome: RunDigest, row: dict) -> 
         write_run_series(folder, spec.variant, spec.run_id, outcome.time, outcome.signals, outcome.units)
     except OSError as err:
         row["warnings"].append(f"time series not kept: {err.strerror or err}")
+
+
+def announce(topic: str | None, run_id: str, where: str, event: str) -> None:
+    """Log ``event`` (``start`` or ``end``) of a run on the Dask worker running it (nothing
+    outside a worker or without a topic)."""
+    if topic is None:
+        return
+    from distributed import get_worker
+
+    try:
+        worker = get_worker()
+    except ValueError:  # not on a worker (a run executed in the client's process)
+        return
+    worker.log_event(topic, {"run": run_id, "process": where, "event": event})
 
 
 def run_scenario_document(document: dict, file: Path) -> RunDigest:
@@ -115,7 +139,7 @@ def run_scenario_document(document: dict, file: Path) -> RunDigest:
     reason = "" if outcome.error is None else str(outcome.error)
     units = units_of(outcome.built.master.components, outcome.recording.names)
     return RunDigest(outcome.recording.time, outcome.signals(), figures(outcome.fields), outcome.status,
-                     reason, units)
+                     reason, units, isinstance(outcome.error, Interrupted))
 
 
 def check_scenario_document(document: dict, file: Path) -> None:

@@ -25,7 +25,7 @@ import yaml
 from pydantic import BaseModel, ValidationError
 
 from .errors import ScenarioError
-from .paths import PathError, set_path
+from .keypaths import PathError, set_path
 
 MAX_NODES = 1_000_000
 """Most values (mapping entries, list items, scalars) a document may expand to."""
@@ -87,11 +87,20 @@ def parse_yaml(text: str, where: str):
     return document
 
 
+MAX_FILE_BYTES = 16 * 2**20
+"""Largest YAML file read (a scenario or campaign is a few kB; ``/dev/zero`` never ends)."""
+
+
 def read_yaml(path: str | Path):
     """The YAML document of a file, or a :class:`ScenarioError` naming the file."""
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
+        with open(path, "rb") as stream:
+            data = stream.read(MAX_FILE_BYTES + 1)
+        if len(data) > MAX_FILE_BYTES:
+            raise ScenarioError("", f"larger than {MAX_FILE_BYTES // 2**20} MiB: not a scenario or "
+                                    "campaign file", str(path))
+        text = data.decode("utf-8")
     except OSError as err:
         raise ScenarioError("", f"cannot read: {err.strerror or err}", str(path)) from None
     except UnicodeDecodeError as err:
@@ -110,7 +119,7 @@ def read_mapping(path: str | Path) -> dict:
 def apply_override(document: dict, assignment: str) -> None:
     """Apply one ``--set PATH=VALUE`` (VALUE parsed as YAML) to a raw document.
 
-    PATH follows the rules of :mod:`cosim.engine.paths` (dotted keys, list elements by index).
+    PATH follows the rules of :mod:`cosim.engine.keypaths` (dotted keys, list elements by index).
     """
     path, eq, text = assignment.partition("=")
     where = f"--set {assignment if len(assignment) < 80 else assignment[:77] + '...'}"
