@@ -5,9 +5,9 @@ PYTHON  ?= python3.11
 VENV    := .venv
 PY      := $(VENV)/bin/python
 STAMP   := $(VENV)/.installed
-# Every FMU: one folder fmus/<Model>/ with model.toml and model.c (fmus/README.md).
-PLANTS  := TwoLinkArm HarmonicDrive ActuatorFault
-CONTROLLERS := AftcIsm RftcIsm Anftsmc Fibc ComputedTorquePd Reference57 Reference68 EncoderSensor
+# Every FMU: one folder fmus/<Model>/ with model.toml and model.c, listed in fmus/models.txt.
+PLANTS  := $(shell sed -n 's/^plant[[:space:]]\{1,\}//p' fmus/models.txt)
+CONTROLLERS := $(shell sed -n 's/^controller[[:space:]]\{1,\}//p' fmus/models.txt)
 MODELS  := $(PLANTS) $(CONTROLLERS)
 
 CC      ?= gcc
@@ -30,16 +30,28 @@ GEN      = $(BUILD)/$*/gen
 FMU_INPUTS := fmus Makefile pyproject.toml
 GEN_DATE := $(shell TZ=UTC git log -1 --format=%cd --date=format-local:%Y-%m-%dT%H:%M:%SZ -- $(FMU_INPUTS) 2>/dev/null)
 DATE_STAMP := $(BUILD)/generation-date
-FMU_INC  = -Ifmus/common -Ifmus/control -I$(GEN) -Ifmus/$* -I$(FMI_INC)
+FMU_INC  = -Ifmus/common -Ifmus/control -I$(GEN) -Ifmus/$* -isystem $(FMI_INC)
 FMU_CFLAGS := $(CFLAGS) -fvisibility=hidden
 
-# Windows binaries, cross-compiled when the compiler is present (Debian: gcc-mingw-w64-x86-64).
-MINGW   ?= x86_64-w64-mingw32-gcc
-HAVE_MINGW := $(shell command -v $(MINGW) 2>/dev/null)
-WIN_CFLAGS := -std=c99 -O2 -Wall -Wextra -Werror -pedantic
-BINARIES = $(BUILD)/lib/%.so $(if $(HAVE_MINGW),$(BUILD)/win64/%.dll)
-BINARIES3 = $(BUILD)/lib3/%.so $(if $(HAVE_MINGW),$(BUILD)/win64-3/%.dll)
-DRIVERS := $(BUILD)/driver/fmi_driver $(if $(HAVE_MINGW),$(BUILD)/driver/fmi_driver.exe)
+# Every FMU binary is built by zig's C compiler (`ziglang`, pinned in requirements.lock), the
+# one compiler for every platform: the same bytes on every machine, Linux against glibc 2.17,
+# macOS 11 or later. FMI 3.0 platform folder -> zig target and file extension (fmus/README.md).
+ZIG      = $(PY) -m ziglang cc
+ZIG_FLAGS := $(FMU_CFLAGS) -ffp-contract=off -s
+PLATFORMS3 := x86_64-linux aarch64-linux x86_64-windows x86_64-darwin aarch64-darwin
+TARGET_x86_64-linux   := x86_64-linux-gnu.2.17
+TARGET_aarch64-linux  := aarch64-linux-gnu.2.17
+TARGET_x86_64-windows := x86_64-windows-gnu
+TARGET_x86_64-darwin  := x86_64-macos.11.0
+TARGET_aarch64-darwin := aarch64-macos.11.0
+EXT = $(if $(findstring windows,$(1)),dll,$(if $(findstring darwin,$(1)),dylib,so))
+# The import library zig writes next to a DLL is named per model (parallel builds share the
+# folder); a macOS library names itself @rpath/<Model>.dylib, not the path it was built at.
+LINK_dll   = -Wl,--out-implib,$(@:.dll=.lib)
+LINK_dylib = -Wl,-install_name,@rpath/$(notdir $@)
+LINK_so    =
+BIN      := $(BUILD)/bin
+DRIVERS := $(BUILD)/driver/fmi_driver $(BUILD)/driver/fmi_driver.exe $(BUILD)/driver/fmi_driver-aarch64
 KERNEL  := python/cosim/engine/_kernel$(shell $(PYTHON) -c "import sysconfig; print(sysconfig.get_config_var('EXT_SUFFIX'))")
 
 .PHONY: all venv fmus docs drivers interop kernel asan run test paper benchmarks clean FORCE
@@ -63,7 +75,7 @@ $(STAMP): requirements.lock pyproject.toml
 FMI_INC = $(shell $(PY) -c "import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), 'c-code'))")
 
 fmus: $(FMUS) docs
-	@echo "fmus: built linux64 (FMI 3.0: x86_64-linux)$(if $(HAVE_MINGW), and win64 (x86_64-windows),; skipped win64 and x86_64-windows: $(MINGW) not found (Debian package gcc-mingw-w64-x86-64))"
+	@echo "fmus: built FMI 2.0 linux64 win64 darwin64, FMI 3.0 $(PLATFORMS3)"
 
 # The variable tables of docs/models.md, rewritten from fmus/*/model.toml.
 docs: $(STAMP)
@@ -87,56 +99,68 @@ $(DATE_STAMP): FORCE
 	@mkdir -p $(dir $@)
 	@echo '$(GEN_DATE)' | cmp -s - $@ || echo '$(GEN_DATE)' > $@
 
-$(BUILD)/lib/%.so: fmus/%/model.c $(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(COMMON) $(CONTROL)
-	@mkdir -p $(dir $@)
-	$(CC) $(FMU_CFLAGS) -shared $(FMU_INC) -o $@ fmus/common/fmu2.c -lm
+# $(call binary_rule,FMI,PLATFORM,TRANSLATION_UNIT,COMMON): one model's binary for one platform.
+define binary_rule
+$(BIN)/$(1)/$(2)/%.$(call EXT,$(2)): fmus/%/model.c $(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(4) $(CONTROL) $(STAMP)
+	@mkdir -p $$(dir $$@)
+	$$(ZIG) -target $(TARGET_$(2)) $$(ZIG_FLAGS) -shared $$(FMU_INC) $$(LINK_$(call EXT,$(2))) -o $$@ fmus/common/$(3) -lm
+endef
+$(foreach p,$(PLATFORMS3),$(eval $(call binary_rule,fmi2,$(p),fmu2.c,$(COMMON))))
+$(foreach p,$(PLATFORMS3),$(eval $(call binary_rule,fmi3,$(p),fmu3.c,$(COMMON3))))
 
-$(BUILD)/win64/%.dll: fmus/%/model.c $(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(COMMON) $(CONTROL)
+# FMI 2.0 darwin64: one universal library, the x86_64 and arm64 builds (tools/lipo.py).
+$(BIN)/fmi2/darwin64/%.dylib: $(BIN)/fmi2/x86_64-darwin/%.dylib $(BIN)/fmi2/aarch64-darwin/%.dylib tools/lipo.py
 	@mkdir -p $(dir $@)
-	$(MINGW) $(WIN_CFLAGS) -shared -s -static-libgcc $(FMU_INC) -o $@ fmus/common/fmu2.c -lm
+	$(PY) tools/lipo.py $@ $(filter %.dylib,$^)
 
-$(DIST)/%.fmu: $(BINARIES) $(BUILD)/%/gen/modelDescription.xml
-	@rm -rf $(BUILD)/$*/binaries
-	@mkdir -p $(DIST) $(BUILD)/$*/sources $(BUILD)/$*/binaries/linux64
-	cp $(BUILD)/lib/$*.so $(BUILD)/$*/binaries/linux64/$*.so
-	$(if $(HAVE_MINGW),mkdir -p $(BUILD)/$*/binaries/win64 && cp $(BUILD)/win64/$*.dll $(BUILD)/$*/binaries/win64/$*.dll)
-	cp $(GEN)/modelDescription.xml $(BUILD)/$*/modelDescription.xml
+# The archive: sorted entries with one date and fixed permissions (tools/fmu_zip.py).
+ZIP = $(PY) tools/fmu_zip.py $(1) $(2) --date $(GEN_DATE)
+FMI2_PLATFORMS := linux64:x86_64-linux:so win64:x86_64-windows:dll darwin64:darwin64:dylib
+# $(call copy_binaries,FMU_FOLDER,FMI,FOLDER:BUILT:EXT...): binaries/FOLDER/<Model>.EXT
+copy_binaries = $(foreach p,$(3),mkdir -p $(1)/binaries/$(word 1,$(subst :, ,$(p))) && \
+  cp $(BIN)/$(2)/$(word 2,$(subst :, ,$(p)))/$*.$(word 3,$(subst :, ,$(p))) $(1)/binaries/$(word 1,$(subst :, ,$(p)))/ &&) true
+FMI3_PLATFORMS = $(foreach p,$(PLATFORMS3),$(p):$(p):$(call EXT,$(p)))
+
+$(DIST)/%.fmu: $(foreach p,$(FMI2_PLATFORMS),$(BIN)/fmi2/$(word 2,$(subst :, ,$(p)))/%.$(word 3,$(subst :, ,$(p)))) \
+               $(BUILD)/%/gen/modelDescription.xml tools/fmu_zip.py
+	@rm -rf $(BUILD)/fmi2/$*
+	@mkdir -p $(DIST) $(BUILD)/fmi2/$*/sources
+	$(call copy_binaries,$(BUILD)/fmi2/$*,fmi2,$(FMI2_PLATFORMS))
+	cp $(GEN)/modelDescription.xml $(BUILD)/fmi2/$*/modelDescription.xml
 	cp $(COMMON) $(CONTROL) fmus/$*/model.c $(GEN)/config.h $(GEN)/variables.c \
-	   $(FMI_INC)/fmi2FunctionTypes.h $(FMI_INC)/fmi2TypesPlatform.h $(BUILD)/$*/sources/
-	rm -f $@
-	cd $(BUILD)/$* && ../../../$(PY) -m zipfile -c ../../../$@ modelDescription.xml binaries sources
+	   $(FMI_INC)/fmi2FunctionTypes.h $(FMI_INC)/fmi2TypesPlatform.h $(BUILD)/fmi2/$*/sources/
+	$(call ZIP,$@,$(BUILD)/fmi2/$*)
 
 # FMI 3.0 twins: the same model through fmus/common/fmu3.c, in fmus/dist/fmi3/.
-$(BUILD)/lib3/%.so: fmus/%/model.c $(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(COMMON3) $(CONTROL)
-	@mkdir -p $(dir $@)
-	$(CC) $(FMU_CFLAGS) -shared $(FMU_INC) -o $@ fmus/common/fmu3.c -lm
-
-$(BUILD)/win64-3/%.dll: fmus/%/model.c $(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(COMMON3) $(CONTROL)
-	@mkdir -p $(dir $@)
-	$(MINGW) $(WIN_CFLAGS) -shared -s -static-libgcc $(FMU_INC) -o $@ fmus/common/fmu3.c -lm
-
-$(DIST)/fmi3/%.fmu: $(BINARIES3) $(BUILD)/%/gen/fmi3/modelDescription.xml $(BUILD)/%/gen/fmi3/buildDescription.xml
+$(DIST)/fmi3/%.fmu: $(foreach p,$(PLATFORMS3),$(BIN)/fmi3/$(p)/%.$(call EXT,$(p))) \
+                    $(BUILD)/%/gen/fmi3/modelDescription.xml $(BUILD)/%/gen/fmi3/buildDescription.xml tools/fmu_zip.py
 	@rm -rf $(BUILD)/fmi3/$*
-	@mkdir -p $(DIST)/fmi3 $(BUILD)/fmi3/$*/sources $(BUILD)/fmi3/$*/binaries/x86_64-linux
-	cp $(BUILD)/lib3/$*.so $(BUILD)/fmi3/$*/binaries/x86_64-linux/$*.so
-	$(if $(HAVE_MINGW),mkdir -p $(BUILD)/fmi3/$*/binaries/x86_64-windows && cp $(BUILD)/win64-3/$*.dll $(BUILD)/fmi3/$*/binaries/x86_64-windows/$*.dll)
+	@mkdir -p $(DIST)/fmi3 $(BUILD)/fmi3/$*/sources
+	$(call copy_binaries,$(BUILD)/fmi3/$*,fmi3,$(FMI3_PLATFORMS))
 	cp $(GEN)/fmi3/modelDescription.xml $(BUILD)/fmi3/$*/modelDescription.xml
 	cp $(COMMON3) $(CONTROL) fmus/$*/model.c $(GEN)/config.h $(GEN)/variables.c $(GEN)/fmi3/buildDescription.xml \
 	   $(FMI_INC)/fmi3Functions.h $(FMI_INC)/fmi3FunctionTypes.h $(FMI_INC)/fmi3PlatformTypes.h \
 	   $(BUILD)/fmi3/$*/sources/
-	rm -f $@
-	cd $(BUILD)/fmi3/$* && ../../../../$(PY) -m zipfile -c ../../../../$@ modelDescription.xml binaries sources
+	$(call ZIP,$@,$(BUILD)/fmi3/$*)
 
-# tests/driver/fmi_driver.c: loads an FMU binary itself; the .exe runs the win64 DLLs under Wine.
+# tests/driver/fmi_driver.c: loads an FMU binary itself, built for this machine (the C
+# compiler), for Windows (run under Wine) and for aarch64 Linux (run under qemu-aarch64 with the
+# Debian package libc6-arm64-cross: an FMU library needs the target's glibc to load, so the
+# driver cannot be a static musl program).
+DRIVER_FLAGS := -std=c99 -O2 -Wall -Wextra -Werror -pedantic
 drivers: $(DRIVERS)
 
 $(BUILD)/driver/fmi_driver: tests/driver/fmi_driver.c $(STAMP)
 	@mkdir -p $(dir $@)
-	$(CC) $(WIN_CFLAGS) -I$(FMI_INC) -o $@ $< -ldl
+	$(CC) $(DRIVER_FLAGS) -isystem $(FMI_INC) -o $@ $< -ldl
 
 $(BUILD)/driver/fmi_driver.exe: tests/driver/fmi_driver.c $(STAMP)
 	@mkdir -p $(dir $@)
-	$(MINGW) $(WIN_CFLAGS) -D__USE_MINGW_ANSI_STDIO=1 -I$(FMI_INC) -o $@ $<
+	$(ZIG) -target $(TARGET_x86_64-windows) $(DRIVER_FLAGS) -s -isystem $(FMI_INC) -o $@ $<
+
+$(BUILD)/driver/fmi_driver-aarch64: tests/driver/fmi_driver.c $(STAMP)
+	@mkdir -p $(dir $@)
+	$(ZIG) -target $(TARGET_aarch64-linux) $(DRIVER_FLAGS) -s -isystem $(FMI_INC) -o $@ $< -ldl
 
 # A third importer for the cross-importer comparison: fmi-sim 0.7.0 from crates.io, built once
 # (5 to 30 minutes; its bindgen step needs the Debian package libclang-dev) into a cache outside
