@@ -9,10 +9,17 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 DIST = ROOT / "fmus" / "dist"
-PLANTS = ("TwoLinkArm", "HarmonicDrive", "ActuatorFault")
+
+
+def _listed(kind: str) -> tuple[str, ...]:
+    """The models of one kind in fmus/models.txt, the list the Makefile builds."""
+    lines = (ROOT / "fmus" / "models.txt").read_text(encoding="utf-8").splitlines()
+    return tuple(line.split()[1] for line in lines if line.split()[:1] == [kind])
+
+
+PLANTS = _listed("plant")
 """The plant FMUs, the ones with a Modelica twin (modelica/AFTC)."""
-CONTROLLER_MODELS = ("AftcIsm", "RftcIsm", "Anftsmc", "Fibc", "ComputedTorquePd", "Reference57",
-                     "Reference68", "EncoderSensor")
+CONTROLLER_MODELS = _listed("controller")
 """The controllers, references and encoder of the paper as FMUs (tests/test_fmu_controllers.py)."""
 MODELS = PLANTS + CONTROLLER_MODELS
 """Every FMU of fmus/: the tests every FMU must pass run on each."""
