@@ -14,8 +14,8 @@ CC      ?= gcc
 CFLAGS  := -std=c99 -O2 -fPIC -Wall -Wextra -Werror -pedantic
 ASFLAGS := -std=c99 -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined -Wall -Wextra -Werror
 
-BUILD   := fmus/build
-DIST    := fmus/dist
+BUILD   ?= fmus/build
+DIST    ?= fmus/dist
 FMUS    := $(MODELS:%=$(DIST)/%.fmu) $(MODELS:%=$(DIST)/fmi3/%.fmu)
 FUZZERS := $(MODELS:%=$(BUILD)/asan/fuzz_%)
 # An FMU is one translation unit, fmus/common/fmu2.c, which includes the rest (fmus/README.md).
