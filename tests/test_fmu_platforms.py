@@ -10,7 +10,9 @@ Read from the binaries' own headers (tests/binary_headers.py) and cross-checked 
   only the platform's C library: libc and libm on Linux, the Universal CRT and KERNEL32 on
   Windows, libSystem on macOS;
 - no ELF binary needs a symbol version above glibc 2.17 (.gnu.version_r), so that the FMUs
-  load on RHEL 7 and every later Linux; the macOS ones need macOS 11.
+  load on RHEL 7 and every later Linux; the macOS ones need macOS 11;
+- the .gnu.version_r reader agrees with binutils' readelf, and the universal darwin64 file
+  (tools/lipo.py) with LLVM's lipo, whose slices are the thin libraries unchanged.
 
 The macOS binaries cannot run here; the Linux and Windows ones run in tests/test_fmu_aarch64.py
 and tests/test_fmu_windows.py.
@@ -19,6 +21,7 @@ and tests/test_fmu_windows.py.
 from __future__ import annotations
 
 import re
+import shutil
 import subprocess
 import zipfile
 from pathlib import Path
@@ -26,7 +29,7 @@ from pathlib import Path
 import pytest
 
 from binary_headers import glibc_version, read
-from conftest import DIST, MODELS, PLANTS
+from conftest import DIST, MODELS, PLANTS, ROOT
 from test_fmu_fmi3 import fmi3_function_names
 from test_fmu_symbols import fmi2_function_names
 
@@ -141,3 +144,21 @@ def test_version_needs_read_as_readelf_reads_them(tmp_path):
             expected |= {f"{file}:{n}" for n in names[at:at + int(count)]}
             at += int(count)
         assert read(data)[0].versions == expected, folder
+
+
+def test_universal_library_reads_as_llvm_lipo_reads_it(tmp_path):
+    """tools/lipo.py's darwin64 file against LLVM's lipo: the architectures, and each slice
+    extracted unchanged from the thin library it was merged from."""
+    lipo = shutil.which("llvm-lipo") or shutil.which("llvm-lipo-14")
+    if lipo is None:
+        pytest.skip("llvm-lipo is not installed (Debian package llvm)")
+    name, data = binaries(DIST / "TwoLinkArm.fmu")["darwin64"]
+    (tmp_path / name).write_bytes(data)
+    info = subprocess.run([lipo, "-archs", str(tmp_path / name)], capture_output=True, text=True,
+                          check=True).stdout.split()
+    assert info == ["x86_64", "arm64"]
+    for arch, folder in (("x86_64", "x86_64-darwin"), ("arm64", "aarch64-darwin")):
+        thin = tmp_path / f"{arch}.dylib"
+        subprocess.run([lipo, str(tmp_path / name), "-thin", arch, "-output", str(thin)], check=True)
+        built = ROOT / "fmus" / "build" / "bin" / "fmi2" / folder / name
+        assert thin.read_bytes() == built.read_bytes(), arch
