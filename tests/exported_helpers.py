@@ -18,6 +18,7 @@ from typing import Callable, Mapping, Sequence
 
 import numpy as np
 import pytest
+from cosim.engine.fmu import start_parameter
 from fmpy import extract, read_model_description
 
 from conftest import DIST
@@ -118,7 +119,10 @@ class Instance:
         return self.arrays[vr]
 
     def set(self, values: Mapping[str, float | bool]) -> None:
-        """Set Real/Float64 and Boolean scalars by name."""
+        """Set Real/Float64 and Boolean scalars by name; a start value of the calculated state
+        q goes to the parameter q0 (as the master does: cosim.engine.fmu.start_parameter)."""
+        variables = {name: entry[0] for name, entry in self.scalars.items()}
+        values = {start_parameter(n, variables): v for n, v in values.items()}
         if not self.fmi3:
             self._set2(values)
             return

@@ -35,6 +35,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from conftest import PLANTS as MODELS, ROOT, fmu_file  # noqa: E402  (the Modelica package holds the plants)
 from cosim.aftc.arm import ArmModel  # noqa: E402
+from cosim.engine.fmu import start_parameter  # noqa: E402
 from exported_helpers import FMI_VERSIONS, Instance, exported_file, run_cs  # noqa: E402
 import test_fmu_arm as arm_cases  # noqa: E402
 import test_fmu_drive as drive_cases  # noqa: E402
@@ -430,6 +431,9 @@ def libcosim_child(name: str) -> dict:
     import test_fmu_libcosim as lc
 
     lc.fmu_file = lambda model: exported_file(model, "fmi2")
+    reals, *rest = lc.CASES[name]  # the exported arm's initial state is q0, dq0
+    variables = {v.name: v for v in read_model_description(str(lc.fmu_file(name))).modelVariables}
+    lc.CASES[name] = ({start_parameter(k, variables): v for k, v in reals.items()}, *rest)
     return lc.run_libcosim(name)
 
 

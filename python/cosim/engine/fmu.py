@@ -138,6 +138,19 @@ def expand_array(name: str, value, known) -> list[tuple[str, object]]:
     return list(zip(elements, value))
 
 
+def start_parameter(scalar: str, variables) -> str:
+    """Where a start value of ``scalar`` goes: ``scalar`` itself, or, when the FMU calculates
+    it at initialization and has a parameter of its name with ``0`` appended, that parameter
+    (``q[1]`` -> ``q0[1]``: Modelica's ``q(start = q0, fixed = true)``, which exporters write
+    as a calculated ``q`` and a parameter ``q0``)."""
+    variable = variables.get(scalar)
+    if variable is None or variable.initial != "calculated" or variable.causality == "parameter":
+        return scalar
+    alias = re.sub(r"^([^\[]+)", r"\g<1>0", scalar)
+    target = variables.get(alias)
+    return alias if target is not None and target.causality == "parameter" else scalar
+
+
 def expand_setting(name: str, value, known) -> list[tuple[str, object]]:
     """:func:`expand_array`, and a mapping as a record: ``nominal: {m1: 4.8}`` gives
     ``[("nominal.m1", 4.8)]``.
@@ -280,14 +293,19 @@ class FmuComponent:
         except ValueError as err:
             raise ScenarioError(where, f"'{name}' {err}") from None
         for scalar, item in pairs:
+            if kind == "start" and start_parameter(scalar, self.variables) != scalar:
+                scalar = start_parameter(scalar, self.variables)
+                kind_of_scalar = "parameters"
+            else:
+                kind_of_scalar = kind
             if scalar in self.field_of:
                 raise ScenarioError(where, f"'{scalar}' is already set by {self.field_of[scalar]}: "
                                            "give each variable once")
             variable = self.variables[scalar]
             is_parameter = variable.causality == "parameter"
-            if kind == "parameters" and not is_parameter:
+            if kind_of_scalar == "parameters" and not is_parameter:
                 raise ScenarioError(where, f"'{scalar}' is not a parameter (use start:)")
-            if kind == "start" and (is_parameter or variable.variability == "constant"):
+            if kind_of_scalar == "start" and (is_parameter or variable.variability == "constant"):
                 raise ScenarioError(where, f"'{scalar}' is a {variable.causality or 'constant'}, "
                                            "not a start value (use parameters:)")
             self.settings.append((scalar, _check_value(where, variable, item)))

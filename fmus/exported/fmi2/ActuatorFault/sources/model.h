@@ -17,7 +17,7 @@
 #pragma STDC FP_CONTRACT OFF
 #endif
 
-#define FMI2_FUNCTION_PREFIX Rumoca_dfddafcd_920c_4370_8125_7c4fa98b6bda_
+/* FMI2_FUNCTION_PREFIX: -DFMI2_FUNCTION_PREFIX=ActuatorFault_ to link statically (fmi2Functions.h) */
 #include "fmi2Functions.h"
 #define FMI_EXPORT FMI2_Export
 

@@ -2063,7 +2063,7 @@ FMI_EXPORT const char* fmi2GetVersion(void) { return "2.0"; }
 FMI_EXPORT fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t n, const fmi2String categories[]) { (void)loggingOn; if (!c || (!categories && n)) return fmi2Error; return fmi2OK; }
 FMI_EXPORT fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String guid, fmi2String resources, const fmi2CallbackFunctions* callbacks, fmi2Boolean visible, fmi2Boolean loggingOn) {
     (void)name; (void)resources; (void)visible; (void)loggingOn;
-    if ((type != fmi2ModelExchange && type != fmi2CoSimulation) || !guid || strcmp(guid, "{7b235aaf-1a57-4412-bde8-a9207311e94f}") != 0 || !callbacks || !callbacks->allocateMemory || !callbacks->freeMemory) return NULL;
+    if ((type != fmi2ModelExchange && type != fmi2CoSimulation) || !guid || strcmp(guid, "{74acd2ec-4b0d-5c8c-99f6-3668803cf2e1}") != 0 || !callbacks || !callbacks->allocateMemory || !callbacks->freeMemory) return NULL;
     ModelInstance* m = callbacks->allocateMemory(1, sizeof(ModelInstance));
     if (!m) return NULL;
     m->callbacks = *callbacks; m->type = type; m->state = MODEL_INSTANTIATED; initialize_values(m); return m;

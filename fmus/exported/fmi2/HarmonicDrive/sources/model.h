@@ -17,7 +17,7 @@
 #pragma STDC FP_CONTRACT OFF
 #endif
 
-#define FMI2_FUNCTION_PREFIX Rumoca_7b235aaf_1a57_4412_bde8_a9207311e94f_
+/* FMI2_FUNCTION_PREFIX: -DFMI2_FUNCTION_PREFIX=HarmonicDrive_ to link statically (fmi2Functions.h) */
 #include "fmi2Functions.h"
 #define FMI_EXPORT FMI2_Export
 

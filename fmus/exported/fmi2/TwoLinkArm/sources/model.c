@@ -14,11 +14,11 @@ static void initialize_values(ModelInstance* m) {
     };
     static const double initial_p[P_LEN] = {
         0.5, 1.5, 1.0, 0.8, 5.0, 5.0, 9.8, 2.0,
-        1.0, 1.0, 2.0, 0.5, 628.3185307179587, 0.0, 0.0, 7.96,
-        1.2000000000000002, 0.9600000000000002, 5.96, 19.6, 11.760000000000003, 0.0, 0.0, 0.0,
+        1.0, 1.0, 2.0, 0.5, 628.3185307179587, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 7.96, 1.2000000000000002, 0.9600000000000002, 5.96, 19.6,
+        11.760000000000003, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0,
     };
     m->assertions_initialized=false; m->assertion_failed=false; m->parameters_dirty=true; m->tolerance=0.0; m->rmc_cs_substep=0.0; rmc_release_text(m); m->rmc_dtop = 0; m->rmc_stop = 0; m->rmc_tol = 1e-10; m->rmc_certify = true; m->rmc_seeding = false; m->rmc_mark_pending = false; m->rmc_mark_resolved = false; memset(m->rmc_seed, 0, sizeof(m->rmc_seed)); memset(m->rmc_fb_calls, 0, sizeof(m->rmc_fb_calls)); memset(m->rmc_fb_count, 0, sizeof(m->rmc_fb_count)); memset(m->rmc_fb_mark, 0, sizeof(m->rmc_fb_mark)); memset(m->rmc_fb_active, 0, sizeof(m->rmc_fb_active)); memset(m->rmc_fb_reported, 0, sizeof(m->rmc_fb_reported)); memset(m->rmc_lane_seed, 0, sizeof(m->rmc_lane_seed));
     memcpy(m->y, initial_y, sizeof(m->y));
@@ -55,7 +55,7 @@ static fmi2Status check_assertions(ModelInstance* m) {
     {
     double r[13]; (void)r;
     r[0] = 1.0;
-    r[1] = m->p[30];
+    r[1] = m->p[34];
     r[2] = (r[1] == 0.0 ? 1.0 : 0.0);
     r[3] = ((r[0] != 0.0 && r[2] != 0.0) ? 1.0 : 0.0);
     r[4] = m->p[0];
@@ -72,7 +72,7 @@ static fmi2Status check_assertions(ModelInstance* m) {
     {
     double r[13]; (void)r;
     r[0] = 1.0;
-    r[1] = m->p[35];
+    r[1] = m->p[39];
     r[2] = (r[1] == 0.0 ? 1.0 : 0.0);
     r[3] = ((r[0] != 0.0 && r[2] != 0.0) ? 1.0 : 0.0);
     r[4] = m->p[2];
@@ -89,7 +89,7 @@ static fmi2Status check_assertions(ModelInstance* m) {
     {
     double r[13]; (void)r;
     r[0] = 1.0;
-    r[1] = m->p[40];
+    r[1] = m->p[44];
     r[2] = (r[1] == 0.0 ? 1.0 : 0.0);
     r[3] = ((r[0] != 0.0 && r[2] != 0.0) ? 1.0 : 0.0);
     r[4] = m->p[4];
@@ -156,14 +156,14 @@ static fmi2Status update_assertion_memory(ModelInstance* m) {
     r[0] = m->p[0];
     r[1] = 0.0;
     r[2] = (r[0] > r[1] ? 1.0 : 0.0);
-    m->p[26] = r[2];
+    m->p[30] = r[2];
     }
     {
     double r[3]; (void)r;
     r[0] = m->p[1];
     r[1] = 0.0;
     r[2] = (r[0] > r[1] ? 1.0 : 0.0);
-    m->p[27] = r[2];
+    m->p[31] = r[2];
     }
     {
     double r[7]; (void)r;
@@ -174,7 +174,7 @@ static fmi2Status update_assertion_memory(ModelInstance* m) {
     r[4] = 0.0;
     r[5] = (r[3] > r[4] ? 1.0 : 0.0);
     r[6] = ((r[2] != 0.0 && r[5] != 0.0) ? 1.0 : 0.0);
-    m->p[28] = r[6];
+    m->p[32] = r[6];
     }
     {
     double r[8]; (void)r;
@@ -186,21 +186,21 @@ static fmi2Status update_assertion_memory(ModelInstance* m) {
     r[5] = (r[3] > r[4] ? 1.0 : 0.0);
     r[6] = ((r[2] != 0.0 && r[5] != 0.0) ? 1.0 : 0.0);
     r[7] = (r[6] == 0.0 ? 1.0 : 0.0);
-    m->p[29] = r[7];
+    m->p[33] = r[7];
     }
     {
     double r[3]; (void)r;
     r[0] = m->p[2];
     r[1] = 0.0;
     r[2] = (r[0] > r[1] ? 1.0 : 0.0);
-    m->p[31] = r[2];
+    m->p[35] = r[2];
     }
     {
     double r[3]; (void)r;
     r[0] = m->p[3];
     r[1] = 0.0;
     r[2] = (r[0] > r[1] ? 1.0 : 0.0);
-    m->p[32] = r[2];
+    m->p[36] = r[2];
     }
     {
     double r[7]; (void)r;
@@ -211,7 +211,7 @@ static fmi2Status update_assertion_memory(ModelInstance* m) {
     r[4] = 0.0;
     r[5] = (r[3] > r[4] ? 1.0 : 0.0);
     r[6] = ((r[2] != 0.0 && r[5] != 0.0) ? 1.0 : 0.0);
-    m->p[33] = r[6];
+    m->p[37] = r[6];
     }
     {
     double r[8]; (void)r;
@@ -223,21 +223,21 @@ static fmi2Status update_assertion_memory(ModelInstance* m) {
     r[5] = (r[3] > r[4] ? 1.0 : 0.0);
     r[6] = ((r[2] != 0.0 && r[5] != 0.0) ? 1.0 : 0.0);
     r[7] = (r[6] == 0.0 ? 1.0 : 0.0);
-    m->p[34] = r[7];
+    m->p[38] = r[7];
     }
     {
     double r[3]; (void)r;
     r[0] = m->p[4];
     r[1] = 0.0;
     r[2] = (r[0] >= r[1] ? 1.0 : 0.0);
-    m->p[36] = r[2];
+    m->p[40] = r[2];
     }
     {
     double r[3]; (void)r;
     r[0] = m->p[5];
     r[1] = 0.0;
     r[2] = (r[0] >= r[1] ? 1.0 : 0.0);
-    m->p[37] = r[2];
+    m->p[41] = r[2];
     }
     {
     double r[7]; (void)r;
@@ -248,7 +248,7 @@ static fmi2Status update_assertion_memory(ModelInstance* m) {
     r[4] = 0.0;
     r[5] = (r[3] >= r[4] ? 1.0 : 0.0);
     r[6] = ((r[2] != 0.0 && r[5] != 0.0) ? 1.0 : 0.0);
-    m->p[38] = r[6];
+    m->p[42] = r[6];
     }
     {
     double r[8]; (void)r;
@@ -260,7 +260,7 @@ static fmi2Status update_assertion_memory(ModelInstance* m) {
     r[5] = (r[3] >= r[4] ? 1.0 : 0.0);
     r[6] = ((r[2] != 0.0 && r[5] != 0.0) ? 1.0 : 0.0);
     r[7] = (r[6] == 0.0 ? 1.0 : 0.0);
-    m->p[39] = r[7];
+    m->p[43] = r[7];
     }
     return fmi2OK;
 }
@@ -275,14 +275,34 @@ static fmi2Status update_assertion_memory(ModelInstance* m) {
    -1 error, 0 unchanged, 1 changed */
 static int rmc_apply_updates(ModelInstance* m, bool initializing) {
     (void)initializing;
-    static const size_t targets[7] = {
-        15,16,17,19,20,21,18,
+    static const size_t targets[11] = {
+        0,1,2,3,19,20,21,23,24,25,22,
     };
-    static const bool in_y[7] = {
-        false,false,false,false,false,false,false,
+    static const bool in_y[11] = {
+        true,true,true,true,false,false,false,false,false,false,false,
     };
-    double before[7];
-    for (size_t k = 0; k < 7; ++k) before[k] = in_y[k] ? m->y[targets[k]] : m->p[targets[k]];
+    double before[11];
+    for (size_t k = 0; k < 11; ++k) before[k] = in_y[k] ? m->y[targets[k]] : m->p[targets[k]];
+    if (initializing) {
+    double r[1]; (void)r;
+    r[0] = m->p[15];
+    m->y[0] = r[0];
+    }
+    if (initializing) {
+    double r[1]; (void)r;
+    r[0] = m->p[16];
+    m->y[1] = r[0];
+    }
+    if (initializing) {
+    double r[1]; (void)r;
+    r[0] = m->p[17];
+    m->y[2] = r[0];
+    }
+    if (initializing) {
+    double r[1]; (void)r;
+    r[0] = m->p[18];
+    m->y[3] = r[0];
+    }
     {
     double r[15]; (void)r;
     r[0] = m->p[0];
@@ -298,7 +318,7 @@ static int rmc_apply_updates(ModelInstance* m, bool initializing) {
     r[12] = (r[6] + r[11]);
     r[13] = m->p[4];
     r[14] = (r[12] + r[13]);
-    m->p[15] = r[14];
+    m->p[19] = r[14];
     }
     {
     double r[5]; (void)r;
@@ -307,7 +327,7 @@ static int rmc_apply_updates(ModelInstance* m, bool initializing) {
     r[2] = (r[0] * r[1]);
     r[3] = m->p[3];
     r[4] = (r[2] * r[3]);
-    m->p[16] = r[4];
+    m->p[20] = r[4];
     }
     {
     double r[5]; (void)r;
@@ -315,7 +335,7 @@ static int rmc_apply_updates(ModelInstance* m, bool initializing) {
     r[1] = m->p[3];
     r[3] = (r[1] * r[1]);
     r[4] = (r[0] * r[3]);
-    m->p[17] = r[4];
+    m->p[21] = r[4];
     }
     {
     double r[7]; (void)r;
@@ -326,7 +346,7 @@ static int rmc_apply_updates(ModelInstance* m, bool initializing) {
     r[4] = (r[2] * r[3]);
     r[5] = m->p[6];
     r[6] = (r[4] * r[5]);
-    m->p[19] = r[6];
+    m->p[23] = r[6];
     }
     {
     double r[5]; (void)r;
@@ -335,7 +355,7 @@ static int rmc_apply_updates(ModelInstance* m, bool initializing) {
     r[2] = (r[0] * r[1]);
     r[3] = m->p[6];
     r[4] = (r[2] * r[3]);
-    m->p[20] = r[4];
+    m->p[24] = r[4];
     }
     {
     double r[4]; (void)r;
@@ -343,17 +363,17 @@ static int rmc_apply_updates(ModelInstance* m, bool initializing) {
     r[1] = 0.0;
     r[2] = 1.0;
     r[3] = r[0] != 0.0 ? r[2] : r[1];
-    m->p[21] = r[3];
+    m->p[25] = r[3];
     }
     {
     double r[3]; (void)r;
-    r[0] = m->p[17];
+    r[0] = m->p[21];
     r[1] = m->p[5];
     r[2] = (r[0] + r[1]);
-    m->p[18] = r[2];
+    m->p[22] = r[2];
     }
     if (update_discrete_equations(m) != fmi2OK) return -1;
-    for (size_t k = 0; k < 7; ++k) {
+    for (size_t k = 0; k < 11; ++k) {
         const double after = in_y[k] ? m->y[targets[k]] : m->p[targets[k]];
         if (memcmp(&before[k], &after, sizeof(double)) != 0) return 1;
     }
@@ -373,8 +393,8 @@ static fmi2Status refresh_parameters(ModelInstance* m) {
 #define RMC_TORN_ITERS 64
 #define RMC_TORN_BACKTRACKS 24
 #define RMC_TORN_DECREASE 0.5
-#define RMC_SEED_LEN 60
-#define RMC_DWORK 323
+#define RMC_SEED_LEN 64
+#define RMC_DWORK 327
 #define RMC_SWORK 52
 #define RMC_ISOLATION_UNAVAILABLE 0
 #define RMC_ISOLATION_OUTPUT_VALUE 1
@@ -1791,13 +1811,13 @@ static const RmcValueReference rmc_value_references[] = {
     {RMC_COLUMN_TIME, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 0},
     {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_TUNABLE_PARAMETER, 1, 0}, {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_TUNABLE_PARAMETER, 1, 1}, {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_TUNABLE_PARAMETER, 1, 2}, {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_TUNABLE_PARAMETER, 1, 3}, {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_TUNABLE_PARAMETER, 1, 4}, {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_TUNABLE_PARAMETER, 1, 5},
     {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_TUNABLE_PARAMETER, 1, 6}, {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_TUNABLE_PARAMETER, 1, 7}, {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_TUNABLE_PARAMETER, 1, 8}, {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_TUNABLE_PARAMETER, 1, 9}, {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_TUNABLE_PARAMETER, 1, 10}, {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_TUNABLE_PARAMETER, 1, 11},
-    {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_TUNABLE_PARAMETER, 1, 12}, {RMC_COLUMN_P, RMC_KIND_BOOLEAN, RMC_ACCESS_TUNABLE_PARAMETER, 1, 13}, {RMC_COLUMN_P, RMC_KIND_BOOLEAN, RMC_ACCESS_TUNABLE_PARAMETER, 1, 14}, {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_INPUT, 0, 22}, {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_INPUT, 0, 23}, {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_INPUT, 0, 24},
-    {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_INPUT, 0, 25}, {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_STATE, 0, 0}, {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_STATE, 0, 1}, {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_STATE, 0, 2}, {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_STATE, 0, 3}, {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 14},
-    {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 15}, {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 16}, {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 17}, {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 18}, {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 4}, {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 5},
-    {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 6}, {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 7}, {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 8}, {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 9}, {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 10}, {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 11},
-    {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 12}, {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 13}, {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 15}, {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 16}, {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 17}, {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 18},
-    {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 19}, {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 20}, {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 21}, {RMC_COLUMN_DERIVATIVE, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 0}, {RMC_COLUMN_DERIVATIVE, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 1}, {RMC_COLUMN_DERIVATIVE, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 2},
-    {RMC_COLUMN_DERIVATIVE, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 3},
+    {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_TUNABLE_PARAMETER, 1, 12}, {RMC_COLUMN_P, RMC_KIND_BOOLEAN, RMC_ACCESS_TUNABLE_PARAMETER, 1, 13}, {RMC_COLUMN_P, RMC_KIND_BOOLEAN, RMC_ACCESS_TUNABLE_PARAMETER, 1, 14}, {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_TUNABLE_PARAMETER, 1, 15}, {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_TUNABLE_PARAMETER, 1, 16}, {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_TUNABLE_PARAMETER, 1, 17},
+    {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_TUNABLE_PARAMETER, 1, 18}, {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_INPUT, 0, 26}, {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_INPUT, 0, 27}, {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_INPUT, 0, 28}, {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_INPUT, 0, 29}, {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_STATE, 0, 0},
+    {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_STATE, 0, 1}, {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_STATE, 0, 2}, {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_STATE, 0, 3}, {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 14}, {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 15}, {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 16},
+    {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 17}, {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 18}, {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 4}, {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 5}, {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 6}, {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 7},
+    {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 8}, {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 9}, {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 10}, {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 11}, {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 12}, {RMC_COLUMN_Y, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 13},
+    {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 19}, {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 20}, {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 21}, {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 22}, {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 23}, {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 24},
+    {RMC_COLUMN_P, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 25}, {RMC_COLUMN_DERIVATIVE, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 0}, {RMC_COLUMN_DERIVATIVE, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 1}, {RMC_COLUMN_DERIVATIVE, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 2}, {RMC_COLUMN_DERIVATIVE, RMC_KIND_FLOAT64, RMC_ACCESS_FIXED, 0, 3},
 };
 #define RMC_VALUE_REFERENCES (sizeof(rmc_value_references) / sizeof(rmc_value_references[0]))
 
@@ -1863,7 +1883,7 @@ FMI_EXPORT const char* fmi2GetVersion(void) { return "2.0"; }
 FMI_EXPORT fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t n, const fmi2String categories[]) { (void)loggingOn; if (!c || (!categories && n)) return fmi2Error; return fmi2OK; }
 FMI_EXPORT fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String guid, fmi2String resources, const fmi2CallbackFunctions* callbacks, fmi2Boolean visible, fmi2Boolean loggingOn) {
     (void)name; (void)resources; (void)visible; (void)loggingOn;
-    if ((type != fmi2ModelExchange && type != fmi2CoSimulation) || !guid || strcmp(guid, "{5fb405f0-bdd9-4bce-8109-a83c837e53d4}") != 0 || !callbacks || !callbacks->allocateMemory || !callbacks->freeMemory) return NULL;
+    if ((type != fmi2ModelExchange && type != fmi2CoSimulation) || !guid || strcmp(guid, "{55ac936e-7340-50dc-985b-ba3376eb4575}") != 0 || !callbacks || !callbacks->allocateMemory || !callbacks->freeMemory) return NULL;
     ModelInstance* m = callbacks->allocateMemory(1, sizeof(ModelInstance));
     if (!m) return NULL;
     m->callbacks = *callbacks; m->type = type; m->state = MODEL_INSTANTIATED; initialize_values(m); return m;

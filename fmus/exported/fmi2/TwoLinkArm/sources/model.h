@@ -17,13 +17,13 @@
 #pragma STDC FP_CONTRACT OFF
 #endif
 
-#define FMI2_FUNCTION_PREFIX Rumoca_5fb405f0_bdd9_4bce_8109_a83c837e53d4_
+/* FMI2_FUNCTION_PREFIX: -DFMI2_FUNCTION_PREFIX=TwoLinkArm_ to link statically (fmi2Functions.h) */
 #include "fmi2Functions.h"
 #define FMI_EXPORT FMI2_Export
 
 enum ModelState { MODEL_INSTANTIATED, MODEL_INITIALIZATION, MODEL_EVENT, MODEL_CONTINUOUS, MODEL_STEP, MODEL_TERMINATED };
 #define Y_LEN 19
-#define P_LEN 41
+#define P_LEN 45
 #define STATE_LEN 4
 typedef struct {
     bool assertions_initialized; bool assertion_failed; bool parameters_dirty;
@@ -34,7 +34,7 @@ typedef struct {
     enum ModelState state;
     fmi2Type type;
     fmi2CallbackFunctions callbacks;
-    double rmc_d[323]; size_t rmc_s[52]; size_t rmc_dtop; size_t rmc_stop; double rmc_tol; bool rmc_certify; double rmc_commit_y[Y_LEN]; double rmc_mark_x[STATE_LEN]; double rmc_mark_t; bool rmc_seeding; bool rmc_mark_pending; bool rmc_mark_resolved; double rmc_seed[60]; size_t rmc_fb_calls[15]; size_t rmc_fb_count[15]; size_t rmc_fb_mark[15]; bool rmc_fb_active[15]; bool rmc_fb_reported[15]; double rmc_lane_seed[180];
+    double rmc_d[327]; size_t rmc_s[52]; size_t rmc_dtop; size_t rmc_stop; double rmc_tol; bool rmc_certify; double rmc_commit_y[Y_LEN]; double rmc_mark_x[STATE_LEN]; double rmc_mark_t; bool rmc_seeding; bool rmc_mark_pending; bool rmc_mark_resolved; double rmc_seed[64]; size_t rmc_fb_calls[15]; size_t rmc_fb_count[15]; size_t rmc_fb_mark[15]; bool rmc_fb_active[15]; bool rmc_fb_reported[15]; double rmc_lane_seed[192];
 } ModelInstance;
 
 #if defined(__GNUC__) || defined(__clang__)

@@ -23,8 +23,8 @@ static int rmc_row_p0(ModelInstance* m, double* o) {
     for (size_t k=0; k<2; ++k) r[16+k] = (r[6+k*1] + r[14+k*1]);
     for (size_t k=0; k<2; ++k) r[18+k] = m->y[12+k];
     for (size_t k=0; k<2; ++k) r[20+k] = (r[16+k*1] + r[18+k*1]);
-    for (size_t k=0; k<2; ++k) r[22+k] = m->p[22+k];
-    for (size_t k=0; k<2; ++k) r[24+k] = m->p[24+k];
+    for (size_t k=0; k<2; ++k) r[22+k] = m->p[26+k];
+    for (size_t k=0; k<2; ++k) r[24+k] = m->p[28+k];
     for (size_t k=0; k<2; ++k) r[26+k] = (r[22+k*1] + r[24+k*1]);
     for (size_t k=0; k<2; ++k) r[28+k] = m->y[17+k];
     for (size_t k=0; k<2; ++k) r[30+k] = (r[26+k*1] + r[28+k*1]);
@@ -36,16 +36,16 @@ static int rmc_row_p0(ModelInstance* m, double* o) {
 static int rmc_row_p1(ModelInstance* m, double* o) {
     double r[37]; (void)r; (void)m; (void)o;
     for (size_t k=0; k<4; ++k) r[0+k] = m->y[4+k];
-    r[4] = m->p[15];
+    r[4] = m->p[19];
     r[5] = 2.0;
-    r[6] = m->p[16];
+    r[6] = m->p[20];
     r[7] = (r[5] * r[6]);
     r[8] = m->y[1];
     r[9] = cos(r[8]);
     r[10] = (r[7] * r[9]);
     r[11] = (r[4] + r[10]);
-    r[12] = m->p[17];
-    r[13] = m->p[16];
+    r[12] = m->p[21];
+    r[13] = m->p[20];
     r[14] = m->y[1];
     r[15] = cos(r[14]);
     r[16] = (r[13] * r[15]);
@@ -54,13 +54,13 @@ static int rmc_row_p1(ModelInstance* m, double* o) {
         r[18+((e/1)*2+0+e%1)*1+l] = r[11+e*1+l];
     for (size_t e=0; e<1; ++e) for (size_t l=0; l<1; ++l)
         r[18+((e/1)*2+1+e%1)*1+l] = r[17+e*1+l];
-    r[20] = m->p[17];
-    r[21] = m->p[16];
+    r[20] = m->p[21];
+    r[21] = m->p[20];
     r[22] = m->y[1];
     r[23] = cos(r[22]);
     r[24] = (r[21] * r[23]);
     r[25] = (r[20] + r[24]);
-    r[26] = m->p[18];
+    r[26] = m->p[22];
     for (size_t e=0; e<1; ++e) for (size_t l=0; l<1; ++l)
         r[27+((e/1)*2+0+e%1)*1+l] = r[25+e*1+l];
     for (size_t e=0; e<1; ++e) for (size_t l=0; l<1; ++l)
@@ -77,8 +77,8 @@ static int rmc_row_p1(ModelInstance* m, double* o) {
 static int rmc_row_p2(ModelInstance* m, double* o) {
     double r[76]; (void)r; (void)m; (void)o;
     for (size_t k=0; k<4; ++k) r[0+k] = m->y[8+k];
-    r[4] = m->p[21];
-    r[5] = m->p[16];
+    r[4] = m->p[25];
+    r[5] = m->p[20];
     r[6] = m->y[1];
     r[7] = sin(r[6]);
     r[8] = (r[5] * r[7]);
@@ -87,7 +87,7 @@ static int rmc_row_p2(ModelInstance* m, double* o) {
     r[11] = (-r[10]);
     r[12] = (r[4] * r[11]);
     r[13] = 2.0;
-    r[14] = m->p[16];
+    r[14] = m->p[20];
     r[15] = (r[13] * r[14]);
     r[16] = m->y[1];
     r[17] = sin(r[16]);
@@ -97,7 +97,7 @@ static int rmc_row_p2(ModelInstance* m, double* o) {
     r[21] = (-r[20]);
     r[22] = (r[4] * r[21]);
     r[23] = 0.0;
-    r[24] = m->p[16];
+    r[24] = m->p[20];
     r[25] = m->y[1];
     r[26] = sin(r[25]);
     r[27] = (r[24] * r[26]);
@@ -109,9 +109,9 @@ static int rmc_row_p2(ModelInstance* m, double* o) {
     r[33] = r[23];
     r[34] = r[30];
     r[35] = 1.0;
-    r[36] = m->p[21];
+    r[36] = m->p[25];
     r[37] = (r[35] - r[36]);
-    r[38] = m->p[16];
+    r[38] = m->p[20];
     r[39] = m->y[1];
     r[40] = sin(r[39]);
     r[41] = (r[38] * r[40]);
@@ -119,7 +119,7 @@ static int rmc_row_p2(ModelInstance* m, double* o) {
     r[43] = (r[41] * r[42]);
     r[44] = (-r[43]);
     r[45] = (r[37] * r[44]);
-    r[46] = m->p[16];
+    r[46] = m->p[20];
     r[47] = m->y[1];
     r[48] = sin(r[47]);
     r[49] = (r[46] * r[48]);
@@ -129,7 +129,7 @@ static int rmc_row_p2(ModelInstance* m, double* o) {
     r[53] = (r[49] * r[52]);
     r[54] = (-r[53]);
     r[55] = (r[37] * r[54]);
-    r[56] = m->p[16];
+    r[56] = m->p[20];
     r[57] = m->y[1];
     r[58] = sin(r[57]);
     r[59] = (r[56] * r[58]);
@@ -150,18 +150,18 @@ static int rmc_row_p2(ModelInstance* m, double* o) {
 static int rmc_row_p3(ModelInstance* m, double* o) {
     double r[23]; (void)r; (void)m; (void)o;
     for (size_t k=0; k<2; ++k) r[0+k] = m->y[12+k];
-    r[2] = m->p[19];
+    r[2] = m->p[23];
     r[3] = m->y[0];
     r[4] = cos(r[3]);
     r[5] = (r[2] * r[4]);
-    r[6] = m->p[20];
+    r[6] = m->p[24];
     r[7] = m->y[0];
     r[8] = m->y[1];
     r[9] = (r[7] + r[8]);
     r[10] = cos(r[9]);
     r[11] = (r[6] * r[10]);
     r[12] = (r[5] + r[11]);
-    r[13] = m->p[20];
+    r[13] = m->p[24];
     r[14] = m->y[0];
     r[15] = m->y[1];
     r[16] = (r[14] + r[15]);
@@ -250,8 +250,8 @@ static int rmc_inv_p0(ModelInstance* m, double* o) {
         r[14+i*1+j]=sum;
     }
     for (size_t k=0; k<2; ++k) r[18+k] = m->y[12+k];
-    for (size_t k=0; k<2; ++k) r[22+k] = m->p[22+k];
-    for (size_t k=0; k<2; ++k) r[24+k] = m->p[24+k];
+    for (size_t k=0; k<2; ++k) r[22+k] = m->p[26+k];
+    for (size_t k=0; k<2; ++k) r[24+k] = m->p[28+k];
     for (size_t k=0; k<2; ++k) r[26+k] = (r[22+k*1] + r[24+k*1]);
     for (size_t k=0; k<2; ++k) r[28+k] = m->y[17+k];
     for (size_t k=0; k<2; ++k) r[30+k] = (r[26+k*1] + r[28+k*1]);

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiBuildDescription fmiVersion="3.0">
-  <BuildConfiguration modelIdentifier="Rumoca_6b275627_24b9_443b_a2d8_16fc67bcb989">
+  <BuildConfiguration modelIdentifier="ActuatorFault">
     <SourceFileSet language="C99">
       <SourceFile name="model.c"/>
       <SourceFile name="rmc_rows.c"/>

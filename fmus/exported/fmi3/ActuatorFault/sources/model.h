@@ -16,7 +16,7 @@
 #if defined(__clang__)
 #pragma STDC FP_CONTRACT OFF
 #endif
-#define FMI3_FUNCTION_PREFIX Rumoca_6b275627_24b9_443b_a2d8_16fc67bcb989_
+#define FMI3_FUNCTION_PREFIX ActuatorFault_
 #include "fmi3Functions.h"
 #define FMI_EXPORT FMI3_Export
 enum ModelState { MODEL_INSTANTIATED, MODEL_INITIALIZATION, MODEL_EVENT, MODEL_CONTINUOUS, MODEL_STEP, MODEL_TERMINATED };

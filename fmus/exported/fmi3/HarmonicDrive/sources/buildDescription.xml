@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiBuildDescription fmiVersion="3.0">
-  <BuildConfiguration modelIdentifier="Rumoca_2c27a921_68d0_4208_be32_218c0a39b7bf">
+  <BuildConfiguration modelIdentifier="HarmonicDrive">
     <SourceFileSet language="C99">
       <SourceFile name="model.c"/>
       <SourceFile name="rmc_rows.c"/>

@@ -2154,13 +2154,13 @@ FMI_EXPORT fmi3Status fmi3SetString(fmi3Instance i, const fmi3ValueReference vr[
 FMI_EXPORT const char* fmi3GetVersion(void) { return "3.0"; }
 FMI_EXPORT fmi3Instance fmi3InstantiateModelExchange(fmi3String name, fmi3String token, fmi3String resources, fmi3Boolean visible, fmi3Boolean loggingOn, fmi3InstanceEnvironment environment, fmi3LogMessageCallback logger) {
     (void)name; (void)resources; (void)visible; (void)loggingOn; (void)environment; (void)logger;
-    if (!token || strcmp(token, "2c27a921-68d0-4208-be32-218c0a39b7bf") != 0) return NULL;
+    if (!token || strcmp(token, "48a5fb9c-fb1d-5826-a455-4ad02ca7d671") != 0) return NULL;
     ModelInstance* m = calloc(1, sizeof(ModelInstance)); if (!m) return NULL; initialize_values(m); m->environment=environment; m->logger=logger; m->type=INTERFACE_ME; m->state = MODEL_INSTANTIATED; return m;
 }
 FMI_EXPORT fmi3Instance fmi3InstantiateCoSimulation(fmi3String name, fmi3String token, fmi3String resources, fmi3Boolean visible, fmi3Boolean loggingOn, fmi3Boolean eventModeUsed, fmi3Boolean earlyReturnAllowed, const fmi3ValueReference requiredIntermediateVariables[], size_t nRequiredIntermediateVariables, fmi3InstanceEnvironment environment, fmi3LogMessageCallback logger, fmi3IntermediateUpdateCallback intermediateUpdate) {
     (void)name;(void)resources;(void)visible;(void)loggingOn;(void)earlyReturnAllowed;(void)environment;(void)logger;(void)intermediateUpdate;
     (void)requiredIntermediateVariables;
-    if(eventModeUsed || nRequiredIntermediateVariables!=0 || !token || strcmp(token,"2c27a921-68d0-4208-be32-218c0a39b7bf")!=0)return NULL;
+    if(eventModeUsed || nRequiredIntermediateVariables!=0 || !token || strcmp(token,"48a5fb9c-fb1d-5826-a455-4ad02ca7d671")!=0)return NULL;
     ModelInstance* m=calloc(1,sizeof(ModelInstance));if(!m)return NULL;initialize_values(m);m->environment=environment;m->logger=logger;m->type=INTERFACE_CS;m->state=MODEL_INSTANTIATED;return m;
 }
 FMI_EXPORT fmi3Instance fmi3InstantiateScheduledExecution(fmi3String name, fmi3String token, fmi3String resources, fmi3Boolean visible, fmi3Boolean loggingOn, fmi3InstanceEnvironment environment, fmi3LogMessageCallback logger, fmi3ClockUpdateCallback clockUpdate, fmi3LockPreemptionCallback lockPreemption, fmi3UnlockPreemptionCallback unlockPreemption) { (void)name;(void)token;(void)resources;(void)visible;(void)loggingOn;(void)environment;(void)logger;(void)clockUpdate;(void)lockPreemption;(void)unlockPreemption;return NULL; }

@@ -16,7 +16,7 @@
 #if defined(__clang__)
 #pragma STDC FP_CONTRACT OFF
 #endif
-#define FMI3_FUNCTION_PREFIX Rumoca_2c27a921_68d0_4208_be32_218c0a39b7bf_
+#define FMI3_FUNCTION_PREFIX HarmonicDrive_
 #include "fmi3Functions.h"
 #define FMI_EXPORT FMI3_Export
 enum ModelState { MODEL_INSTANTIATED, MODEL_INITIALIZATION, MODEL_EVENT, MODEL_CONTINUOUS, MODEL_STEP, MODEL_TERMINATED };

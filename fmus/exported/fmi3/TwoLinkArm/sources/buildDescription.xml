@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiBuildDescription fmiVersion="3.0">
-  <BuildConfiguration modelIdentifier="Rumoca_07415f40_0da9_4a7a_ad6f_286b3e39dfae">
+  <BuildConfiguration modelIdentifier="TwoLinkArm">
     <SourceFileSet language="C99">
       <SourceFile name="model.c"/>
       <SourceFile name="rmc_rows.c"/>

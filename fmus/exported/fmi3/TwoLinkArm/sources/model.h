@@ -16,15 +16,15 @@
 #if defined(__clang__)
 #pragma STDC FP_CONTRACT OFF
 #endif
-#define FMI3_FUNCTION_PREFIX Rumoca_07415f40_0da9_4a7a_ad6f_286b3e39dfae_
+#define FMI3_FUNCTION_PREFIX TwoLinkArm_
 #include "fmi3Functions.h"
 #define FMI_EXPORT FMI3_Export
 enum ModelState { MODEL_INSTANTIATED, MODEL_INITIALIZATION, MODEL_EVENT, MODEL_CONTINUOUS, MODEL_STEP, MODEL_TERMINATED };
 enum InterfaceType { INTERFACE_ME, INTERFACE_CS };
 #define Y_LEN 19
-#define P_LEN 41
+#define P_LEN 45
 #define STATE_LEN 4
-typedef struct { bool assertions_initialized; bool assertion_failed; bool parameters_dirty; fmi3InstanceEnvironment environment; fmi3LogMessageCallback logger; double time; double tolerance; double rmc_cs_substep; double y[Y_LEN]; double p[P_LEN]; double derivative[STATE_LEN]; enum ModelState state; enum InterfaceType type; double rmc_d[323]; size_t rmc_s[52]; size_t rmc_dtop; size_t rmc_stop; double rmc_tol; bool rmc_certify; double rmc_commit_y[Y_LEN]; double rmc_mark_x[STATE_LEN]; double rmc_mark_t; bool rmc_seeding; bool rmc_mark_pending; bool rmc_mark_resolved; double rmc_seed[60]; size_t rmc_fb_calls[15]; size_t rmc_fb_count[15]; size_t rmc_fb_mark[15]; bool rmc_fb_active[15]; bool rmc_fb_reported[15]; double rmc_lane_seed[180]; } ModelInstance;
+typedef struct { bool assertions_initialized; bool assertion_failed; bool parameters_dirty; fmi3InstanceEnvironment environment; fmi3LogMessageCallback logger; double time; double tolerance; double rmc_cs_substep; double y[Y_LEN]; double p[P_LEN]; double derivative[STATE_LEN]; enum ModelState state; enum InterfaceType type; double rmc_d[327]; size_t rmc_s[52]; size_t rmc_dtop; size_t rmc_stop; double rmc_tol; bool rmc_certify; double rmc_commit_y[Y_LEN]; double rmc_mark_x[STATE_LEN]; double rmc_mark_t; bool rmc_seeding; bool rmc_mark_pending; bool rmc_mark_resolved; double rmc_seed[64]; size_t rmc_fb_calls[15]; size_t rmc_fb_count[15]; size_t rmc_fb_mark[15]; bool rmc_fb_active[15]; bool rmc_fb_reported[15]; double rmc_lane_seed[192]; } ModelInstance;
 
 #if defined(__GNUC__) || defined(__clang__)
 #define RMC_API __attribute__((visibility("hidden")))

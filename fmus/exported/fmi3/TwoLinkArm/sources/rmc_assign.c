@@ -5,22 +5,22 @@ typedef int RmcAssignUnit;
 
 static int rmc_asg_p0(ModelInstance* m) {
     double r[159]; (void)r;
-    r[4] = m->p[15];
+    r[4] = m->p[19];
     r[5] = 2.0;
-    r[6] = m->p[16];
+    r[6] = m->p[20];
     r[7] = (r[5] * r[6]);
     r[8] = m->y[1];
     r[9] = cos(r[8]);
     r[10] = (r[7] * r[9]);
     r[11] = (r[4] + r[10]);
-    r[12] = m->p[17];
+    r[12] = m->p[21];
     r[16] = (r[6] * r[9]);
     r[17] = (r[12] + r[16]);
     for (size_t e=0; e<1; ++e) for (size_t l=0; l<1; ++l)
         r[18+((e/1)*2+0+e%1)*1+l] = r[11+e*1+l];
     for (size_t e=0; e<1; ++e) for (size_t l=0; l<1; ++l)
         r[18+((e/1)*2+1+e%1)*1+l] = r[17+e*1+l];
-    r[26] = m->p[18];
+    r[26] = m->p[22];
     r[25] = r[17];
     for (size_t e=0; e<1; ++e) for (size_t l=0; l<1; ++l)
         r[27+((e/1)*2+0+e%1)*1+l] = r[25+e*1+l];
@@ -34,7 +34,7 @@ static int rmc_asg_p0(ModelInstance* m) {
     m->y[5] = r[30];    if (!isfinite(m->y[5])) return 1;
     m->y[6] = r[31];    if (!isfinite(m->y[6])) return 1;
     m->y[7] = r[32];    if (!isfinite(m->y[7])) return 1;
-    r[37] = m->p[21];
+    r[37] = m->p[25];
     r[40] = sin(r[8]);
     r[41] = (r[6] * r[40]);
     r[42] = m->y[2];
@@ -71,11 +71,11 @@ static int rmc_asg_p0(ModelInstance* m) {
     m->y[9] = r[102];    if (!isfinite(m->y[9])) return 1;
     m->y[10] = r[103];    if (!isfinite(m->y[10])) return 1;
     m->y[11] = r[104];    if (!isfinite(m->y[11])) return 1;
-    r[107] = m->p[19];
+    r[107] = m->p[23];
     r[108] = m->y[0];
     r[109] = cos(r[108]);
     r[110] = (r[107] * r[109]);
-    r[111] = m->p[20];
+    r[111] = m->p[24];
     r[114] = (r[108] + r[8]);
     r[115] = cos(r[114]);
     r[116] = (r[111] * r[115]);
@@ -109,22 +109,22 @@ static int rmc_asg_p0(ModelInstance* m) {
 }
 static int rmc_asg_p1(ModelInstance* m) {
     double r[176]; (void)r;
-    r[4] = m->p[15];
+    r[4] = m->p[19];
     r[5] = 2.0;
-    r[6] = m->p[16];
+    r[6] = m->p[20];
     r[7] = (r[5] * r[6]);
     r[8] = m->y[1];
     r[9] = cos(r[8]);
     r[10] = (r[7] * r[9]);
     r[11] = (r[4] + r[10]);
-    r[12] = m->p[17];
+    r[12] = m->p[21];
     r[16] = (r[6] * r[9]);
     r[17] = (r[12] + r[16]);
     for (size_t e=0; e<1; ++e) for (size_t l=0; l<1; ++l)
         r[18+((e/1)*2+0+e%1)*1+l] = r[11+e*1+l];
     for (size_t e=0; e<1; ++e) for (size_t l=0; l<1; ++l)
         r[18+((e/1)*2+1+e%1)*1+l] = r[17+e*1+l];
-    r[26] = m->p[18];
+    r[26] = m->p[22];
     r[25] = r[17];
     for (size_t e=0; e<1; ++e) for (size_t l=0; l<1; ++l)
         r[27+((e/1)*2+0+e%1)*1+l] = r[25+e*1+l];
@@ -138,7 +138,7 @@ static int rmc_asg_p1(ModelInstance* m) {
     m->y[5] = r[30];    if (!isfinite(m->y[5])) return 1;
     m->y[6] = r[31];    if (!isfinite(m->y[6])) return 1;
     m->y[7] = r[32];    if (!isfinite(m->y[7])) return 1;
-    r[37] = m->p[21];
+    r[37] = m->p[25];
     r[40] = sin(r[8]);
     r[41] = (r[6] * r[40]);
     r[42] = m->y[2];
@@ -175,11 +175,11 @@ static int rmc_asg_p1(ModelInstance* m) {
     m->y[9] = r[102];    if (!isfinite(m->y[9])) return 1;
     m->y[10] = r[103];    if (!isfinite(m->y[10])) return 1;
     m->y[11] = r[104];    if (!isfinite(m->y[11])) return 1;
-    r[107] = m->p[19];
+    r[107] = m->p[23];
     r[108] = m->y[0];
     r[109] = cos(r[108]);
     r[110] = (r[107] * r[109]);
-    r[111] = m->p[20];
+    r[111] = m->p[24];
     r[114] = (r[108] + r[8]);
     r[115] = cos(r[114]);
     r[116] = (r[111] * r[115]);

@@ -53,8 +53,8 @@ static int rmc_jvp_p0(ModelInstance* m, const double* seed, double* o) {
         double b = r[43+k*2], db = r[43+k*2+1];
         r[47+2*k] = a + b; r[47+2*k+1] = da + db;
     }
-    for (size_t k=0; k<2; ++k) r[51+k] = m->p[22+k];
-    for (size_t k=0; k<2; ++k) r[53+k] = m->p[24+k];
+    for (size_t k=0; k<2; ++k) r[51+k] = m->p[26+k];
+    for (size_t k=0; k<2; ++k) r[53+k] = m->p[28+k];
     for (size_t k=0; k<2; ++k) r[55+k] = (r[51+k*1] + r[53+k*1]);
     for (size_t k=0; k<2; ++k) r[57+k] = m->y[17+k];
     for (size_t k=0; k<2; ++k) r[59+k] = (r[55+k*1] + r[57+k*1]);
@@ -125,9 +125,9 @@ static int rmc_lane_p0(ModelInstance* m, const double* seed, double* o) {
         c[0] = a + b; for (size_t l=1; l<4; ++l) c[l] = r[x+l] + r[y+l];
         for (size_t l=0; l<4; ++l) r[z+l] = c[l];
     }
-    for (size_t k=0; k<2; ++k) r[44+k] = m->p[22+k];
+    for (size_t k=0; k<2; ++k) r[44+k] = m->p[26+k];
     r[46] = 0.0;
-    for (size_t k=0; k<2; ++k) r[47+k] = m->p[24+k];
+    for (size_t k=0; k<2; ++k) r[47+k] = m->p[28+k];
     for (size_t k=0; k<2; ++k) r[49+k] = (r[44+k*1] + r[47+k*1]);
     for (size_t k=0; k<2; ++k) {
         r[295+4*k] = m->y[17+k];
