@@ -27,7 +27,7 @@ import fmpy
 
 from .errors import RunError, ScenarioError
 from .fmu_archive import Library, archive_problem, model_description, sha256_of
-from .settings import check_value, expand_setting
+from .settings import check_value, expand_setting, start_parameter
 
 STATUS = ("ok", "warning", "discard", "error", "fatal", "pending")
 """Names of the FMI status values (the same codes in FMI 2.0 and 3.0)."""
@@ -179,14 +179,17 @@ class FmuComponent:
         except ValueError as err:
             raise ScenarioError(where, f"'{name}' {err}") from None
         for scalar, item in pairs:
+            kind_of_scalar = kind
+            if kind == "start" and start_parameter(scalar, self.variables) != scalar:
+                scalar, kind_of_scalar = start_parameter(scalar, self.variables), "parameters"
             if scalar in self.field_of:
                 raise ScenarioError(where, f"'{scalar}' is already set by {self.field_of[scalar]}: "
                                            "give each variable once")
             variable = self.variables[scalar]
             is_parameter = variable.causality == "parameter"
-            if kind == "parameters" and not is_parameter:
+            if kind_of_scalar == "parameters" and not is_parameter:
                 raise ScenarioError(where, f"'{scalar}' is not a parameter (use start:)")
-            if kind == "start" and (is_parameter or variable.variability == "constant"):
+            if kind_of_scalar == "start" and (is_parameter or variable.variability == "constant"):
                 raise ScenarioError(where, f"'{scalar}' is a {variable.causality or 'constant'}, "
                                            "not a start value (use parameters:)")
             self.settings.append((scalar, check_value(where, variable, item)))

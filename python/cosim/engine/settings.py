@@ -51,6 +51,19 @@ def expand_array(name: str, value, known) -> list[tuple[str, object]]:
     return list(zip(elements, value))
 
 
+def start_parameter(scalar: str, variables) -> str:
+    """Where a start value of ``scalar`` goes: ``scalar`` itself, or, when the FMU calculates
+    it at initialization and has a parameter of its name with ``0`` appended, that parameter
+    (``q[1]`` -> ``q0[1]``: Modelica's ``q(start = q0, fixed = true)``, which exporters write
+    as a calculated ``q`` and a parameter ``q0``)."""
+    variable = variables.get(scalar)
+    if variable is None or variable.initial != "calculated" or variable.causality == "parameter":
+        return scalar
+    alias = re.sub(r"^([^\[]+)", r"\g<1>0", scalar)
+    target = variables.get(alias)
+    return alias if target is not None and target.causality == "parameter" else scalar
+
+
 def expand_setting(name: str, value, known) -> list[tuple[str, object]]:
     """:func:`expand_array`, and a mapping as a record: ``body: {mass: 4.8}`` gives
     ``[("body.mass", 4.8)]``.
