@@ -160,6 +160,35 @@ def test_encoder_replay_agrees_with_the_python_class():
     assert max(errors.values()) <= REPLAY, errors
 
 
+READINGS = {"R25": {"antiwindup": True}, "R26": {"freeze_saturated": True}, "R27": {"phi": 5.0},
+            "R25-R27": {"antiwindup": True, "freeze_saturated": True, "phi": 5.0}}
+"""The saturation readings of docs/equations.md, each as the class's parameters."""
+
+
+@pytest.mark.parametrize("reading", sorted(READINGS))
+@pytest.mark.parametrize("law", ("aftc_ism", "rftc_ism"))
+def test_saturation_readings_replay_agrees_with_the_python_class(law, reading):
+    """Section 6 with a saturation reading on: the drive saturates, the reading changes the run,
+    and every output of the FMU equals the class's at every sample, to 1e-12 relative."""
+    params = READINGS[reading]
+    overrides = tuple(f"components.controller.parameters.{k}={str(v).lower()}" for k, v in params.items())
+    built, result, columns = python_run("section6", law, overrides)
+    _, _, printed = python_run("section6", law)
+    python = fresh_python(built, "controller")
+    rows, period = sample_rows(built, "controller", result)
+    t = result.time[rows]
+    u = received_inputs(built, columns, "controller", python.inputs)[rows]
+    assert u[:, -2:].any(), "the drive should saturate"
+    assert not np.allclose(columns["controller.tau[1]"], printed["controller.tau[1]"]), "the reading should act"
+    expected = python_replay(python, t, period, u)
+    settings = dict(fmu_settings("section6", law, "controller"), **params)
+    got = fmu_replay(FMU_OF[law], settings, t, period, python.inputs, u, python.outputs)
+    errors = relative_errors(got, expected, python.outputs)
+    worst = max(errors, key=errors.get)
+    print(f"section6/{law} {reading}: worst relative difference {errors[worst]:.1e} ({worst})")
+    assert errors[worst] <= REPLAY, errors
+
+
 @pytest.mark.parametrize("round_", [False, True])
 def test_encoder_quantizers_and_filter_agree_with_the_python_class(round_):
     """Both quantizers and the low-pass, on a sine through counts of a coarse encoder."""
@@ -176,15 +205,19 @@ def test_encoder_quantizers_and_filter_agree_with_the_python_class(round_):
     assert max(relative_errors(got, expected, python.outputs).values()) <= REPLAY
 
 
-@pytest.mark.parametrize("model, source", [("Reference57", Reference57()), ("Reference68", Reference68()),
-                                           ("Reference68", Reference68(amplitude=[-math.pi / 2, math.pi / 2],
-                                                                       omega=0.7, phase=math.pi / 4))])
+@pytest.mark.parametrize("model, source", [
+    ("Reference57", Reference57()), ("Reference68", Reference68()),
+    ("Reference68", Reference68(amplitude=[-math.pi / 2, math.pi / 2], omega=0.7, phase=math.pi / 4)),
+    ("Reference57", Reference57(blend_from=[0.3, -0.2], blend_time=1.5)),
+    ("Reference68", Reference68(blend_from=[0.0, 0.0], blend_time=2.0))])
 def test_references_agree_with_the_python_sources(model, source):
-    """At every communication point of 20 s (1 ms) the FMU's outputs are the source's at t_k."""
-    settings = {}
+    """At every communication point of 20 s (1 ms) the FMU's outputs are the source's at t_k,
+    with the start blend R28 too."""
+    settings = {"blend_from[1]": source.blend_from[0], "blend_from[2]": source.blend_from[1],
+                "blend_time": source.blend_time}
     if isinstance(source, Reference68):
-        settings = {"amplitude[1]": source.amplitude[0], "amplitude[2]": source.amplitude[1],
-                    "omega": source.omega, "phase": source.phase}
+        settings.update({"amplitude[1]": source.amplitude[0], "amplitude[2]": source.amplitude[1],
+                         "omega": source.omega, "phase": source.phase})
     t = np.arange(0, 20001) * 1e-3
     expected = np.array([source.step(tk, ()) for tk in t])
     got = fmu_replay(model, settings, t, 1e-3, (), np.zeros((len(t), 0)), source.outputs)
@@ -235,15 +268,18 @@ def test_all_fmu_scenario_metrics_match_the_python_scenario(section, law):
 
 # -- sampling ------------------------------------------------------------------------------------
 
-AFTC_INPUTS = ("q[1]", "q[2]", "dq[1]", "dq[2]", "qRef[1]", "qRef[2]", "dqRef[1]", "dqRef[2]",
-               "ddqRef[1]", "ddqRef[2]")
+AFTC_INPUTS = CONTROLLERS["aftc_ism"].inputs
 
 
-def aftc_inputs(k: int) -> list[float]:
-    """Plausible inputs of sample k, different at each sample."""
+def aftc_inputs(k: int, law: str = "fibc") -> list[float]:
+    """Plausible inputs of sample k, different at each sample; for the ISM laws the drive's
+    applied torque and saturation flags after them."""
     s = 1e-3 * k
-    return [1.0 + 0.1 * math.sin(3 * s), 1.0 - 0.05 * s, 0.3 * math.cos(2 * s), -0.1, 0.2 + s, 2.0 - s,
-            0.5, -0.4, 1.0, -0.2]
+    tracking = [1.0 + 0.1 * math.sin(3 * s), 1.0 - 0.05 * s, 0.3 * math.cos(2 * s), -0.1, 0.2 + s, 2.0 - s,
+                0.5, -0.4, 1.0, -0.2]
+    if len(CONTROLLERS[law].inputs) == len(tracking):
+        return tracking
+    return tracking + [5.0 * math.sin(7 * s), -3.0 + s, float(k % 3 == 0), float(k % 5 == 1)]
 
 
 def test_a_step_over_several_samples_takes_each_with_the_inputs_held():
@@ -251,11 +287,11 @@ def test_a_step_over_several_samples_takes_each_with_the_inputs_held():
     outputs = CONTROLLERS["aftc_ism"].outputs
     python = CONTROLLERS["aftc_ism"]()
     python.start(0.0, 1e-3)
-    u0 = aftc_inputs(0)
+    u0 = aftc_inputs(0, "aftc_ism")
     expected = [python.step(k * 1e-3, u0) for k in range(6)]
     with FmuDriver("AftcIsm") as fmu:
         fmu.initialize({"samplingPeriod": 1e-3})
-        fmu.set(dict(zip(AFTC_INPUTS, u0)))
+        fmu.set(dict(zip(python.inputs, u0)))
         first = fmu.get(outputs)
         fmu.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=5e-3)
         after = fmu.get(outputs)
@@ -273,10 +309,10 @@ def test_outputs_hold_between_samples():
         fmu.initialize({"samplingPeriod": 1e-3})
         for j in range(41):
             t = j * 2.5e-4
-            fmu.set(dict(zip(AFTC_INPUTS, aftc_inputs(j))))
+            fmu.set(dict(zip(python.inputs, aftc_inputs(j, "aftc_ism"))))
             got = fmu.get(outputs)
             if j % 4 == 0:
-                expected = python.step(t, aftc_inputs(j))
+                expected = python.step(t, aftc_inputs(j, "aftc_ism"))
                 assert np.allclose(got, expected, rtol=REPLAY, atol=1e-300), j
             else:
                 assert got == held, f"output changed between samples at j = {j}"
@@ -297,11 +333,11 @@ def test_inputs_set_after_the_outputs_were_read_are_the_samples_inputs(model, la
         fmu.initialize({"samplingPeriod": 1e-3})
         for k in range(40):
             if k % 2:
-                fmu.set(dict(zip(AFTC_INPUTS, aftc_inputs(k + 1000))))
+                fmu.set(dict(zip(python.inputs, aftc_inputs(k + 1000, law))))
                 fmu.get(outputs)   # evaluated with inputs that are then replaced
-            fmu.set(dict(zip(AFTC_INPUTS, aftc_inputs(k))))
+            fmu.set(dict(zip(python.inputs, aftc_inputs(k, law))))
             got = fmu.get(outputs)
-            expected = python.step(k * 1e-3, aftc_inputs(k))
+            expected = python.step(k * 1e-3, aftc_inputs(k, law))
             assert np.allclose(got, expected, rtol=REPLAY, atol=1e-300), k
             fmu.fmu.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
 
@@ -312,7 +348,7 @@ def test_state_round_trip_repeats_the_samples():
     with FmuDriver("AftcIsm") as fmu:
         fmu.initialize({"samplingPeriod": 1e-3})
         for k in range(10):
-            fmu.set(dict(zip(AFTC_INPUTS, aftc_inputs(k))))
+            fmu.set(dict(zip(AFTC_INPUTS, aftc_inputs(k, "aftc_ism"))))
             fmu.fmu.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
         state = fmu.fmu.getFMUstate()
         runs = []
@@ -320,7 +356,7 @@ def test_state_round_trip_repeats_the_samples():
             fmu.fmu.setFMUstate(state)
             rows = []
             for k in range(10, 60):
-                fmu.set(dict(zip(AFTC_INPUTS, aftc_inputs(k))))
+                fmu.set(dict(zip(AFTC_INPUTS, aftc_inputs(k, "aftc_ism"))))
                 rows.append(fmu.get(outputs))
                 fmu.fmu.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
             runs.append(rows)
@@ -430,9 +466,9 @@ def test_delayed_coupling_accepts_what_the_solved_one_refuses():
     with FmuDriver("RftcIsm") as fmu:
         fmu.initialize({"gamma0": 0.3, "coupling_delayed": True})
         for k in range(20):
-            fmu.set(dict(zip(AFTC_INPUTS, aftc_inputs(k))))
+            fmu.set(dict(zip(AFTC_INPUTS, aftc_inputs(k, "rftc_ism"))))
             got = fmu.get(python.outputs)
-            expected = python.step(k * 1e-3, aftc_inputs(k))
+            expected = python.step(k * 1e-3, aftc_inputs(k, "rftc_ism"))
             assert np.allclose(got, expected, rtol=REPLAY, atol=1e-300), k
             fmu.fmu.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
 

@@ -3,7 +3,7 @@
  *
  *   qRef1 = 1.25 - (7/5) e^-t + (7/20) e^-4t,   qRef2 = 1.25 + e^-t - (1/4) e^-4t      (57)
  *
- * No inputs and no states: the outputs are the exact values at the FMU's time, at every
+ * with the start blend R28 (source.h). No inputs and no states: the outputs are the exact values at the FMU's time, at every
  * communication point (no sampling period). */
 #include <math.h>
 
@@ -12,12 +12,8 @@
 
 void model_outputs(ModelData *d)
 {
-    double *r = d->r;
     const double a = exp(-d->time), b = exp(-4.0 * d->time);
-    r[VR_qRef1] = 1.25 - 1.4 * a + 0.35 * b;
-    r[VR_qRef2] = 1.25 + a - 0.25 * b;
-    r[VR_dqRef1] = 1.4 * a - 1.4 * b;
-    r[VR_dqRef2] = -a + b;
-    r[VR_ddqRef1] = -1.4 * a + 5.6 * b;
-    r[VR_ddqRef2] = a - 4.0 * b;
+    const double y[6] = {1.25 - 1.4 * a + 0.35 * b, 1.25 + a - 0.25 * b, 1.4 * a - 1.4 * b,
+                         -a + b, -1.4 * a + 5.6 * b, a - 4.0 * b};
+    blend_outputs(d, y);
 }

@@ -6,7 +6,9 @@
  *   static void adapt(ModelData *d, const double S[2], const double dq[2]);   estimates, one sample
  *   static void estimate_outputs(ModelData *d);   the estimates used at this sample, as outputs
  *   static void reset_estimates(ModelData *d);
- * The states e_s, mu_I (and the estimates) advance by forward Euler at samplingPeriod. */
+ * The states e_s, mu_I (and the estimates) advance by forward Euler at samplingPeriod. The
+ * saturation readings R25-R27 (antiwindup, freeze_saturated, phi; off by default) read the inputs
+ * tauApplied and saturated and the state tau_prev, as ism.py does. */
 #ifndef AFTC_ISM_H
 #define AFTC_ISM_H
 
@@ -16,7 +18,8 @@
 #include "model.h"
 #include "nominal.h"
 
-#define J(vr, i) ((vr) + (i))
+/* The value reference of joint i's entry (i = 0, 1) of a size-2 variable whose first entry is vr1. */
+#define JOINT_VR(vr1, i) ((vr1) + (i))
 
 /* The derived constants: K1, K2 of (16), gamma2 of (22), m0 (11), sigma (14), c (27). */
 typedef struct { double K1, K2, gamma2, m0, sigma, c; } IsmConstants;
@@ -51,8 +54,10 @@ static double g_manifold(const ModelData *d, const IsmConstants *k, double x)
 }
 
 /* (26)-(27) with (30)/(46) solved for w = ||tau1||: Newton's method on the scalar fixed point
- * w = (k + sigma ||tau0 - c n1(w) b||)/(1 - sigma), n1(w) = ||tau0 - w b|| (ism.py). */
-static double solve_coupling(const double tau0[2], const double b[2], double k, double sigma, double c)
+ * w = (k + sigma ||tau0 - c n1(w) b||)/(1 - sigma), n1(w) = ||tau0 - w b|| (ism.py); bb = ||b||^2,
+ * 1 outside the boundary layer R27. */
+static double solve_coupling(const double tau0[2], const double b[2], double k, double sigma, double c,
+                             double bb)
 {
     const double tol = 1e-15, p = tau0[0] * b[0] + tau0[1] * b[1], gain = sigma / (1.0 - sigma);
     double w = (k + sigma * norm2(tau0[0], tau0[1])) / (1.0 - sigma);
@@ -62,7 +67,7 @@ static double solve_coupling(const double tau0[2], const double b[2], double k, 
         const double F = (k + sigma * m) / (1.0 - sigma);
         double w_new = F;
         if (n1 > 0.0 && m > 0.0) {
-            const double dF = gain * (c * c * n1 - c * p) / m * (w - p) / n1;
+            const double dF = gain * (c * c * n1 * bb - c * p) / m * (w * bb - p) / n1;
             w_new = w - (w - F) / (1.0 - dF);
         }
         if (fabs(w_new - w) <= tol * (1.0 + fabs(w_new))) return w_new;
@@ -76,10 +81,35 @@ static void initialize_manifold(ModelData *d, const IsmConstants *k, const Track
 {
     double *r = d->r;
     for (int i = 0; i < 2; i++) {
-        const double Fe = f_manifold(d, k, x->e[i]), a = r[J(VR_alpha1, i)];
-        r[J(VR_e_s1, i)] = -x->e[i] / a;
-        r[J(VR_mu_I1, i)] = -(x->de[i] + a * Fe) / r[J(VR_beta1, i)];
+        const double Fe = f_manifold(d, k, x->e[i]), a = r[JOINT_VR(VR_alpha1, i)];
+        r[JOINT_VR(VR_e_s1, i)] = -x->e[i] / a;
+        r[JOINT_VR(VR_mu_I1, i)] = -(x->de[i] + a * Fe) / r[JOINT_VR(VR_beta1, i)];
     }
+}
+
+/* The states to the next sample: forward Euler of (19), (22) and (47), with the saturation
+ * readings R25 (mu_I by the applied torque) and R26 (e_s, adaptation held) where on. */
+static void advance_states(ModelData *d, const double Fe[2], const double dmu_I[2], const double tau[2],
+                           const double tau2[2], const double S[2], const double dq[2], double m0)
+{
+    double *r = d->r;
+    const double T = r[VR_samplingPeriod];
+    const bool freeze = d->b[VB_freeze_saturated], antiwindup = d->b[VB_antiwindup];
+    bool any = false;
+    for (int i = 0; i < 2; i++) {
+        const bool saturated = r[JOINT_VR(VR_saturated1, i)] != 0.0;
+        double rate = Fe[i], corrected = dmu_I[i];
+        if (freeze && saturated) rate = 0.0;                                  /* R26 */
+        if (antiwindup && saturated)                                          /* R25 */
+            corrected = dmu_I[i] - (r[JOINT_VR(VR_tauApplied1, i)] - r[JOINT_VR(VR_tau_prev1, i)])
+                                   / (r[JOINT_VR(VR_beta1, i)] * m0);
+        any = any || saturated;
+        r[JOINT_VR(VR_tau2_prev1, i)] = tau2[i];
+        r[JOINT_VR(VR_tau_prev1, i)] = tau[i];
+        r[JOINT_VR(VR_e_s1, i)] += T * rate;
+        r[JOINT_VR(VR_mu_I1, i)] += T * corrected;
+    }
+    if (!(freeze && any)) adapt(d, S, dq);
 }
 
 static void law(ModelData *d, bool advance)
@@ -88,30 +118,34 @@ static void law(ModelData *d, bool advance)
     const Tracking x = tracking_inputs(d);
     const IsmConstants k = ism_constants(d);
     const Nominal model = nominal_model(d);
-    const double T = r[VR_samplingPeriod], sigma = k.sigma, s = sqrt(k.m0) * r[VR_vartheta];
+    const double sigma = k.sigma, s = sqrt(k.m0) * r[VR_vartheta];
     double Fe[2], mu[2], dmu[2], dmu_I[2], S[2], b[2] = {0.0, 0.0}, h0[2], tau0[2], tau1[2], tau2[2], tau[2];
-    double nS, w, n01, w_check, bnd;
+    double nS, den, bb = 1.0, w, n01, w_check, bnd;
     if (first_sample(d)) initialize_manifold(d, &k, &x);
     for (int i = 0; i < 2; i++) {
-        const double a = r[J(VR_alpha1, i)];
+        const double a = r[JOINT_VR(VR_alpha1, i)];
         Fe[i] = f_manifold(d, &k, x.e[i]);                                   /* (19) */
-        mu[i] = x.e[i] + a * r[J(VR_e_s1, i)];                               /* (18) */
+        mu[i] = x.e[i] + a * r[JOINT_VR(VR_e_s1, i)];                               /* (18) */
         dmu[i] = x.de[i] + a * Fe[i];
         dmu_I[i] = sig(mu[i], r[VR_gamma1]) + sig(dmu[i], k.gamma2);         /* (22) */
-        S[i] = dmu[i] + r[J(VR_beta1, i)] * r[J(VR_mu_I1, i)];              /* (21) */
+        S[i] = dmu[i] + r[JOINT_VR(VR_beta1, i)] * r[JOINT_VR(VR_mu_I1, i)];              /* (21) */
     }
     nS = norm2(S[0], S[1]);
-    if (nS != 0.0) { b[0] = S[0] / nS; b[1] = S[1] / nS; }                  /* (29) */
+    den = nS > r[VR_phi] ? nS : r[VR_phi];                                  /* R27 */
+    if (den != 0.0) {                                                        /* (29) */
+        b[0] = S[0] / den; b[1] = S[1] / den;
+        if (den != nS) bb = b[0] * b[0] + b[1] * b[1];
+    }
     nominal_h(&model, x.q, x.dq, h0);
     for (int i = 0; i < 2; i++) {                                            /* (25) */
-        const double a = r[J(VR_alpha1, i)], bt = r[J(VR_beta1, i)], Hd = g_manifold(d, &k, x.e[i]);
+        const double a = r[JOINT_VR(VR_alpha1, i)], bt = r[JOINT_VR(VR_beta1, i)], Hd = g_manifold(d, &k, x.e[i]);
         tau0[i] = h0[i] + k.m0 * x.ddqRef[i] - a * k.m0 * Hd * x.de[i] - bt * k.m0 * dmu_I[i] - s * b[i];
     }
     bnd = bound(d, x.dq);
     if (d->b[VB_coupling_delayed])
         w = (bnd + sigma * norm2(tau0[0] + r[VR_tau2_prev1], tau0[1] + r[VR_tau2_prev2])) / (1.0 - sigma);
     else
-        w = solve_coupling(tau0, b, bnd, sigma, k.c);
+        w = solve_coupling(tau0, b, bnd, sigma, k.c, bb);
     tau1[0] = -b[0] * w; tau1[1] = -b[1] * w;                                /* (26) / (45) */
     n01 = norm2(tau0[0] + tau1[0], tau0[1] + tau1[1]);
     tau2[0] = -k.c * b[0] * n01; tau2[1] = -k.c * b[1] * n01;               /* (27) */
@@ -120,28 +154,24 @@ static void law(ModelData *d, bool advance)
     tau[1] = tau0[1] + tau1[1] + tau2[1];
     tracking_outputs(d, &x, tau);
     for (int i = 0; i < 2; i++) {
-        r[J(VR_S1, i)] = S[i];
-        r[J(VR_mu1, i)] = mu[i];
-        r[J(VR_tau01, i)] = tau0[i];
-        r[J(VR_tau11, i)] = tau1[i];
-        r[J(VR_tau21, i)] = tau2[i];
+        r[JOINT_VR(VR_S1, i)] = S[i];
+        r[JOINT_VR(VR_mu1, i)] = mu[i];
+        r[JOINT_VR(VR_tau01, i)] = tau0[i];
+        r[JOINT_VR(VR_tau11, i)] = tau1[i];
+        r[JOINT_VR(VR_tau21, i)] = tau2[i];
     }
     r[VR_w] = w;
     r[VR_coupling_residual] = (w_check - w) * norm2(b[0], b[1]);
     estimate_outputs(d);
     if (!advance) return;
-    for (int i = 0; i < 2; i++) {
-        r[J(VR_tau2_prev1, i)] = tau2[i];
-        r[J(VR_e_s1, i)] += T * Fe[i];
-        r[J(VR_mu_I1, i)] += T * dmu_I[i];
-    }
-    adapt(d, S, x.dq);
+    advance_states(d, Fe, dmu_I, tau, tau2, S, x.dq, k.m0);
 }
 
 static void reset_states(ModelData *d)
 {
     for (int i = 0; i < 2; i++)
-        d->r[J(VR_e_s1, i)] = d->r[J(VR_mu_I1, i)] = d->r[J(VR_tau2_prev1, i)] = 0.0;
+        d->r[JOINT_VR(VR_e_s1, i)] = d->r[JOINT_VR(VR_mu_I1, i)] = d->r[JOINT_VR(VR_tau2_prev1, i)]
+            = d->r[JOINT_VR(VR_tau_prev1, i)] = 0.0;
     reset_estimates(d);
 }
 

@@ -14,6 +14,10 @@ components:
     fmu: ../../fmus/dist/ActuatorFault.fmu      # defaults are (58)
   reference:
     source: reference57
+  monitor:                 # the drive as the controller reads it at a sample (R25, R26)
+    python: cosim.aftc.sensors:DriveMonitor
+    period: 0.001
+    parameters: {limited: false}   # no drive: no limits
   controller:
     python: cosim.aftc.controllers:RftcIsm
     period: 0.001
@@ -38,6 +42,9 @@ connections:
   - arm.dq -> controller.dq
   - controller.tau -> fault.tauIn
   - fault.tauOut -> arm.tau
+  - fault.tauOut -> monitor.driveTau
+  - monitor.tauApplied -> controller.tauApplied
+  - monitor.saturated -> controller.saturated
 metrics:
   window: [3.0, 20.0]
   e: controller.e

@@ -112,3 +112,37 @@ class EncoderSensor(StepFunction):
             self._dq = tuple(self._dq[i] + self._gain * (raw[i] - self._dq[i]) for i in range(2))
         self._previous = qm
         return (qm[0], qm[1], self._dq[0], self._dq[1])
+
+
+class DriveMonitor(StepFunction):
+    """The drive as a digital controller reads it at a sample: the torque applied over the
+    sampling interval that ends there, and whether the drive limited it (R25, R26).
+
+    Not direct feedthrough: at t_k its outputs are its inputs as held from t_(k-1) (the drive's
+    ``tau`` and ``saturated`` of the previous sample), which also breaks the loop controller ->
+    drive -> controller. Connect ``drive.tau -> monitor.driveTau``, ``drive.saturated ->
+    monitor.driveSaturated``, ``monitor.tauApplied -> controller.tauApplied`` and
+    ``monitor.saturated -> controller.saturated``.
+
+    Parameters
+    ----------
+    limited : bool
+        False for an actuator without limits (Section 5): then the only inputs are
+        ``driveTau[i]`` and ``saturated[i]`` is 0.
+    """
+
+    outputs = ("tauApplied[1]", "tauApplied[2]", "saturated[1]", "saturated[2]")
+    units = {"driveTau[1]": "N.m", "driveTau[2]": "N.m", "driveSaturated[1]": "1", "driveSaturated[2]": "1",
+             "saturated[1]": "1", "saturated[2]": "1",
+             "tauApplied[1]": "N.m", "tauApplied[2]": "N.m"}
+    direct_feedthrough = False
+
+    def __init__(self, limited=True):
+        if not isinstance(limited, bool):
+            raise SensorError(f"DriveMonitor: parameter 'limited' must be true or false, got {limited!r}")
+        self.inputs = ("driveTau[1]", "driveTau[2]") + (("driveSaturated[1]", "driveSaturated[2]") if limited else ())
+
+    def step(self, t, u):
+        """The held drive values at sample ``t``."""
+        flags = (float(u[2]), float(u[3])) if len(self.inputs) == 4 else (0.0, 0.0)
+        return (float(u[0]), float(u[1])) + flags

@@ -8,14 +8,15 @@ coefficients k0, k1 of (15) are estimated::
     k0_hat' = vartheta0 ||S||,   k1_hat' = vartheta1 ||dq||^2 ||S||         (47)
 
 The estimates are integrated by forward Euler at the sampling period; the outputs at t_k use
-the estimates at t_k. Readings: see :mod:`cosim.aftc.controllers.ism` (``vartheta``, ``coupling``);
+the estimates at t_k. Readings: see :mod:`cosim.aftc.controllers.ism` (``vartheta``, ``coupling``, and the saturation readings ``antiwindup``, ``freeze_saturated``,
+``phi`` of R25-R27);
 the initial estimates ``k0_hat0``, ``k1_hat0`` are not given in the paper (default 0).
 
 Examples
 --------
 >>> c = AftcIsm()
 >>> c.start(0.0, 1e-3)
->>> y = dict(zip(c.outputs, c.step(0.0, [1, 1, 0, 0, 0.2, 2.0, 0, 0, 0, 0])))
+>>> y = dict(zip(c.outputs, c.step(0.0, [1, 1, 0, 0, 0.2, 2.0, 0, 0, 0, 0, 0, 0, 0, 0])))
 >>> y["S[1]"], y["S[2]"], y["mu[1]"], y["mu[2]"]
 (0.0, 0.0, 0.0, 0.0)
 """

@@ -21,6 +21,21 @@ Readings (docs/equations.md, R4 and R5), each a named parameter of :class:`IsmCo
 - ``coupling``: ``"solve"`` (default) solves the coupled tau1/tau2 of (26)-(27) exactly as a
   scalar fixed point on the magnitude w; ``"delayed"`` uses the previous sample's tau2 in (30)
   or (46). The attribute ``coupling`` and the output ``coupling_residual`` record what a run used.
+
+Saturation handling (R25-R27), each off by default, so that the law runs as printed:
+
+- ``antiwindup`` (R25): while the drive of joint i saturated over the last sampling interval,
+  mu_I advances by the applied torque instead of the requested one,
+  ``mu_I' = Sig^g1(mu) + Sig^g2(mu') - (tau_applied,i - tau_i(t_k-1)) / (beta_i m0)``;
+- ``freeze_saturated`` (R26): e_s_i holds while joint i saturated, and the adaptation (47)
+  while any joint did;
+- ``phi`` (R27): a boundary layer on b(S) in (25), (45) and (27): ``b = S / max(||S||, phi)``.
+
+The inputs ``tauApplied[i]`` (the torque the drive applied over the last sampling interval) and
+``saturated[i]`` (1 while it was limited) carry what they need; with the readings off they are
+not used. A scenario connects them from the drive through
+:class:`cosim.aftc.sensors.DriveMonitor`, which holds them for one sample (a digital controller
+reads the drive at the sample, the torque of the interval that ends there).
 """
 
 from __future__ import annotations
@@ -28,11 +43,25 @@ from __future__ import annotations
 import math
 
 from .common import (
-    TRACKING_INPUTS, TRACKING_UNITS, ControllerError, TrackingController, check_open_interval,
-    check_positive, joint_pair, nominal_model, norm, norm2, sig, unit_vector,
+    TRACKING_INPUTS, TRACKING_UNITS, ControllerError, TrackingController, check_nonnegative,
+    check_open_interval, check_positive, joint_pair, nominal_model, norm, norm2, sig,
 )
 
 COUPLINGS = ("solve", "delayed")
+DRIVE_INPUTS = ("tauApplied[1]", "tauApplied[2]", "saturated[1]", "saturated[2]")
+"""The ISM laws' inputs after TRACKING_INPUTS: the drive as read at the sample (R25, R26)."""
+DRIVE_UNITS = {"tauApplied[1]": "N.m", "tauApplied[2]": "N.m", "saturated[1]": "1", "saturated[2]": "1"}
+
+
+def boundary_vector(S, phi: float) -> tuple[tuple[float, float], float]:
+    """b(S) of (29) with the boundary layer R27: S / max(||S||, phi), and ||b||^2 (1 outside the
+    layer, where b is the unit vector; phi = 0 is (29) as printed)."""
+    n = norm(S)
+    den = n if n > phi else phi
+    if den == 0.0:
+        return (0.0, 0.0), 1.0
+    b = (S[0] / den, S[1] / den)
+    return b, (1.0 if den == n else b[0] * b[0] + b[1] * b[1])
 
 
 def manifold_gains(kappa: float, r: float) -> tuple[float, float]:
@@ -111,11 +140,12 @@ class IntegralSlidingManifold:
         self.mu_I = (self.mu_I[0] + period * dmu_I[0], self.mu_I[1] + period * dmu_I[1])
 
 
-def solve_coupling(tau0, b, k, sigma, c, tol=1e-15, max_iter=50):
+def solve_coupling(tau0, b, k, sigma, c, tol=1e-15, max_iter=50, bb=1.0):
     """Solve (26)-(27) with (30)/(46): tau1 = -b w, tau2 = -c b ||tau0 + tau1||,
     w = (k + sigma ||tau0 + tau2||)/(1 - sigma).
 
-    Both parts lie along -b (a unit vector), so w solves the scalar fixed point
+    Both parts lie along -b (a unit vector, or shorter inside the boundary layer R27, where
+    ``bb`` = ||b||^2 < 1 enters the derivative), so w solves the scalar fixed point
     ``w = F(w) = (k + sigma ||tau0 - c n1(w) b||)/(1 - sigma)``, ``n1(w) = ||tau0 - w b||``,
     a contraction with |F'| <= sigma c/(1 - sigma) < 1. Newton's method on w - F(w) (with the
     exact F') converges in a few iterations; where F' is undefined (a norm at 0) the step is a
@@ -136,7 +166,7 @@ def solve_coupling(tau0, b, k, sigma, c, tol=1e-15, max_iter=50):
         m = norm2(tau0[0] - c * n1 * b[0], tau0[1] - c * n1 * b[1])
         F = (k + sigma * m) / (1.0 - sigma)
         if n1 > 0.0 and m > 0.0:
-            dF = gain * (c * c * n1 - c * p) / m * (w - p) / n1
+            dF = gain * (c * c * n1 * bb - c * p) / m * (w * bb - p) / n1
             w_new = w - (w - F) / (1.0 - dF)
         else:
             w_new = F
@@ -168,6 +198,10 @@ class IsmController(TrackingController):
         The positive constant of (25) [not given in the paper], N.m.
     coupling : {"solve", "delayed"}
         How (26)-(27) are resolved (see the module docstring).
+    antiwindup, freeze_saturated : bool
+        The saturation readings R25 and R26 (module docstring); default False (as printed).
+    phi : float
+        The boundary layer R27 on b(S), rad/s; 0 (default) is (29) as printed.
     nominal : mapping, optional
         The controller's nominal model (:func:`~cosim.aftc.controllers.common.nominal_model`):
         any of m1, m2, l1, l2, J1, J2, g, coriolis_as_printed; the rest as NOMINAL.
@@ -179,14 +213,15 @@ class IsmController(TrackingController):
         "tau0[1]", "tau0[2]", "tau1[1]", "tau1[2]", "tau2[1]", "tau2[2]", "w", "coupling_residual",
     )
     base_units = dict(
-        TRACKING_UNITS, **{"S[1]": "rad/s", "S[2]": "rad/s", "mu[1]": "rad", "mu[2]": "rad",
+        TRACKING_UNITS, **DRIVE_UNITS, **{"S[1]": "rad/s", "S[2]": "rad/s", "mu[1]": "rad", "mu[2]": "rad",
                            "tau0[1]": "N.m", "tau0[2]": "N.m", "tau1[1]": "N.m", "tau1[2]": "N.m",
                            "tau2[1]": "N.m", "tau2[2]": "N.m", "w": "N.m", "coupling_residual": "N.m"}
     )
-    inputs = TRACKING_INPUTS
+    inputs = TRACKING_INPUTS + DRIVE_INPUTS
 
     def __init__(self, alpha=3.0, beta=7.0, kappa=0.1, r=0.5, gamma1=0.5, gb1=0.09, gb2=0.2,
-                 gamma0=0.65, vartheta=1.0, coupling="solve", nominal=None):
+                 gamma0=0.65, vartheta=1.0, coupling="solve", nominal=None, antiwindup=False,
+                 freeze_saturated=False, phi=0.0):
         n = self.name
         self.alpha = joint_pair(n, "alpha", alpha)
         self.beta = joint_pair(n, "beta", beta)
@@ -204,6 +239,11 @@ class IsmController(TrackingController):
         if coupling not in COUPLINGS:
             raise ControllerError(f"{n}: parameter 'coupling' must be one of {COUPLINGS}, got {coupling!r}")
         self.coupling = coupling
+        for flag, value in (("antiwindup", antiwindup), ("freeze_saturated", freeze_saturated)):
+            if not isinstance(value, bool):
+                raise ControllerError(f"{n}: parameter '{flag}' must be true or false, got {value!r}")
+        self.antiwindup, self.freeze_saturated = antiwindup, freeze_saturated
+        self.phi = check_nonnegative(n, "phi", phi)
         self.model = nominal_model(n, nominal)
         self.m0 = 2.0 / (self.gb1 + self.gb2)                      # (11)
         self.sigma = (self.gb2 - self.gb1) / (self.gb1 + self.gb2)  # (14)
@@ -217,11 +257,13 @@ class IsmController(TrackingController):
 
     def readings(self) -> dict:
         """coupling of (26)-(27), vartheta of (25), and the fixed point's contraction factor."""
-        return {"coupling": self.coupling, "vartheta": self.vartheta, "contraction": self.contraction}
+        return {"coupling": self.coupling, "vartheta": self.vartheta, "contraction": self.contraction,
+                "antiwindup": self.antiwindup, "freeze_saturated": self.freeze_saturated, "phi": self.phi}
 
     def reset(self) -> None:
         """Clear the delayed tau2 and the manifold states (set at the first sample)."""
         self._tau2_prev = (0.0, 0.0)
+        self._tau_prev = (0.0, 0.0)
         self.manifold.e_s = (0.0, 0.0)
         self.manifold.mu_I = (0.0, 0.0)
 
@@ -231,6 +273,26 @@ class IsmController(TrackingController):
 
     def adapt(self, S, dq) -> None:
         """Advance the estimates by one sample (subclasses; nothing for RFTC-ISM)."""
+
+    def step(self, t, u):
+        """Outputs at sample ``t`` from ``u`` (TRACKING_INPUTS, then DRIVE_INPUTS)."""
+        self._drive = ((u[10], u[11]), (u[12] != 0.0, u[13] != 0.0))
+        return super().step(t, u)
+
+    def advance(self, Fe, dmu_I, tau, S, dq) -> None:
+        """The states to the next sample, with the saturation readings R25 and R26 where on."""
+        applied, saturated = self._drive
+        rates = list(Fe)
+        corrected = list(dmu_I)
+        for i in range(2):
+            if self.freeze_saturated and saturated[i]:
+                rates[i] = 0.0                                            # R26
+            if self.antiwindup and saturated[i]:                          # R25
+                corrected[i] = dmu_I[i] - (applied[i] - self._tau_prev[i]) / (self.beta[i] * self.m0)
+        self._tau_prev = tau
+        self.manifold.advance(self.period, rates, corrected)
+        if not (self.freeze_saturated and (saturated[0] or saturated[1])):
+            self.adapt(S, dq)
 
     def extra_outputs(self) -> tuple:
         """Outputs after ``base_outputs`` (subclasses)."""
@@ -254,11 +316,11 @@ class IsmController(TrackingController):
         if self._first:
             self.manifold.initialize(e, de)            # (20), (23)
         Fe, mu, dmu, dmu_I, S = self.manifold.evaluate(e, de)
-        b = unit_vector(S)                             # (29)
+        b, bb = boundary_vector(S, self.phi)           # (29), R27
         tau0 = self.tau0(q, dq, e, de, ddq_ref, dmu_I, b)
         k = self.bound(dq)
         if self.coupling == "solve":
-            w, _ = solve_coupling(tau0, b, k, self.sigma, self.c)
+            w, _ = solve_coupling(tau0, b, k, self.sigma, self.c, bb=bb)
         else:
             t2p = self._tau2_prev                      # previous sample's tau2 in (30)/(46)
             w = (k + self.sigma * norm2(tau0[0] + t2p[0], tau0[1] + t2p[1])) / (1.0 - self.sigma)
@@ -268,9 +330,8 @@ class IsmController(TrackingController):
         w_check = (k + self.sigma * norm2(tau0[0] + tau2[0], tau0[1] + tau2[1])) / (1.0 - self.sigma)
         tau = (tau0[0] + tau1[0] + tau2[0], tau0[1] + tau1[1] + tau2[1])
         self._tau2_prev = tau2
-        self.manifold.advance(self.period, Fe, dmu_I)
         extra = self.extra_outputs()
-        self.adapt(S, dq)
+        self.advance(Fe, dmu_I, tau, S, dq)
         return (tau[0], tau[1], e[0], e[1], de[0], de[1], S[0], S[1], mu[0], mu[1],
                 tau0[0], tau0[1], tau1[0], tau1[1], tau2[0], tau2[1], w,
                 (w_check - w) * norm(b)) + extra
