@@ -1,23 +1,15 @@
 /* TwoLinkArm: the two-link arm of equation (1), M(q) ddq + C(q, dq) dq + G(q) = tau + d + dGen,
- * with M, C, G of (52)-(55) and the built-in disturbance (56). Pure physics; the FMI side is in
- * fmus/common/fmi2_glue.c. */
+ * with M, C, G of (52)-(55) (fmus/common/arm.h) and the built-in disturbance (56). Pure physics;
+ * the FMI side is in fmus/common/fmi2_glue.c. */
 #include <math.h>
 
+#include "arm.h"
 #include "model.h"
 
-typedef struct { double W1, W2, W3, W4, W5, W6; } Coefficients;
-
-/* (55) */
-static Coefficients coefficients(const double *r)
+/* W1..W6 of (55) from the parameters. */
+static void coefficients(const double *r, double W[6])
 {
-    Coefficients w;
-    w.W1 = (r[VR_m1] + r[VR_m2]) * r[VR_l1] * r[VR_l1] + r[VR_m2] * r[VR_l2] * r[VR_l2] + r[VR_J1];
-    w.W2 = r[VR_m2] * r[VR_l1] * r[VR_l2];
-    w.W3 = r[VR_m2] * r[VR_l2] * r[VR_l2];
-    w.W4 = w.W3 + r[VR_J2];
-    w.W5 = (r[VR_m1] + r[VR_m2]) * r[VR_l1] * r[VR_g];
-    w.W6 = r[VR_m2] * r[VR_l2] * r[VR_g];
-    return w;
+    arm_coefficients(r[VR_m1], r[VR_m2], r[VR_l1], r[VR_l2], r[VR_J1], r[VR_J2], r[VR_g], W);
 }
 
 /* (56), zero when the disturbance is switched off. */
@@ -39,23 +31,19 @@ static void disturbance(const ModelData *d, double t, double dGen[2])
 static void accelerations(const ModelData *d, double t, const double *x, double ddq[2], double dGen[2])
 {
     const double *r = d->r;
-    const Coefficients w = coefficients(r);
-    const double q1 = x[0], q2 = x[1], dq1 = x[2], dq2 = x[3];
-    const double c1 = cos(q1), s1 = sin(q1), c2 = cos(q2), s2 = sin(q2);
-    const double s = w.W2 * s2, c12 = c1 * c2 - s1 * s2;
-    const double M11 = w.W1 + 2.0 * w.W2 * c2, M12 = w.W3 + w.W2 * c2, M22 = w.W4;  /* (52) */
-    double C11, C12, C21, C22, b1, b2, det;
-    if (d->b[VB_coriolisAsPrinted]) {  /* (53) as printed */
-        C11 = -s * dq1; C12 = -2.0 * s * dq1; C21 = 0.0; C22 = s * dq2;
-    } else {                           /* the passivity-consistent form (docs/equations.md, R1) */
-        C11 = -s * dq2; C12 = -s * (dq1 + dq2); C21 = s * dq1; C22 = 0.0;
-    }
+    const double q1 = x[0], q2 = x[1], dq[2] = {x[2], x[3]};
+    const double c1 = cos(q1), s1 = sin(q1), c2 = cos(q2), s2 = sin(q2), c12 = c1 * c2 - s1 * s2;
+    double W[6], M[2][2], C[2][2], G[2], b1, b2, det;
+    coefficients(r, W);
+    arm_mass(W, c2, M);                                                  /* (52) */
+    arm_coriolis(W[1] * s2, dq, d->b[VB_coriolisAsPrinted], C);          /* (53) or R1 */
+    arm_gravity(W, c1, c12, G);                                          /* (54) */
     disturbance(d, t, dGen);
-    b1 = r[VR_tau1] + r[VR_d1] + dGen[0] - (C11 * dq1 + C12 * dq2) - (w.W5 * c1 + w.W6 * c12);  /* (54) */
-    b2 = r[VR_tau2] + r[VR_d2] + dGen[1] - (C21 * dq1 + C22 * dq2) - w.W6 * c12;
-    det = M11 * M22 - M12 * M12;
-    ddq[0] = (M22 * b1 - M12 * b2) / det;
-    ddq[1] = (M11 * b2 - M12 * b1) / det;
+    b1 = r[VR_tau1] + r[VR_d1] + dGen[0] - (C[0][0] * dq[0] + C[0][1] * dq[1]) - G[0];
+    b2 = r[VR_tau2] + r[VR_d2] + dGen[1] - (C[1][0] * dq[0] + C[1][1] * dq[1]) - G[1];
+    det = M[0][0] * M[1][1] - M[0][1] * M[0][1];
+    ddq[0] = (M[1][1] * b1 - M[0][1] * b2) / det;
+    ddq[1] = (M[0][0] * b2 - M[0][1] * b1) / det;
 }
 
 bool model_check(const ModelData *d, char *msg, size_t n)
@@ -78,13 +66,13 @@ void model_outputs(ModelData *d)
 {
     double *r = d->r;
     const double x[4] = {r[VR_q1], r[VR_q2], r[VR_dq1], r[VR_dq2]};
-    const Coefficients w = coefficients(r);
-    const double c2 = cos(x[1]);
-    double ddq[2], dGen[2];
+    double W[6], M[2][2], ddq[2], dGen[2];
+    coefficients(r, W);
+    arm_mass(W, cos(x[1]), M);
     accelerations(d, d->time, x, ddq, dGen);
     r[VR_ddq1] = ddq[0];
     r[VR_ddq2] = ddq[1];
-    r[VR_Ekin] = 0.5 * ((w.W1 + 2.0 * w.W2 * c2) * x[2] * x[2] + 2.0 * (w.W3 + w.W2 * c2) * x[2] * x[3] + w.W4 * x[3] * x[3]);
+    r[VR_Ekin] = 0.5 * (M[0][0] * x[2] * x[2] + 2.0 * M[0][1] * x[2] * x[3] + M[1][1] * x[3] * x[3]);
     r[VR_dGen1] = dGen[0];
     r[VR_dGen2] = dGen[1];
 }

@@ -1,5 +1,6 @@
 /* What the paper's controllers share, in C: the nominal arm model (52)-(55) built from the
- * controller's own parameters, and the elementwise functions of (3)-(4). Each expression keeps
+ * controller's own parameters (the dynamics of fmus/common/arm.h, which the plant includes too),
+ * and the elementwise functions of (3)-(4). Each expression keeps
  * the operation order of the Python classes (python/cosim/aftc/arm.py, controllers/common.py), so
  * that an FMU and its class agree to rounding. Included by the controllers' model.c. */
 #ifndef AFTC_NOMINAL_H
@@ -7,6 +8,7 @@
 
 #include <math.h>
 
+#include "arm.h"
 #include "model.h"
 
 typedef struct { double W[6]; bool printed; } Nominal;
@@ -15,15 +17,9 @@ typedef struct { double W[6]; bool printed; } Nominal;
 static inline Nominal nominal_model(const ModelData *d)
 {
     const double *r = d->r;
-    const double m1 = r[VR_nominal_m1], m2 = r[VR_nominal_m2], l1 = r[VR_nominal_l1], l2 = r[VR_nominal_l2], g = r[VR_nominal_g];
-    const double W3 = m2 * pow(l2, 2.0);
     Nominal n;
-    n.W[0] = (m1 + m2) * pow(l1, 2.0) + m2 * pow(l2, 2.0) + r[VR_nominal_J1];
-    n.W[1] = m2 * l1 * l2;
-    n.W[2] = W3;
-    n.W[3] = W3 + r[VR_nominal_J2];
-    n.W[4] = (m1 + m2) * l1 * g;
-    n.W[5] = m2 * l2 * g;
+    arm_coefficients(r[VR_nominal_m1], r[VR_nominal_m2], r[VR_nominal_l1], r[VR_nominal_l2], r[VR_nominal_J1],
+                     r[VR_nominal_J2], r[VR_nominal_g], n.W);
     n.printed = d->b[VB_nominal_coriolis_as_printed];
     return n;
 }
@@ -31,24 +27,17 @@ static inline Nominal nominal_model(const ModelData *d)
 /* M0(q) (52), row-major. */
 static inline void nominal_M(const Nominal *n, const double q[2], double M[2][2])
 {
-    const double c2 = cos(q[1]);
-    M[0][0] = n->W[0] + 2.0 * n->W[1] * c2;
-    M[0][1] = M[1][0] = n->W[2] + n->W[1] * c2;
-    M[1][1] = n->W[3];
+    arm_mass(n->W, cos(q[1]), M);
 }
 
 /* C0(q, dq) dq + G0(q): the consistent Coriolis form or (53) as printed, and (54). */
 static inline void nominal_h(const Nominal *n, const double q[2], const double dq[2], double h[2])
 {
-    const double s2 = n->W[1] * sin(q[1]), c12 = cos(q[0] + q[1]);
-    double C[2][2];
-    if (n->printed) {
-        C[0][0] = -s2 * dq[0]; C[0][1] = -2.0 * s2 * dq[0]; C[1][0] = 0.0; C[1][1] = s2 * dq[1];
-    } else {
-        C[0][0] = -s2 * dq[1]; C[0][1] = -s2 * (dq[0] + dq[1]); C[1][0] = s2 * dq[0]; C[1][1] = 0.0;
-    }
-    h[0] = C[0][0] * dq[0] + C[0][1] * dq[1] + (n->W[4] * cos(q[0]) + n->W[5] * c12);
-    h[1] = C[1][0] * dq[0] + C[1][1] * dq[1] + n->W[5] * c12;
+    double C[2][2], G[2];
+    arm_coriolis(n->W[1] * sin(q[1]), dq, n->printed, C);
+    arm_gravity(n->W, cos(q[0]), cos(q[0] + q[1]), G);
+    h[0] = C[0][0] * dq[0] + C[0][1] * dq[1] + G[0];
+    h[1] = C[1][0] * dq[0] + C[1][1] * dq[1] + G[1];
 }
 
 static inline void mat_vec(double A[2][2], const double x[2], double y[2])

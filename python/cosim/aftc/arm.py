@@ -61,9 +61,9 @@ class ArmModel:
     coriolis_as_printed: bool = False
 
     def __post_init__(self):
-        W3 = self.m2 * self.l2**2
+        W3 = self.m2 * self.l2 * self.l2       # the operation order of fmus/common/arm.h
         W = (
-            (self.m1 + self.m2) * self.l1**2 + self.m2 * self.l2**2 + self.J1,
+            (self.m1 + self.m2) * self.l1 * self.l1 + W3 + self.J1,
             self.m2 * self.l1 * self.l2,
             W3,
             W3 + self.J2,
