@@ -36,20 +36,7 @@ from cosim.engine.signals import window_mask
 from cosim.engine.tables import records_markdown, write_table
 
 from .indexes import TRANSIENT
-
-PUBLISHED = {
-    "table2": {
-        "AFTC-ISM": {"Ep": 1.7e-3, "Ev": 5.7e-3, "Es": 9.16e-4, "Etau": 19.78},
-        "ANFTSMC": {"Ep": 1.37e-2, "Ev": 2.12e-2, "Es": 1.39e-2, "Etau": 32.06},
-        "FIBC": {"Ep": 5.7e-3, "Ev": 10.5e-3, "Es": None, "Etau": 20.38},
-    },
-    "table4": {
-        "AFTC-ISM": {"Ep": 0.1599, "Etau": 1.0151},
-        "ANFTSMC": {"Ep": 0.489, "Etau": 2.4653},
-        "FIBC": {"Ep": 0.382, "Etau": 3.1915},
-    },
-}
-"""The paper's Table 2 (simulation) and Table 4 (experiment, units not stated)."""
+from .paper_data import PUBLISHED  # Tables 2 and 4 (paper_data.yaml)
 
 TABLE_INDEXES = {"table2": ("Ep", "Ev", "Es", "Etau"), "table4": ("Ep", "Etau", "Ev", "Es"),
                  "indexes": ("Ep", "Ev", "Es", "Etau")}
@@ -130,9 +117,24 @@ def controller_info(function) -> dict:
     return {"class": type(function).__name__, "warnings": list(getattr(function, "warnings", []))}
 
 
+PLANT_MODELS = {"arm": "TwoLinkArm", "drive": "HarmonicDrive"}
+"""The plant FMUs a study reads, by role, as their modelIdentifier names them."""
+
+
 def _find(master, predicate):
     """The first component satisfying ``predicate``, or None."""
     return next((c for c in master.components.values() if predicate(c)), None)
+
+
+def _model(master, role: str):
+    """The FMU component of ``role`` (PLANT_MODELS), or None."""
+    return _find(master, lambda c: c.kind == "fmu" and c.md.coSimulation.modelIdentifier == PLANT_MODELS[role])
+
+
+def _source(master, component: str, variable: str):
+    """The component whose output feeds ``component.variable``, or None."""
+    link = master.links.get((component, variable))
+    return master.components[link[0]] if link else None
 
 
 def _columns(result, component, base):
@@ -152,8 +154,9 @@ def _tau_max(built, drive):
 
 
 def _extras(result, controller):
-    """The ISM parts tau0, tau1, tau2 (n, 2) and the estimates k0_hat, k1_hat (n,) when recorded."""
-    extra = {name: _columns(result, controller, name) for name in ("tau0", "tau1", "tau2")}
+    """The ISM parts tau0, tau1, tau2 and mu (n, 2) and the estimates k0_hat, k1_hat (n,) when
+    recorded."""
+    extra = {name: _columns(result, controller, name) for name in ("tau0", "tau1", "tau2", "mu")}
     for name in ("k0_hat", "k1_hat"):
         full = f"{controller}.{name}"
         extra[name] = result.column(full) if full in result.names else None
@@ -189,9 +192,8 @@ def run_scenario(path, overrides=(), name=None) -> Run:
     ctrl = _find(master, lambda c: c.kind == "python" and isinstance(c.function, TrackingController))
     if ctrl is None:
         raise ScenarioError("components", "no controller from cosim.aftc.controllers to compare", str(path))
-    arm = _find(master, lambda c: c.kind == "fmu" and "Ekin" in c.outputs)
-    ref = _find(master, lambda c: "qRef[1]" in c.outputs)
-    drive = _find(master, lambda c: c.kind == "fmu" and "saturated[1]" in c.outputs)
+    arm, drive = _model(master, "arm"), _model(master, "drive")
+    ref = _source(master, ctrl.name, "qRef[1]")
     outcome = execute(built)
     result = outcome.recording
     if not len(result.time):
@@ -212,7 +214,7 @@ def run_scenario(path, overrides=(), name=None) -> Run:
         tau_max=_tau_max(built, drive) if drive else None, indexes=indexes, info=info,
         window=tuple(window), wall_time=result.wall_time,
         error=str(result.error) if result.error is not None else None,
-        extra=_extras(result, ctrl.name),
+        extra=dict(_extras(result, ctrl.name), tau_applied=_columns(result, drive.name, "tau") if drive else None),
     )
 
 

@@ -38,17 +38,14 @@ from cosim.engine.tables import records_markdown, write_table
 from . import spread_report
 from .compare import PUBLISHED, run_scenario, saturation_rows, write_study
 from .ensembles import MEMBERS, perturbations
+from .paper_data import RANKINGS
 from .indexes import TRANSIENT
 
 PAPER_CONTROLLERS = ("AFTC-ISM", "ANFTSMC", "FIBC")
 DRAW_ORDER = ("PD (computed torque)", "RFTC-ISM", "ANFTSMC", "FIBC", "AFTC-ISM")
 """Figures draw AFTC-ISM last, on top."""
 
-PAPER_ORDER = {
-    "table2": {"Ep": ("AFTC-ISM", "FIBC", "ANFTSMC"), "Ev": ("AFTC-ISM", "FIBC", "ANFTSMC"),
-               "Es": ("AFTC-ISM", "ANFTSMC"), "Etau": ("AFTC-ISM", "FIBC", "ANFTSMC")},
-    "table4": {"Ep": ("AFTC-ISM", "FIBC", "ANFTSMC"), "Etau": ("AFTC-ISM", "ANFTSMC", "FIBC")},
-}
+PAPER_ORDER = RANKINGS
 """The rankings (best first) that Tables 2 and 4 publish."""
 
 SWEEP5 = (

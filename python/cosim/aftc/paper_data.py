@@ -1,0 +1,48 @@
+"""The published values of the AFTC-ISM paper and this project's readings, from one data file.
+
+``paper_data.yaml`` (next to this module) holds Tables 2 and 4, their rankings and the readings'
+identifiers and titles; ``docs/equations.md`` holds each reading's text under the same heading.
+Both the report and the documentation check read it through this module.
+
+Examples
+--------
+>>> PUBLISHED["table4"]["AFTC-ISM"]["Ep"]
+0.1599
+>>> READINGS["R28"].title
+'The reference blended in from where the arm starts'
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import yaml
+
+DATA_FILE = Path(__file__).with_name("paper_data.yaml")
+
+
+@dataclass(frozen=True)
+class Reading:
+    """One reading of the paper: its identifier (``R1``...), title and the parameters setting it."""
+
+    id: str
+    title: str
+    parameters: str = ""
+
+    @property
+    def heading(self) -> str:
+        """The heading of its text in docs/equations.md."""
+        return f"### {self.id}. {self.title}"
+
+
+def load(path: Path = DATA_FILE) -> tuple[dict, dict, dict]:
+    """(published values by table and law, rankings by table and index, readings by id)."""
+    document = yaml.safe_load(path.read_text())
+    readings = {r["id"]: Reading(r["id"], r["title"], r.get("parameters", "")) for r in document["readings"]}
+    rankings = {table: {index: tuple(order) for index, order in by_index.items()}
+                for table, by_index in document["rankings"].items()}
+    return document["published"], rankings, readings
+
+
+PUBLISHED, RANKINGS, READINGS = load()
