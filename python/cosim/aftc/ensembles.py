@@ -263,11 +263,12 @@ def ensemble_names(variants, samples: dict) -> set[str]:
 
 
 def run_study(variants, nominal_q0, folder: Path, name: str, client, members: int = MEMBERS,
-              seed: int = 0) -> EnsembleStudy:
+              seed: int = 0, choose=ensemble_names) -> EnsembleStudy:
     """Measure which variants need an ensemble, run those as ensembles, return their samples.
 
     Two campaigns on ``client``: every variant from q(0) and from q(0) + SHIFT, then the
-    variants that :func:`ensemble_names` chooses from each of ``members`` perturbed q(0).
+    variants that ``choose(variants, samples)`` (default :func:`ensemble_names`) names from each
+    of ``members`` perturbed q(0).
     """
     nominal_q0 = tuple(float(x) for x in nominal_q0)
     shifted_q0 = tuple(x + SHIFT for x in nominal_q0)
@@ -281,7 +282,7 @@ def run_study(variants, nominal_q0, folder: Path, name: str, client, members: in
         rows = sorted(by_variant[v.name], key=lambda r: r["grid_index"])
         samples[v.name] = Sample(v.name, rows[0]["metrics"], rows[1]["metrics"], [],
                                  all(row_tracks(r) for r in rows))
-    chosen = [v for v in variants if v.name in ensemble_names(variants, samples)]
+    chosen = [v for v in variants if v.name in choose(variants, samples)]
     moves = perturbations(nominal_q0, members, seed)
     member_rows = []
     if chosen:

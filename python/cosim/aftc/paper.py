@@ -35,7 +35,7 @@ from cosim.engine.output import write_atomic
 from cosim.engine.signals import window_mask, windowed_rms
 from cosim.engine.tables import records_markdown, write_table
 
-from . import spread_report
+from . import render, spread_report, starts
 from .compare import PUBLISHED, run_scenario, saturation_rows, write_study
 from .ensembles import MEMBERS, perturbations
 from .paper_data import RANKINGS
@@ -76,6 +76,9 @@ ABLATION6 = (
     ("1 ms sampling", MS1),
     ("1 ms sampling, no torque limits", MS1 + [NO_LIMITS]),
     ("1 ms sampling, e(0) = 0", MS1 + [f"components.arm.start.q={Q_REF0}"]),
+    ("no torque limits, e(0) = 0", [NO_LIMITS, f"components.arm.start.q={Q_REF0}"]),
+    ("no torque limits, e(0) = 0, boundary layer R27 (phi = 1 rad/s)",
+     [NO_LIMITS, f"components.arm.start.q={Q_REF0}", "components.controller.parameters.phi=1.0"]),
 )
 """Section 6 AFTC-ISM with one assumption of the simulated experiment changed at a time."""
 
@@ -468,6 +471,7 @@ def readme(results: dict, wall: float) -> str:
               "time (`section6_ablation.*`):", "", records_markdown(results["ablation6"]),
               "Position error before and after the fault (`section6_fault.*`):", "",
               records_markdown(results["fault6"]),
+              ] + results["starts_section"] + [
               "## Where Section 6 works: the map", "",
               "`section6_map.png` and `section6_map.csv`, from the campaign "
               "`scenarios/campaigns/section6_map.yaml` run on Dask:", ""] + results["map_sentences"] + [
@@ -514,9 +518,11 @@ def run_campaigns(scenarios: Path, out: Path, client, members: int, map_campaign
                            members, seed)
         study6 = run_study([spread_report.Variant(f.stem, f) for f in files6], START6, folder, "section6",
                            client, members, seed)
+        starts6 = run_study(starts.variants(files6), START6, folder, "section6_starts", client,
+                            members, seed, choose=starts.choose_ensembles)
         table = map_rows(map_runs.result(), campaign)
-    return {"study5": study5, "study6": study6, "map6": table, "files5": files5, "files6": files6,
-            "wall": time.perf_counter() - started}
+    return {"study5": study5, "study6": study6, "starts6": starts6, "map6": table, "files5": files5,
+            "files6": files6, "wall": time.perf_counter() - started}
 
 
 START5, START6 = (1.0, 1.0), (0.0, 0.0)
@@ -550,6 +556,7 @@ def build_report(out: Path, scenarios: Path = Path("scenarios"), members: int = 
             for runs, prefix in ((s5, "section5_"), (s6, "section6_")):
                 study_figures([r for r in runs if r.label in PAPER_CONTROLLERS], out, prefix)
             ablation6 = variants(scenarios / "section6" / "aftc_ism.yaml", ABLATION6)
+            feasible = feasible_runs(scenarios / "section6")
             local = time.perf_counter() - started
             done = campaigns.result()
     finally:
@@ -572,8 +579,10 @@ def build_report(out: Path, scenarios: Path = Path("scenarios"), members: int = 
         "map6": done["map6"], "map_sentences": map_sentences(done["map6"]) + map_summary(done["map6"]),
         "timing": {"runs with signals, here (s)": local, "campaigns on Dask (s)": done["wall"],
                    "campaign runs": sum(len(st.shift_rows) + len(st.member_rows)
-                                        for st in (done["study5"], done["study6"])) + len(done["map6"])},
+                                        for st in (done["study5"], done["study6"], done["starts6"]))
+                                    + len(done["map6"])},
     }
+    results.update(starts_results(out, scenarios / "section6", s5, s6, feasible, done))
     results["rank2"] = ranking(_with_centres(s5, samples5), "table2")
     results["rank4"] = ranking(_with_centres(s6, samples6), "table4")
     for stem, key in (("table2", "table2"), ("table4", "table4"), ("section5_torque_split", "split5"),
@@ -586,6 +595,30 @@ def build_report(out: Path, scenarios: Path = Path("scenarios"), members: int = 
         write_table(study.member_table(), out, f"ensemble_members_{section}")
     map_figure(done["map6"], out / "section6_map.png")
     return results
+
+
+def feasible_runs(folder: Path) -> list:
+    """The paper's three laws in Section 6 from the blended start Tb = FEASIBLE_TB, with signals."""
+    tb = starts.FEASIBLE_TB
+    return [run_scenario(folder / f"{law}.yaml", [f"{starts.REF}blend_from=[0.0, 0.0]", f"{starts.REF}blend_time={tb}"],
+                         name=f"{law}: blend Tb={tb:g}") for law in ("aftc_ism", "anftsmc", "fibc")]
+
+
+def starts_results(out: Path, folder: Path, s5, s6, feasible, done) -> dict:
+    """The starts study's records (:mod:`cosim.aftc.starts`), written by :mod:`cosim.aftc.render`."""
+    from cosim.engine.scenario import load
+
+    printed = _by_label(s6, "AFTC-ISM")
+    spec = load(folder / "aftc_ism.yaml").components
+    drive = spec["drive"].parameters
+    mechanism = starts.mechanism(printed, spec["controller"].parameters, spec["arm"].parameters)
+    records = starts.start_records(done["study6"], done["starts6"])
+    ranks = starts.rank_records(done["starts6"])
+    units, verdicts = starts.unit_records(feasible, drive.get("ratio", [80.0, 50.0]))
+    window = starts.window_records(s5)
+    render.write_tables(out, records, ranks, units, verdicts, window)
+    render.figures(out, printed, window)
+    return {"starts_section": render.report_section(mechanism, records, ranks, verdicts, window)}
 
 
 def _with_centres(runs, samples):
