@@ -62,6 +62,15 @@ class _Plant:
             tau = drive_torque(tau, dq, **self.drive)
         return tau
 
+    def saturated(self, t) -> tuple[float, float]:
+        """1 where the request after the health (58) exceeds the drive's limit, else 0."""
+        if not self.drive:
+            return (0.0, 0.0)
+        gam = self.fault(t) if self.fault else (1.0, 1.0)
+        limit = self.drive["tau_max"]
+        limit = limit if isinstance(limit, (list, tuple)) else (limit, limit)
+        return tuple(float(abs(gam[i] * self.tau[i]) > limit[i]) for i in range(2))
+
     def rhs(self, t, x):
         """[dq, ddq] of (1) with the disturbance evaluated at t."""
         dq = (x[2], x[3])
@@ -136,8 +145,12 @@ def simulate(controller, t_end, period=1e-3, plant=None, reference=reference57, 
         else:
             q_c, dq_c = q, dq
         qr, dqr, ddqr = reference(t)
-        y = controller.step(t, [q_c[0], q_c[1], dq_c[0], dq_c[1], qr[0], qr[1], dqr[0], dqr[1], ddqr[0], ddqr[1]])
+        u = [q_c[0], q_c[1], dq_c[0], dq_c[1], qr[0], qr[1], dqr[0], dqr[1], ddqr[0], ddqr[1]]
+        if len(controller.inputs) > len(u):   # the ISM laws: the drive as read at the sample (R25, R26)
+            u += list(held) if k else [0.0] * 4
+        y = controller.step(t, u)
         rhs.tau = (y[0], y[1])
+        held = rhs.applied(t, dq) + rhs.saturated(t)
         ts.append(t)
         xs.append(list(x))
         ys.append(y)

@@ -36,7 +36,8 @@ def test_g_is_the_derivative_of_f(x):
 def _first_sample(controller, e0, de0, q=(1.0, 1.0)):
     """Outputs at t = 0 for a given initial error."""
     controller.start(0.0, 1e-3)
-    u = [q[0], q[1], 0.3, -0.2, q[0] - e0[0], q[1] - e0[1], 0.3 - de0[0], -0.2 - de0[1], 0.1, -0.4]
+    u = [q[0], q[1], 0.3, -0.2, q[0] - e0[0], q[1] - e0[1], 0.3 - de0[0], -0.2 - de0[1], 0.1, -0.4,
+         0.0, 0.0, 0.0, 0.0]
     return dict(zip(controller.outputs, controller.step(0.0, u)))
 
 
@@ -134,7 +135,7 @@ def _inputs_of(r):
     for n, t in enumerate(r["t"]):
         qr, dqr, ddqr = reference57(t)
         inputs.append([r["q"][n][0], r["q"][n][1], r["dq"][n][0], r["dq"][n][1],
-                       qr[0], qr[1], dqr[0], dqr[1], ddqr[0], ddqr[1]])
+                       qr[0], qr[1], dqr[0], dqr[1], ddqr[0], ddqr[1], 0.0, 0.0, 0.0, 0.0])
     return inputs
 
 
@@ -252,7 +253,7 @@ def test_bad_parameters_give_one_line_errors(params, words):
 def test_nan_input_and_call_order_are_reported():
     c = AftcIsm()
     with pytest.raises(ControllerError, match="before start"):
-        c.step(0.0, [0.0] * 10)
+        c.step(0.0, [0.0] * 14)
     c.start(0.0, 1e-3)
     with pytest.raises(ControllerError, match=r"input dq\[2\] is nan"):
-        c.step(0.0, [0, 0, 0, float("nan"), 0, 0, 0, 0, 0, 0])
+        c.step(0.0, [0, 0, 0, float("nan"), 0, 0, 0, 0, 0, 0, 0, 0, 0, 0])

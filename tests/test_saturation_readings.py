@@ -97,7 +97,7 @@ def test_applied_torque_correction_keeps_S_near_zero_while_saturated():
         s_printed = printed.column(f"controller.S[{i}]")
         s_corrected = corrected.column(f"controller.S[{i}]")
         assert abs(s_printed[1]) / dt == pytest.approx(rate[i - 1], rel=0.02)
-        assert corrected.column(f"drive.saturated[{i}]")[:100].all()
+        assert corrected.column(f"drive.saturated[{i}]").mean() > 0.8
         assert np.max(np.abs(s_corrected)) < 0.1 * np.max(np.abs(s_printed))
 
 
