@@ -14,9 +14,8 @@ components:
     fmu: ../../fmus/dist/ActuatorFault.fmu      # defaults are (58)
   reference:
     source: reference57
-  monitor:                 # the drive as the controller reads it at a sample (R25, R26)
+  monitor:                 # the drive as read at each base step (R25, R26); no period: the step
     python: cosim.aftc.sensors:DriveMonitor
-    period: 0.001
     parameters: {limited: false}   # no drive: no limits
   controller:
     python: cosim.aftc.controllers:AftcIsm

@@ -32,9 +32,8 @@ components:
     source: reference68      # (68) as read in docs/equations.md, R18. The other reading,
     # -(pi/2) sin(0.5 t + pi/4) for joint 1 and its mirror for joint 2, is
     # parameters: {amplitude: [-1.5707963267948966, 1.5707963267948966], phase: 0.7853981633974483}
-  monitor:                 # the drive as the controller reads it at a sample (R25, R26)
+  monitor:                 # the drive as read at each base step (R25, R26); no period: the step
     python: cosim.aftc.sensors:DriveMonitor
-    period: 0.002
   controller:
     python: cosim.aftc.controllers:RftcIsm
     period: 0.002

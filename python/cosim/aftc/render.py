@@ -149,7 +149,7 @@ def starts_sentences(starts, ranks, verdicts) -> list[str]:
     """Remedies, the blend, the ranking and Table 4's units, from the records."""
     lines = []
     for law in ("AFTC-ISM", "RFTC-ISM"):
-        parts = [f"{rid} ({READINGS[rid].title.lower()}): {_verdict(starts, law, rid)}"
+        parts = [f"{rid} ({READINGS[rid].title}): {_verdict(starts, law, rid)}"
                  for rid in ("R25", "R26", "R27") if _verdict(starts, law, rid)]
         both = _verdict(starts, law, "R25 + R26")
         lines.append(f"- {law} from e(0) with the saturation readings: " + "; ".join(parts)
