@@ -256,3 +256,42 @@ def test_map_verdict_agrees_with_a_direct_run_of_each_grid_point(report):
         assert float(row["Ep (rad)"]) == pytest.approx(ep, rel=1e-9)
     text = (out / "README.md").read_text()
     assert "The paper's experiment (T = 2 ms, torque limits on, e(0) = ±pi/4)" in text
+
+
+def test_section6_starts_table_has_every_law_and_start_next_to_table4(report):
+    """Every law with the four blends, the ISM laws with each saturation reading, Table 4 beside;
+    a law that tracks from the blended start has Ep below the tracking bound, ranges around it."""
+    _, out, _ = report
+    rows = _csv(out / "section6_starts.csv")
+    laws = {"AFTC-ISM", "RFTC-ISM", "ANFTSMC", "FIBC", "PD (computed torque)"}
+    blends = {(r["law"], float(r["Tb (s)"])) for r in rows if r["reading"] == "R28"}
+    assert blends == {(law, tb) for law in laws for tb in (1.0, 1.5, 2.0, 3.0)}
+    for reading in ("R25", "R26", "R27"):
+        assert {r["law"] for r in rows if r["reading"].startswith(reading)} == {"AFTC-ISM", "RFTC-ISM"}
+    assert {r["law"] for r in rows if r["reading"] == "as printed"} == laws
+    for r in rows:
+        assert r["Ep Table 4"] == ({"AFTC-ISM": "0.1599", "ANFTSMC": "0.489", "FIBC": "0.382"}.get(r["law"], "")), r
+        if r["tracks"] == "yes":
+            assert float(r["Ep"]) < 0.5, r
+    for name in ("section6_windup.png", "section5_window.png", "section6_starts_ranking.csv",
+                 "section6_units.csv", "section6_units_verdict.csv"):
+        assert (out / name).stat().st_size > 0, name
+
+
+def test_window_study_at_three_seconds_is_table2s_window(report):
+    """Ep over (3, 20] in section5_window.csv is the run's Ep of (66), as the engine computes it."""
+    _, out, _ = report
+    runs = {r.label: r for r in CAPTURED["results"]["section5"]}
+    rows = [r for r in _csv(out / "section5_window.csv") if float(r["t0 (s)"]) == 3.0]
+    assert {r["law"] for r in rows} == set(runs)
+    for r in rows:
+        assert float(r["Ep"]) == pytest.approx(runs[r["law"]].indexes["Ep"], rel=1e-12), r["law"]
+
+
+def test_readme_explains_the_windup_with_its_numbers(report):
+    _, out, _ = report
+    text = (out / "README.md").read_text()
+    for words in ("times the limits", "beta Sig^g2(alpha F(e(0)))", "wind up", "Blended start R28, Tb = 2 s",
+                  "Ranking under the blended start", "Table 4's normalizations tried",
+                  "Section 5: the window of the indexes"):
+        assert words in text, words

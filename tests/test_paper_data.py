@@ -31,3 +31,11 @@ def test_published_tables_have_the_papers_laws_and_rankings():
         for index, order in by_index.items():
             values = [PUBLISHED[table][law][index] for law in order]
             assert values == sorted(values), (table, index)   # best first = smallest first
+
+
+def test_the_reports_assumptions_name_readings_that_exist():
+    from cosim.aftc.paper_data import ASSUMPTIONS
+
+    named = {rid for items in ASSUMPTIONS.values() for a in items for rid in a.readings}
+    assert named <= set(READINGS), named - set(READINGS)
+    assert {"R25", "R26", "R27", "R28"} <= named

@@ -223,63 +223,6 @@ def _section6_controller_verdicts(runs) -> list[str]:
     return lines
 
 
-READINGS = """\
-## Readings and assumptions the numbers rest on
-
-Equation numbers are the paper's; `docs/equations.md` restates them, with every reading
-below under its anchor (R1-R24).
-
-Plant and study set-up
-- Coriolis matrix: the passivity-consistent form (docs/equations.md, R1); (53) as printed is
-  the FMU option `coriolisAsPrinted` (and the controllers' `coriolis_as_printed`); the
-  Section 5 sweep measures it.
-- Section 5 runs 20 s (the paper gives no final time): 12 s of faulty operation after 8 s.
-- The disturbance (56) is evaluated inside the arm FMU's integrator (its 100 Hz term is not
-  sampled by the 1 kHz controller); the fault (58) is the ActuatorFault FMU, its health held
-  over each communication step.
-- Indexes (66)-(67) over the samples with 3 s < t <= 20 s, computed on the controller's own
-  e, de, S and requested tau. S is each law's own sliding variable ((21) for the ISM laws,
-  (63) for ANFTSMC), so Es is not the same quantity across rows.
-- Rounding-level spread: every law and every sweep variant runs once as specified and once
-  with q(0) + 1e-12 rad; a law whose indexes move by more than 1 % runs again as an ensemble
-  (q(0) moved by a few spacings of doubles, seeded, `ensemble_members_*.csv`) and its indexes
-  are the median with the min-max range. A difference is called an effect only when it exceeds
-  the larger range of the two sides (`ensembles.csv`). The smooth laws agree with an independent
-  Python/solve_ivp loop to 1e-5 (tests/test_compare.py).
-- Controller states (e_s, mu_I, estimates, varpi, chi_hat) are integrated by forward Euler at
-  the sampling period, as a digital controller does; outputs at t_k use the states at t_k.
-
-Control laws
-- AFTC-ISM / RFTC-ISM: vartheta of (25) is not given: 1.0; the coupled tau1/tau2 of (26)-(27)
-  are solved exactly (scalar fixed point, `coupling: solve`; `delayed` is the option, the sweep
-  measures it); k0_hat(0) = k1_hat(0) = 0 (not given); RFTC-ISM's known bound k0 = 10 N.m,
-  k1 = 1 (not given; Table 2 has no RFTC-ISM row).
-- ANFTSMC: the printed a = 1.5 (Table 1) and a = 1.1 (Table 3) violate a > b = 5/3 of (63);
-  they are run as printed and the violation is recorded in `runs.json` (`controller_info`
-  warnings) and as the output `ab_condition` = 0. c_i_hat(0) = 0 (not given).
-- FIBC: phi2 read as -K2 z - K5 Sig^a(z) - K3 varpi - K6 Sig^a(varpi) (the printed one is
-  scrambled); (62) switches on |x1i| and carries the factor a; Delta = varsigma = 0.05 (not given).
-- The nominal model (m1 = 0.4, m2 = 1.2 kg in Section 5) is each controller's own parameter set;
-  no controller reads the plant.
-- PD (not in the paper): computed torque on the nominal model, Kp = 100, Kd = 14.1 from
-  `control.lqr` on the double-integrator error dynamics (Q = diag(1e4, 0), R = 1).
-
-Section 6 (a simulated experiment: no robot is at hand)
-- Horizontal SCARA, g = 0; m1 = 6 kg, m2 = 4 kg, l1 = 0.4 m, l2 = 0.3 m; joint-side inertias
-  J1 = J2 = 5 kg.m2 so that the paper's own bound (12) with Table 3's gb1 = 0.09, gb2 = 0.2
-  holds (smallest eigenvalue of M(q) in [5.1, 5.4] kg.m2). A catalogue SCARA of this size has a
-  far smaller inertia; the paper's bounds, not a data sheet, fix this choice.
-- Harmonic drives 1:80 and 1:50, torque limits 51.2 / 16 N.m, viscous friction 1.0 / 0.5
-  N.m.s/rad, Coulomb friction 2.0 / 0.8 N.m (HarmonicDrive FMU, no lag). The fault (58) acts
-  on the request before the drive (ActuatorFault -> HarmonicDrive -> arm).
-- Encoders: 10000 counts per motor revolution (2500 lines x 4) through the drive; velocity by
-  backward difference at 2 ms (EncoderSensor, no filter).
-- Reference (68) read as q_ref = [-(pi/4) sin(0.5 t + pi/2), (pi/4) sin(0.5 t + pi/2)];
-  q(0) = [0, 0], so e(0) = [pi/4, -pi/4]. No external disturbance. 2 ms sampling, 20 s.
-- The nominal model of the model-based controllers (FIBC, ANFTSMC, PD, and eta of the ISM laws)
-  has 0.8 times the link masses, as in Section 5. RFTC-ISM uses the AFTC-ISM row of Table 3.
-- Table 4 states no units; ours are rad and N.m of the requested joint torque.
-"""
 
 
 def _by_label(runs, label):
@@ -435,7 +378,7 @@ def readme(results: dict, wall: float) -> str:
              f"and the figures, {results['timing']['runs with signals, here (s)']:.0f} s). Every number below "
              "is computed by that run; the CSV files hold them at full precision.", ""]
     lines += findings(results)
-    lines += [READINGS, "## Rounding-level spread", "",
+    lines += [render.assumptions_section(), "## Rounding-level spread", "",
               "The largest relative change of each index under a 1e-12 rad change of q(0), and the laws "
               "that therefore ran as ensembles (`ensembles.*`):", "", records_markdown(results["ensembles"]),
               "## Section 5: simulation study (Table 2)", "",

@@ -36,13 +36,24 @@ class Reading:
         return f"### {self.id}. {self.title}"
 
 
-def load(path: Path = DATA_FILE) -> tuple[dict, dict, dict]:
-    """(published values by table and law, rankings by table and index, readings by id)."""
+@dataclass(frozen=True)
+class Assumption:
+    """One statement of the report's readings and assumptions, with the readings it rests on."""
+
+    readings: tuple
+    text: str
+
+
+def load(path: Path = DATA_FILE) -> tuple[dict, dict, dict, dict]:
+    """(published values by table and law, rankings by table and index, readings by id,
+    the report's assumptions by group)."""
     document = yaml.safe_load(path.read_text())
     readings = {r["id"]: Reading(r["id"], r["title"], r.get("parameters", "")) for r in document["readings"]}
     rankings = {table: {index: tuple(order) for index, order in by_index.items()}
                 for table, by_index in document["rankings"].items()}
-    return document["published"], rankings, readings
+    assumptions = {g["group"]: [Assumption(tuple(i["readings"]), i["text"]) for i in g["items"]]
+                   for g in document["assumptions"]}
+    return document["published"], rankings, readings, assumptions
 
 
-PUBLISHED, RANKINGS, READINGS = load()
+PUBLISHED, RANKINGS, READINGS, ASSUMPTIONS = load()

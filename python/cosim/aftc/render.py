@@ -13,7 +13,7 @@ from cosim.engine.signals import window_mask
 from cosim.engine.tables import records_markdown, write_table
 
 from .compare import STYLE, _pyplot
-from .paper_data import READINGS
+from .paper_data import ASSUMPTIONS, READINGS
 from .starts import BLENDED, FEASIBLE_TB, crossing
 
 
@@ -121,6 +121,18 @@ def window_figure(records, path: Path) -> None:
 
 
 # -- prose -------------------------------------------------------------------------------------
+
+def assumptions_section() -> str:
+    """The report's readings and assumptions, from paper_data.yaml, each with its readings' ids."""
+    lines = ["## Readings and assumptions the numbers rest on", "",
+             "Equation numbers are the paper's; `docs/equations.md` restates them, with every reading "
+             f"under its anchor (R1-R{len(READINGS)}).", ""]
+    for group, items in ASSUMPTIONS.items():
+        lines.append(group)
+        lines += [f"- {a.text}" + (f" ({', '.join(a.readings)})" if a.readings else "") for a in items]
+        lines.append("")
+    return "\n".join(lines)
+
 
 def mechanism_sentences(m) -> list[str]:
     """The windup, from :class:`~cosim.aftc.starts.Mechanism`."""
