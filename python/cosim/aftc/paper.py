@@ -349,6 +349,13 @@ def findings_section6(results: dict) -> list[str]:
                     f"- Without limits, with a 1e12-count encoder AFTC-ISM {does[fine['tracks']]} at 2 ms, "
                     f"and with a drive without friction it {does[smooth['tracks']]}: at 2 ms the encoder and "
                     "friction do not decide it, the sampling period does. " + ism_gain_note())
+            on_ref = ab.get("no torque limits, e(0) = 0")
+            layer = ab.get("no torque limits, e(0) = 0, boundary layer R27 (phi = 1 rad/s)")
+            if on_ref and layer:
+                does = {"yes": "tracks", "no": "does not track"}
+                lines.append(f"- Without limits and started on the reference (e(0) = 0), AFTC-ISM at 2 ms "
+                             f"{does[on_ref['tracks']]}; with the boundary layer R27 it {does[layer['tracks']]}: "
+                             "a separate mechanism of the sampled switching, which the limits hide.")
     lines.append("- Where Section 6 works (`section6_map.*`, campaign `scenarios/campaigns/section6_map.yaml`: "
                  "sampling period x joint-side inertia across the band (12) allows x torque limits x "
                  "initial error; tracks = Ep < 1e-2 rad over 3 s < t <= 20 s and |e_i| < 0.5 rad after 3 s):")
