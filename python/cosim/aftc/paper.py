@@ -469,7 +469,7 @@ def run_campaigns(scenarios: Path, out: Path, client, members: int, map_campaign
         study6 = run_study([spread_report.Variant(f.stem, f) for f in files6], START6, folder, "section6",
                            client, members, seed)
         starts6 = run_study(starts.variants(files6), START6, folder, "section6_starts", client,
-                            members, seed, choose=starts.choose_ensembles)
+                            min(members, starts.MEMBERS), seed, choose=starts.choose_ensembles)
         table = map_rows(map_runs.result(), campaign)
     return {"study5": study5, "study6": study6, "starts6": starts6, "map6": table, "files5": files5,
             "files6": files6, "wall": time.perf_counter() - started}

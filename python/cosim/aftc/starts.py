@@ -49,6 +49,9 @@ PHI = 1.0
 """The boundary layer R27 the study tries, rad/s (S reaches hundreds of 1/s as printed)."""
 FEASIBLE_TB = 2.0
 """The blend whose runs the unit comparison uses."""
+MEMBERS = 8
+"""Ensemble size of this study (at most ``--members``): enough for a min-max range, half the
+main studies' so that ``make paper`` keeps its time."""
 WINDOW_STARTS = tuple(round(0.5 + 0.1 * k, 1) for k in range(26))
 """t0 of the Section 5 window study, s."""
 
