@@ -57,3 +57,5 @@ def load(path: Path = DATA_FILE) -> tuple[dict, dict, dict, dict]:
 
 
 PUBLISHED, RANKINGS, READINGS, ASSUMPTIONS = load()
+PAPER_CONTROLLERS = tuple(PUBLISHED["table2"])
+"""The paper's three laws, in the order of its tables."""
