@@ -271,5 +271,7 @@ def readme(results: dict, wall: float) -> str:
               "RFTC-ISM and PD added: `section5_all_*.png`.",
               "- `section6_positions.png` (Fig. 7), `section6_position_errors.png` (Fig. 8), "
               "`section6_torques.png` (Fig. 9), with `section6_sliding.png` and "
-              "`section6_velocity_errors.png`; all controllers in `section6_all_*.png`.", ""]
+              "`section6_velocity_errors.png`; all controllers in `section6_all_*.png`.",
+              "- `section6_windup.png`: S, mu and the requested against the applied torque, AFTC-ISM as "
+              "printed, the first 0.5 s; `section5_window.png`: Ep and Ev against the window's start.", ""]
     return "\n".join(lines)
