@@ -14,6 +14,9 @@ components:
     fmu: ../../fmus/dist/ActuatorFault.fmu      # defaults are (58)
   reference:
     source: reference57
+  monitor:                 # the drive as read at each base step (R25, R26); no period: the step
+    python: cosim.aftc.sensors:DriveMonitor
+    parameters: {limited: false}   # no drive: no limits
   controller:
     python: cosim.aftc.controllers:AftcIsm
     period: 0.001
@@ -38,6 +41,9 @@ connections:
   - arm.dq -> controller.dq
   - controller.tau -> fault.tauIn
   - fault.tauOut -> arm.tau
+  - fault.tauOut -> monitor.driveTau
+  - monitor.tauApplied -> controller.tauApplied
+  - monitor.saturated -> controller.saturated
 metrics:
   window: [3.0, 20.0]
   e: controller.e

@@ -32,6 +32,8 @@ components:
     source: reference68      # (68) as read in docs/equations.md, R18. The other reading,
     # -(pi/2) sin(0.5 t + pi/4) for joint 1 and its mirror for joint 2, is
     # parameters: {amplitude: [-1.5707963267948966, 1.5707963267948966], phase: 0.7853981633974483}
+  monitor:                 # the drive as read at each base step (R25, R26); no period: the step
+    python: cosim.aftc.sensors:DriveMonitor
   controller:
     python: cosim.aftc.controllers:RftcIsm
     period: 0.002
@@ -60,6 +62,10 @@ connections:
   - fault.tauOut -> drive.tauRef
   - arm.dq -> drive.dq
   - drive.tau -> arm.tau
+  - drive.tau -> monitor.driveTau
+  - drive.saturated -> monitor.driveSaturated
+  - monitor.tauApplied -> controller.tauApplied
+  - monitor.saturated -> controller.saturated
 metrics:
   window: [3.0, 20.0]
   e: controller.e

@@ -13,10 +13,13 @@ Section 6 map (:mod:`cosim.aftc.section6_map`). It writes:
   min-max range where a law ran as an ensemble, next to the published ones),
   ``ensembles.*``, ``ensemble_members_*.csv``, ``section5_fault.*``, ``section6_fault.*``,
   ``section6_saturation.*``, ``section5_torque_split.*``, ``section5_sweep.*``,
-  ``section5_fault_step.*``, ``section6_ablation.*``, ``section6_map.*``;
-- the figures ``section5_*.png`` (Figs. 1-5), ``section6_*.png`` (Figs. 7-9) and
-  ``section6_map.png``;
-- ``README.md``: every reading and assumption the numbers rest on, and the comparison.
+  ``section5_fault_step.*``, ``section6_ablation.*``, ``section6_map.*``, and the starts and
+  window studies of :mod:`cosim.aftc.starts` (``section6_starts*``, ``section6_units*``,
+  ``section5_window.*``, one more campaign);
+- the figures ``section5_*.png`` (Figs. 1-5), ``section6_*.png`` (Figs. 7-9),
+  ``section6_map.png``, ``section6_windup.png`` and ``section5_window.png``;
+- ``README.md`` (:mod:`cosim.aftc.report_text`, :mod:`cosim.aftc.render`): every reading and
+  assumption the numbers rest on, and the comparison.
 """
 
 from __future__ import annotations
@@ -33,23 +36,20 @@ from cosim.engine.outfolder import claim_folder, folder_argument
 from cosim.engine.errors import RunError, ScenarioError, exit_code
 from cosim.engine.output import write_atomic
 from cosim.engine.signals import window_mask, windowed_rms
-from cosim.engine.tables import records_markdown, write_table
+from cosim.engine.tables import write_table
 from cosim.verify.cluster import close, local_cluster
 
-from . import spread_report
-from .compare import PUBLISHED, run_scenario, saturation_rows, write_study
+from . import render, spread_report, starts
+from .compare import run_scenario, saturation_rows, write_study
 from .ensembles import MEMBERS, perturbations
 from .indexes import TRANSIENT
+from .paper_data import PAPER_CONTROLLERS, RANKINGS
+from .report_text import _by_label, readme
 
-PAPER_CONTROLLERS = ("AFTC-ISM", "ANFTSMC", "FIBC")
 DRAW_ORDER = ("PD (computed torque)", "RFTC-ISM", "ANFTSMC", "FIBC", "AFTC-ISM")
 """Figures draw AFTC-ISM last, on top."""
 
-PAPER_ORDER = {
-    "table2": {"Ep": ("AFTC-ISM", "FIBC", "ANFTSMC"), "Ev": ("AFTC-ISM", "FIBC", "ANFTSMC"),
-               "Es": ("AFTC-ISM", "ANFTSMC"), "Etau": ("AFTC-ISM", "FIBC", "ANFTSMC")},
-    "table4": {"Ep": ("AFTC-ISM", "FIBC", "ANFTSMC"), "Etau": ("AFTC-ISM", "ANFTSMC", "FIBC")},
-}
+PAPER_ORDER = RANKINGS
 """The rankings (best first) that Tables 2 and 4 publish."""
 
 SWEEP5 = (
@@ -80,6 +80,9 @@ ABLATION6 = (
     ("1 ms sampling", MS1),
     ("1 ms sampling, no torque limits", MS1 + [NO_LIMITS]),
     ("1 ms sampling, e(0) = 0", MS1 + [f"components.arm.start.q={Q_REF0}"]),
+    ("no torque limits, e(0) = 0", [NO_LIMITS, f"components.arm.start.q={Q_REF0}"]),
+    ("no torque limits, e(0) = 0, boundary layer R27 (phi = 1 rad/s)",
+     [NO_LIMITS, f"components.arm.start.q={Q_REF0}", "components.controller.parameters.phi=1.0"]),
 )
 """Section 6 AFTC-ISM with one assumption of the simulated experiment changed at a time."""
 
@@ -146,17 +149,6 @@ def sweep_rows(runs) -> list[dict]:
              **{k: r.indexes.get(k) for k in ("Ep", "Ev", "Es", "Etau")}} for r in runs]
 
 
-def ism_gain_note(kappa=0.01, r=0.5, alpha=(30.0, 10.0), period=0.002) -> str:
-    """The velocity-loop gain that (25) imposes near e = 0 with Table 3's gains, against the
-    sampling period: alpha g(0) with g(0) = K1 = (2 - r) kappa^(r - 1) of (16)-(17)."""
-    k1 = (2.0 - r) * kappa ** (r - 1.0)
-    gains = [a * k1 for a in alpha]
-    return (f"For scale: near e = 0 the term alpha H(e) edot of (25) is a velocity feedback of gain "
-            f"alpha g(0) = alpha (2 - r) kappa^(r-1) = {gains[0]:.0f} / {gains[1]:.0f} 1/s (kappa = {kappa:g}, "
-            f"r = {r:g}), {gains[0] * period:.2f} / {gains[1] * period:.2f} per {period * 1e3:g} ms sample; "
-            "the ablation does not separate it from the switching terms tau1, tau2.")
-
-
 def ablation_rows(runs) -> list[dict]:
     """Section 6 variants: tracking, late peak error, indexes, share of saturated samples."""
     rows = []
@@ -192,301 +184,6 @@ def ranking(runs, table: str) -> list[dict]:
     return rows
 
 
-def index_sentences(runs, table: str) -> list[str]:
-    """Index by index, how ours compare with the published value."""
-    lines = []
-    for label in PAPER_CONTROLLERS:
-        run = next((r for r in runs if r.label == label), None)
-        if run is None:
-            continue
-        parts = []
-        for key, paper in PUBLISHED[table][label].items():
-            ours = run.indexes.get(key)
-            if paper is None or ours is None or not math.isfinite(ours):
-                continue
-            ratio = ours / paper
-            word = "lower" if ratio < 1 else "higher"
-            factor = 1 / ratio if ratio < 1 else ratio
-            parts.append(f"{key} {ours:.3g} vs {paper:.3g} ({factor:.3g}x {word})")
-        status = "" if run.tracks else " (lost tracking: the indexes measure a divergent run)"
-        lines.append(f"- **{label}**{status}: " + "; ".join(parts) + ".")
-    return lines
-
-
-def _section6_controller_verdicts(runs) -> list[str]:
-    """One line per Section 6 run: tracks or not, with the late peak error."""
-    lines = []
-    for r in runs:
-        late = window_mask(r.t, TRANSIENT)
-        peak = float(np.max(np.abs(r.e[late]))) if late.any() else math.nan
-        lines.append(f"- {r.label}: {'tracks' if r.tracks else 'loses tracking'} "
-                     f"(max |e_i| for t > 3 s = {peak:.3g} rad).")
-    return lines
-
-
-READINGS = """\
-## Readings and assumptions the numbers rest on
-
-Equation numbers are the paper's; `docs/equations.md` restates them, with every reading
-below under its anchor (R1-R24).
-
-Plant and study set-up
-- Coriolis matrix: the passivity-consistent form (docs/equations.md, R1); (53) as printed is
-  the FMU option `coriolisAsPrinted` (and the controllers' `coriolis_as_printed`); the
-  Section 5 sweep measures it.
-- Section 5 runs 20 s (the paper gives no final time): 12 s of faulty operation after 8 s.
-- The disturbance (56) is evaluated inside the arm FMU's integrator (its 100 Hz term is not
-  sampled by the 1 kHz controller); the fault (58) is the ActuatorFault FMU, its health held
-  over each communication step.
-- Indexes (66)-(67) over the samples with 3 s < t <= 20 s, computed on the controller's own
-  e, de, S and requested tau. S is each law's own sliding variable ((21) for the ISM laws,
-  (63) for ANFTSMC), so Es is not the same quantity across rows.
-- Rounding-level spread: every law and every sweep variant runs once as specified and once
-  with q(0) + 1e-12 rad; a law whose indexes move by more than 1 % runs again as an ensemble
-  (q(0) moved by a few spacings of doubles, seeded, `ensemble_members_*.csv`) and its indexes
-  are the median with the min-max range. A difference is called an effect only when it exceeds
-  the larger range of the two sides (`ensembles.csv`). The smooth laws agree with an independent
-  Python/solve_ivp loop to 1e-5 (tests/test_compare.py).
-- Controller states (e_s, mu_I, estimates, varpi, chi_hat) are integrated by forward Euler at
-  the sampling period, as a digital controller does; outputs at t_k use the states at t_k.
-
-Control laws
-- AFTC-ISM / RFTC-ISM: vartheta of (25) is not given: 1.0; the coupled tau1/tau2 of (26)-(27)
-  are solved exactly (scalar fixed point, `coupling: solve`; `delayed` is the option, the sweep
-  measures it); k0_hat(0) = k1_hat(0) = 0 (not given); RFTC-ISM's known bound k0 = 10 N.m,
-  k1 = 1 (not given; Table 2 has no RFTC-ISM row).
-- ANFTSMC: the printed a = 1.5 (Table 1) and a = 1.1 (Table 3) violate a > b = 5/3 of (63);
-  they are run as printed and the violation is recorded in `runs.json` (`controller_info`
-  warnings) and as the output `ab_condition` = 0. c_i_hat(0) = 0 (not given).
-- FIBC: phi2 read as -K2 z - K5 Sig^a(z) - K3 varpi - K6 Sig^a(varpi) (the printed one is
-  scrambled); (62) switches on |x1i| and carries the factor a; Delta = varsigma = 0.05 (not given).
-- The nominal model (m1 = 0.4, m2 = 1.2 kg in Section 5) is each controller's own parameter set;
-  no controller reads the plant.
-- PD (not in the paper): computed torque on the nominal model, Kp = 100, Kd = 14.1 from
-  `control.lqr` on the double-integrator error dynamics (Q = diag(1e4, 0), R = 1).
-
-Section 6 (a simulated experiment: no robot is at hand)
-- Horizontal SCARA, g = 0; m1 = 6 kg, m2 = 4 kg, l1 = 0.4 m, l2 = 0.3 m; joint-side inertias
-  J1 = J2 = 5 kg.m2 so that the paper's own bound (12) with Table 3's gb1 = 0.09, gb2 = 0.2
-  holds (smallest eigenvalue of M(q) in [5.1, 5.4] kg.m2). A catalogue SCARA of this size has a
-  far smaller inertia; the paper's bounds, not a data sheet, fix this choice.
-- Harmonic drives 1:80 and 1:50, torque limits 51.2 / 16 N.m, viscous friction 1.0 / 0.5
-  N.m.s/rad, Coulomb friction 2.0 / 0.8 N.m (HarmonicDrive FMU, no lag). The fault (58) acts
-  on the request before the drive (ActuatorFault -> HarmonicDrive -> arm).
-- Encoders: 10000 counts per motor revolution (2500 lines x 4) through the drive; velocity by
-  backward difference at 2 ms (EncoderSensor, no filter).
-- Reference (68) read as q_ref = [-(pi/4) sin(0.5 t + pi/2), (pi/4) sin(0.5 t + pi/2)];
-  q(0) = [0, 0], so e(0) = [pi/4, -pi/4]. No external disturbance. 2 ms sampling, 20 s.
-- The nominal model of the model-based controllers (FIBC, ANFTSMC, PD, and eta of the ISM laws)
-  has 0.8 times the link masses, as in Section 5. RFTC-ISM uses the AFTC-ISM row of Table 3.
-- Table 4 states no units; ours are rad and N.m of the requested joint torque.
-"""
-
-
-def _by_label(runs, label):
-    return next((r for r in runs if r.label == label), None)
-
-
-def _row(rows, key, value):
-    """The first table row whose ``key`` is ``value``."""
-    return next((r for r in rows if r.get(key) == value), None)
-
-
-def findings(results: dict) -> list[str]:
-    """The report's conclusions, each sentence built from the measured numbers."""
-    return (["## Findings", ""] + results["ensemble_sentences"] + findings_section5(results)
-            + findings_section6(results) + [""])
-
-
-def findings_section5(results: dict) -> list[str]:
-    """Section 5: tracking, Table 2's ranking, where the torque goes, the fault."""
-    s5 = results["section5"]
-    lines = []
-    tracking5 = [r.label for r in s5 if r.tracks]
-    lines.append(f"- Section 5: {len(tracking5)} of {len(s5)} controllers track "
-                 f"({', '.join(tracking5)}); no divergence, torques finite." if len(tracking5) == len(s5) else
-                 f"- Section 5: only {', '.join(tracking5) or 'none'} track; "
-                 f"{', '.join(r.label for r in s5 if not r.tracks)} lose tracking.")
-    holds = {row["index"]: row["AFTC-ISM best"] for row in results["rank2"]}
-    lines.append("- Table 2's ranking (AFTC-ISM best among the paper's three): "
-                 + ", ".join(f"{k}: {'holds' if v == 'yes' else 'does not hold'}" for k, v in holds.items()) + ".")
-    aftc, split = _by_label(s5, "AFTC-ISM"), {r["controller"]: r for r in results["split5"]}
-    sweep = {r["variant"]: r for r in results["sweep5"]}
-    if aftc is not None and "AFTC-ISM" in split:
-        smooth_key = next(k for k in split["AFTC-ISM"] if k.startswith("Etau of"))
-        others = [lab for lab in ("FIBC", "ANFTSMC") if lab in split]
-        smooth = [split[lab][smooth_key] for lab in ["AFTC-ISM"] + others]
-        same = max(smooth) <= 1.05 * min(smooth)
-        lines.append(
-            f"- Torque: AFTC-ISM's Etau is {split['AFTC-ISM']['Etau (N.m)']:.3g} N.m against "
-            + ", ".join(f"{lab} {split[lab]['Etau (N.m)']:.3g}" for lab in others)
-            + f". Averaged over 10 ms the torques are {split['AFTC-ISM'][smooth_key]:.3g} (AFTC-ISM), "
-            + ", ".join(f"{split[lab][smooth_key]:.3g} ({lab})" for lab in others) + " N.m"
-            + (": within 5 % of each other, so the slow torque the task needs is the same and "
-               if same else ": they differ by more than 5 %; ")
-            + f"the sample-rate switching of b(S) is {split['AFTC-ISM']['switching share of Etau^2 (%)']:.0f} % "
-            f"of AFTC-ISM's Etau^2, carried by tau1 (RMS {split['AFTC-ISM']['RMS tau1 (N.m)']:.3g} N.m) and "
-            f"tau2 (RMS {split['AFTC-ISM']['RMS tau2 (N.m)']:.3g} N.m).")
-        g1 = sweep.get("gamma0=1 (no tau2)")
-        open_keys = ("Table 1 as specified", "coupling=delayed", "vartheta=0.1", "vartheta=10")
-        open_choices = [sweep[k] for k in open_keys if k in sweep]
-        lo = min(r.get("Etau min", r["Etau"]) for r in open_choices)
-        hi = max(r.get("Etau max", r["Etau"]) for r in open_choices)
-        inside = lo <= PUBLISHED["table2"]["AFTC-ISM"]["Etau"] <= hi
-        if g1:
-            lines.append(
-                f"- The sweep measures where that torque comes from: without tau2 (gamma0 = 1, i.e. no "
-                f"fault margin, an ablation) Etau falls to {g1['Etau']:.3g} N.m. Over the choices the paper "
-                f"leaves open (vartheta in 0.1..10, solved or delayed coupling; every ensemble member) Etau spans "
-                f"{lo:.3g}..{hi:.3g} N.m, so the published 19.78 N.m is "
-                + ("inside that range." if inside else "outside that range: no open choice alone explains it."))
-        ep_ratio = _row(results["table2"], "controller", "AFTC-ISM")["Ep"] / PUBLISHED["table2"]["AFTC-ISM"]["Ep"]
-        t5 = sweep.get("T=5 ms")
-        if "Coriolis (53) as printed" in sweep:
-            lines.append(spread_report.coriolis_sentence(results["study5"].samples))
-        lines.append(spread_report.sweep_effects_sentence(results["sweep5"]))
-        ep = _row(results["table2"], "controller", "AFTC-ISM")["Ep"]
-        lines.append(
-            f"- Position error: our AFTC-ISM Ep ({ep:.3g} rad, median) is "
-            + (f"{1 / ep_ratio:.3g} times smaller than" if ep_ratio < 1 else f"{ep_ratio:.3g} times")
-            + " the published 1.7e-3 rad"
-            + ((f"; sampling at 5 ms still gives only {t5['Ep']:.2g} rad, so the sampling period does not "
-                "explain the published value" if t5["Ep"] < PUBLISHED["table2"]["AFTC-ISM"]["Ep"] else
-                f"; sampling at 5 ms gives {t5['Ep']:.2g} rad") if t5 else "")
-            + ". The paper's own text (steady-state errors of about 5e-3 and 10e-3 rad per joint) is "
-            "larger again than its Table 2 Ep; we do not reproduce either magnitude.")
-    if aftc is not None and aftc.S is not None:
-        late = window_mask(aftc.t, TRANSIENT)
-        peak = np.max(np.abs(aftc.S[late]), axis=0)
-        lines.append(f"- AFTC-ISM's sliding variable (21) starts at 0 and stays within {peak[0]:.2g} / {peak[1]:.2g} rad/s "
-                     "(joints 1 / 2, t > 3 s); the paper states about 1e-3 and 4e-3.")
-    lines.append(spread_report.fault_step_sentence(results["fault_step5"]))
-    if aftc is not None:
-        count = int(np.count_nonzero(window_mask(aftc.t, *aftc.window)))
-        lines.append(f"- The index window: the {count} samples with {aftc.window[0]:g} s < t <= {aftc.window[1]:g} s "
-                     "(t = 3 s excluded, t = 20 s included), the one rule `cosim.engine.signals.window_mask` "
-                     "that (66)-(67) use as docs/equations.md (R17) reads them.")
-    fault = results["fault5"]
-    for label in ("AFTC-ISM",) + tuple(lab for lab in ("FIBC", "ANFTSMC", "RFTC-ISM", "PD (computed torque)")):
-        rows = [r for r in fault if r["controller"] == label]
-        if len(rows) == 2:
-            lines.append(f"- Fault at 8 s, {label}: RMS error after / before = "
-                         f"{rows[0]['RMS after / before']:.3g} (joint 1), {rows[1]['RMS after / before']:.3g} "
-                         f"(joint 2); peak after {rows[0]['peak after (rad)']:.2g} / {rows[1]['peak after (rad)']:.2g} rad.")
-    return lines
-
-
-def findings_section6(results: dict) -> list[str]:
-    """Section 6: tracking with the drive limits, the ablation, saturation, Table 4's units."""
-    s6 = results["section6"]
-    lines = []
-    tracking6 = [r.label for r in s6 if r.tracks]
-    lost6 = [r.label for r in s6 if not r.tracks]
-    lines.append(f"- Section 6 (drive limits active): {', '.join(tracking6) or 'none'} track"
-                 + (f"; {', '.join(lost6)} lose tracking." if lost6 else "."))
-    ab = {r["variant"]: r for r in results["ablation6"]}
-    if "as specified" in ab and ab["as specified"]["tracks"] == "no":
-        fixes = [k for k, r in ab.items() if r["tracks"] == "yes"]
-        spec = ab["as specified"]
-        lines.append(
-            "- The ablation locates AFTC-ISM's Section 6 failure. It tracks in these variants: "
-            + ("; ".join(fixes) if fixes else "none") + ". As specified (q(0) = 0, so e(0) = [pi/4, -pi/4]) "
-            f"its request is over the limits on {spec['saturated j1 (%)']:.3g} / {spec['saturated j2 (%)']:.3g} % "
-            "of the samples, S cannot be held at 0 and the adaptive law (47) winds up "
-            f"(k0_hat at 20 s: {spec['k0_hat at stop (N.m)']:.3g} N.m).")
-        nl2, nl1 = ab.get("no torque limits"), ab.get("1 ms sampling, no torque limits")
-        if nl2 and nl1:
-            verdict = {"yes": "track", "no": "do not track"}
-            lines.append(f"- Without torque limits the Table 3 gains {verdict[nl2['tracks']]} at 2 ms sampling "
-                         f"and {verdict[nl1['tracks']]} at 1 ms.")
-            fine = ab.get("no torque limits, fine encoder (1e12 counts/rev)")
-            smooth = ab.get("no torque limits, no friction")
-            if fine and smooth:
-                does = {"yes": "tracks", "no": "does not track"}
-                lines.append(
-                    f"- Without limits, with a 1e12-count encoder AFTC-ISM {does[fine['tracks']]} at 2 ms, "
-                    f"and with a drive without friction it {does[smooth['tracks']]}: at 2 ms the encoder and "
-                    "friction do not decide it, the sampling period does. " + ism_gain_note())
-    lines.append("- Where Section 6 works (`section6_map.*`, campaign `scenarios/campaigns/section6_map.yaml`: "
-                 "sampling period x joint-side inertia across the band (12) allows x torque limits x "
-                 "initial error; tracks = Ep < 1e-2 rad over 3 s < t <= 20 s and |e_i| < 0.5 rad after 3 s):")
-    lines += results["map_sentences"]
-    sat = results["saturation6"]
-    if sat:
-        lines.append("- Saturation (share of samples with the request over the limit, joint 1 / joint 2): "
-                     + "; ".join(f"{lab} {a['saturated, all samples (%)']:.3g} / {b['saturated, all samples (%)']:.3g} %"
-                                 for lab, a, b in ((r1["controller"], r1, r2) for r1, r2 in zip(sat[::2], sat[1::2]))) + ".")
-    an = _by_label(s6, "ANFTSMC")
-    if an is not None:
-        lines.append(
-            f"- Table 4's Etau of 1-3 (units not stated) is hard to reconcile with a joint torque: our "
-            f"ANFTSMC requests Etau = {an.indexes.get('Etau', math.nan):.3g} N.m, its switching gain "
-            "eta = 50 acting through M0(q), whose size the paper's own bounds gb1, gb2 fix at several "
-            "kg.m2.")
-    return lines
-
-
-def readme(results: dict, wall: float) -> str:
-    """The text of ``reports/paper/README.md``."""
-    s5, s6 = results["section5"], results["section6"]
-    lines = ["# The AFTC-ISM paper, rerun", "",
-             f"Produced by `python -m cosim.aftc.paper` (`make paper`) in {wall:.0f} s "
-             f"({results['timing']['campaign runs']} campaign runs on Dask in "
-             f"{results['timing']['campaigns on Dask (s)']:.0f} s, alongside the runs with recorded signals "
-             f"and the figures, {results['timing']['runs with signals, here (s)']:.0f} s). Every number below "
-             "is computed by that run; the CSV files hold them at full precision.", ""]
-    lines += findings(results)
-    lines += [READINGS, "## Rounding-level spread", "",
-              "The largest relative change of each index under a 1e-12 rad change of q(0), and the laws "
-              "that therefore ran as ensembles (`ensembles.*`):", "", records_markdown(results["ensembles"]),
-              "## Section 5: simulation study (Table 2)", "",
-              "Our indexes next to the published Table 2 (`table2.csv`, `table2.md`); for an ensemble the "
-              "index is the median and min / max the range, otherwise the run as specified and the range "
-              "it spans with the 1e-12 rad perturbed run:", "",
-             records_markdown(results["table2"]), "Index by index:", ""]
-    lines += index_sentences(s5, "table2")
-    lines += ["", "The paper's ranking among its three controllers:", "", records_markdown(results["rank2"])]
-    lines += ["Why the torque index differs: Etau split into its slow part (the torque averaged over "
-              "10 ms) and the sample-rate switching of b(S), and the ISM parts (24) "
-              "(`section5_torque_split.*`):", "", records_markdown(results["split5"]),
-              "AFTC-ISM in Section 5 with one option the paper leaves open changed at a time, Table 1 "
-              "gains unchanged (`section5_sweep.*`); `difference` is the change of the median against "
-              "Table 1 as specified, an effect when it exceeds the larger min-max range:", "",
-              records_markdown(results["sweep5"]),
-              "The fault's gain held over the 1 ms step against a 0.1 ms communication step for the fault "
-              "and the arm (`section5_fault_step.*`):", "", records_markdown(results["fault_step5"]),
-              "## Response to the fault at 8 s", "",
-              "Position error before (3 s < t <= 8 s) and after (8 s < t <= 20 s) the fault, per joint "
-              "(`section5_fault.*`):", "", records_markdown(results["fault5"]),
-              "## Section 6: simulated SCARA experiment (Table 4)", "",
-              "Our indexes next to the published Table 4 (`table4.csv`, `table4.md`):", "",
-              records_markdown(results["table4"])]
-    lines += _section6_controller_verdicts(s6)
-    lines += ["", "Index by index:", ""] + index_sentences(s6, "table4")
-    lines += ["", "The paper's ranking:", "", records_markdown(results["rank4"]),
-              "How often each controller's request exceeded the drive limits "
-              "(`section6_saturation.*`; the drive's `saturated` flag, i.e. the request after the "
-              "fault's gain over the limit; `peak request` is the controller's own):", "",
-              records_markdown(results["saturation6"]),
-              "AFTC-ISM in Section 6 with one assumption of the simulated experiment changed at a "
-              "time (`section6_ablation.*`):", "", records_markdown(results["ablation6"]),
-              "Position error before and after the fault (`section6_fault.*`):", "",
-              records_markdown(results["fault6"]),
-              "## Where Section 6 works: the map", "",
-              "`section6_map.png` and `section6_map.csv`, from the campaign "
-              "`scenarios/campaigns/section6_map.yaml` run on Dask:", ""] + results["map_sentences"] + [
-              "", records_markdown(results["map6"]),
-              "## Figures", "",
-              "- `section5_positions.png` (Fig. 1), `section5_sliding.png` (Fig. 2), "
-              "`section5_position_errors.png` (Fig. 3), `section5_velocity_errors.png` (Fig. 4), "
-              "`section5_torques.png` (Fig. 5): the paper's three controllers; the same with "
-              "RFTC-ISM and PD added: `section5_all_*.png`.",
-              "- `section6_positions.png` (Fig. 7), `section6_position_errors.png` (Fig. 8), "
-              "`section6_torques.png` (Fig. 9), with `section6_sliding.png` and "
-              "`section6_velocity_errors.png`; all controllers in `section6_all_*.png`.", ""]
-    return "\n".join(lines)
-
-
 def run_campaigns(scenarios: Path, out: Path, client, members: int, map_campaign: Path, seed: int = 2026):
     """On Dask: the ensembles of both studies (Section 5 with the sweep and the fault step) and the map."""
     from cosim.verify.campaign import load_campaign
@@ -506,9 +203,11 @@ def run_campaigns(scenarios: Path, out: Path, client, members: int, map_campaign
                            members, seed)
         study6 = run_study([spread_report.Variant(f.stem, f) for f in files6], START6, folder, "section6",
                            client, members, seed)
+        starts6 = run_study(starts.variants(files6), START6, folder, "section6_starts", client,
+                            min(members, starts.MEMBERS), seed, choose=starts.choose_ensembles)
         table = map_rows(map_runs.result(), campaign)
-    return {"study5": study5, "study6": study6, "map6": table, "files5": files5, "files6": files6,
-            "wall": time.perf_counter() - started}
+    return {"study5": study5, "study6": study6, "starts6": starts6, "map6": table, "files5": files5,
+            "files6": files6, "wall": time.perf_counter() - started}
 
 
 START5, START6 = (1.0, 1.0), (0.0, 0.0)
@@ -542,6 +241,7 @@ def build_report(out: Path, scenarios: Path = Path("scenarios"), members: int = 
             for runs, prefix in ((s5, "section5_"), (s6, "section6_")):
                 study_figures([r for r in runs if r.label in PAPER_CONTROLLERS], out, prefix)
             ablation6 = variants(scenarios / "section6" / "aftc_ism.yaml", ABLATION6)
+            feasible = feasible_runs(scenarios / "section6")
             local = time.perf_counter() - started
             done = campaigns.result()
     finally:
@@ -563,8 +263,10 @@ def build_report(out: Path, scenarios: Path = Path("scenarios"), members: int = 
         "map6": done["map6"], "map_sentences": map_sentences(done["map6"]) + map_summary(done["map6"]),
         "timing": {"runs with signals, here (s)": local, "campaigns on Dask (s)": done["wall"],
                    "campaign runs": sum(len(st.shift_rows) + len(st.member_rows)
-                                        for st in (done["study5"], done["study6"])) + len(done["map6"])},
+                                        for st in (done["study5"], done["study6"], done["starts6"]))
+                                    + len(done["map6"])},
     }
+    results.update(starts_results(out, scenarios / "section6", s5, s6, feasible, done))
     results["rank2"] = ranking(_with_centres(s5, samples5), "table2")
     results["rank4"] = ranking(_with_centres(s6, samples6), "table4")
     for stem, key in (("table2", "table2"), ("table4", "table4"), ("section5_torque_split", "split5"),
@@ -577,6 +279,30 @@ def build_report(out: Path, scenarios: Path = Path("scenarios"), members: int = 
         write_table(study.member_table(), out, f"ensemble_members_{section}")
     map_figure(done["map6"], out / "section6_map.png")
     return results
+
+
+def feasible_runs(folder: Path) -> list:
+    """The paper's three laws in Section 6 from the blended start Tb = FEASIBLE_TB, with signals."""
+    tb = starts.FEASIBLE_TB
+    return [run_scenario(folder / f"{law}.yaml", [f"{starts.REF}blend_from=[0.0, 0.0]", f"{starts.REF}blend_time={tb}"],
+                         name=f"{law}: blend Tb={tb:g}") for law in ("aftc_ism", "anftsmc", "fibc")]
+
+
+def starts_results(out: Path, folder: Path, s5, s6, feasible, done) -> dict:
+    """The starts study's records (:mod:`cosim.aftc.starts`), written by :mod:`cosim.aftc.render`."""
+    from cosim.engine.scenario import load
+
+    printed = _by_label(s6, "AFTC-ISM")
+    spec = load(folder / "aftc_ism.yaml").components
+    drive = spec["drive"].parameters
+    mechanism = starts.mechanism(printed, spec["controller"].parameters, spec["arm"].parameters)
+    records = starts.start_records(done["study6"], done["starts6"])
+    ranks = starts.rank_records(done["starts6"])
+    units, verdicts = starts.unit_records(feasible, drive.get("ratio", [80.0, 50.0]))
+    window = starts.window_records(s5)
+    render.write_tables(out, records, ranks, units, verdicts, window)
+    render.figures(out, printed, window)
+    return {"starts_section": render.report_section(mechanism, records, ranks, verdicts, window)}
 
 
 def _with_centres(runs, samples):
