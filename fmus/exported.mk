@@ -23,8 +23,10 @@ fmus test: exported
 
 # Built by zig for the platforms of the C FMUs (Makefile): FMI 2.0 linux64, win64 and darwin64
 # (universal), FMI 3.0 every folder of PLATFORMS3.
-# clang, unlike gcc, warns about an unused static inline function of a .c file (model.c has one).
-EXP_ZIG_FLAGS := $(EXP_CFLAGS) -Wno-unused-function -ffp-contract=off -s
+# clang, unlike gcc, warns about an unused static inline function of a .c file (model.c has one),
+# and about the standard FMI 3.0 header's `()` callback types, which sources/ carries beside
+# the model (so they are not system headers there).
+EXP_ZIG_FLAGS := $(EXP_CFLAGS) -Wno-unused-function -Wno-strict-prototypes -ffp-contract=off -s
 EXP_FMI2     := x86_64-linux x86_64-windows x86_64-darwin aarch64-darwin
 exp_link      = $(if $(findstring windows,$(1)),-Wl$(comma)--out-implib$(comma)$(2).lib,$(if $(findstring darwin,$(1)),-Wl$(comma)-install_name$(comma)@rpath/$$id.dylib))
 comma := ,
