@@ -15,7 +15,7 @@ from cosim.aftc.paper_data import PUBLISHED, RANKINGS, READINGS
 
 
 def test_every_reading_heading_of_the_equations_page_is_in_the_data_file_and_back():
-    text = (ROOT / "docs" / "equations.md").read_text()
+    text = (ROOT / "docs/equations.md").read_text()
     headings = re.findall(r"^### (R\d+)\. (.+)$", text, flags=re.M)
     assert headings, "docs/equations.md should title its readings '### Rn. title'"
     assert [h[0] for h in headings] == list(READINGS), "the same readings in the same order"

@@ -337,7 +337,7 @@ def main(argv=None) -> int:
         print(f"error: --members: {err}", file=sys.stderr)
         return 2
     try:
-        claim = claim_folder(args.out, kind="paper")
+        claim = claim_folder(args.out, kind="study")
     except ScenarioError as err:
         return exit_code(err)
     with claim:

@@ -2,7 +2,7 @@
 file written or removed outside it.
 
 A command that writes into a folder (``cosim run``, ``sweep``, ``report``, ``verify``,
-``compare``, the paper) first claims it with :func:`claim_folder`:
+``compare``, a study's report) first claims it with :func:`claim_folder`:
 
 1. the folder is created; an empty ``--out`` (the current folder) and a ``--out`` that is a
    symbolic link are refused: results are written into the folder named, never through a link
@@ -12,7 +12,7 @@ A command that writes into a folder (``cosim run``, ``sweep``, ``report``, ``ver
    symbolic link; the file holds the holder's pid, host, command and the folder's kind, so a
    second command into the folder is refused with one line naming it;
 3. the folder belongs to one kind of command (:data:`KINDS`: ``run``; ``campaign`` for
-   ``sweep`` and ``report``; ``verify``; ``compare``; ``paper``), the kind the lock file names
+   ``sweep`` and ``report``; ``verify``; ``compare``; ``study``), the kind the lock file names
    (or, in a folder written before kinds were kept, the one its files show); a command of
    another kind is refused;
 4. a real write probe: a small file is created (never through an existing file or link),
@@ -56,7 +56,7 @@ LOCK_NAME = ".cosim.lock"
 """The lock file of a claimed folder (left in place: it is only a lock while held)."""
 
 KINDS = {"run": "cosim run", "campaign": "cosim sweep and cosim report", "verify": "cosim verify",
-         "compare": "cosim compare", "paper": "the paper's report"}
+         "compare": "cosim compare", "study": "a study's report"}
 """The kinds of output folder, and the commands that write each."""
 
 SHOWN_BY = (("campaign.sqlite", "campaign"), ("timeseries.csv", "run"))

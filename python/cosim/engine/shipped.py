@@ -141,9 +141,9 @@ def name_fmus(text: str, scenario_folder: Path, fmus: Path) -> str:
     Examples
     --------
     >>> from pathlib import Path
-    >>> name_fmus("fmu: ../fmus/dist/fmi3/Arm.fmu  # the arm", Path("/r/scenarios"),
+    >>> name_fmus("fmu: ../fmus/dist/fmi3/Plant.fmu  # the plant", Path("/r/scenarios"),
     ...           Path("/r/fmus/dist"))
-    'fmu: fmi3/Arm  # the arm'
+    'fmu: fmi3/Plant  # the plant'
     """
     top = fmus.resolve()
 

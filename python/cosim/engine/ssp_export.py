@@ -75,7 +75,7 @@ def require_fmus(scenario, path, why: str) -> None:
 
 def _as_parameters(fmu) -> list[tuple[str, object]]:
     """The FMU's settings, each start value of an output the FMU keeps as one value with a
-    parameter (the arm's q and q0, as Modelica's ``q(start = q0)``) given as that parameter:
+    parameter (``x`` and ``x0``, as Modelica's ``x(start = x0)``) given as that parameter:
     libcosim applies no start value of an output.
 
     The link is what the FMU does: with each such output set to a value of its own before

@@ -248,15 +248,16 @@ class _Reader:
     def components(self, system) -> dict:
         """Instance name -> {fmu, period, parameters, start}."""
         elements = system.findall(f"{qname(SSD, 'Elements')}/{qname(SSD, 'Component')}")
-        self.bound = self.system_values(system, {e.get("name") for e in elements})
-        out = {}
+        names = set()
         for element in elements:
             name = element.get("name")
             if not name:
                 self.refuse(element, "has no name (the attribute name is required)")
-            if name in out:
+            if name in names:
                 self.refuse(element, "is given twice")
-            out[name] = self.component(element)
+            names.add(name)
+        self.bound = self.system_values(system, names)
+        out = {element.get("name"): self.component(element) for element in elements}
         if not out:
             self.refuse(system, "has no components")
         return out
