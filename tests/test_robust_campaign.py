@@ -32,6 +32,8 @@ from cosim.verify.shipping import cached_fmu, fmu_cache, store_fmu
 from cosim.verify.store import CampaignTable
 from cosim.verify.sweep import run_campaign
 
+pytestmark = pytest.mark.slow
+
 SHA = hashlib.sha256(FMU_BYTES).hexdigest()
 TESTS = Path(__file__).resolve().parent
 

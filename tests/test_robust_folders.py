@@ -26,6 +26,8 @@ from cosim.engine.errors import ScenarioError
 from cosim.engine.outfolder import claim_folder
 from cosim.verify.store import CampaignTable
 
+pytestmark = pytest.mark.slow
+
 CHAIN = ROOT / "scenarios" / "chain_fmu.yaml"
 SHORT = ("--set", "time.stop=0.05", "--no-progress")
 

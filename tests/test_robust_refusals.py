@@ -23,6 +23,8 @@ from fmpy import read_model_description
 from conftest import ROOT, fmu_file
 from support.robust_helpers import cosim, environment, one_line
 
+pytestmark = pytest.mark.slow
+
 CHAIN = ROOT / "scenarios" / "chain_fmu.yaml"
 
 

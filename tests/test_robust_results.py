@@ -23,6 +23,8 @@ from support.robust_helpers import (cosim, environment, gated_scenario, leftover
 
 from cosim import cli
 
+pytestmark = pytest.mark.slow
+
 
 def rows(path):
     """The CSV's header and data rows."""

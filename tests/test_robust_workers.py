@@ -34,6 +34,8 @@ from cosim.verify.runs import execute_run, run_scenario_document
 from cosim.verify.shipping import FmuShipment, prepare_variants
 from cosim.verify.store import DETERMINISTIC, CampaignTable
 
+pytestmark = pytest.mark.slow
+
 COSIM = ROOT / ".venv" / "bin" / "cosim"
 
 CRASHER = '''

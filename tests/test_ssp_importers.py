@@ -36,6 +36,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from conftest import ROOT  # noqa: E402
 
+pytestmark = pytest.mark.fmu_tools
+
 SCENARIOS = ["chain_fmu.yaml"] + [f"section5_fmu/{law}.yaml"
                                   for law in ("pd", "aftc_ism", "rftc_ism", "anftsmc", "fibc")]
 WATCHED = ["arm.q[1]", "arm.q[2]"]
