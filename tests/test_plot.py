@@ -52,8 +52,8 @@ def test_the_csv_reads_back_as_python_reads_its_text(runs):
 
 
 def test_the_fault_onset_mark_is_the_fault_fmus_onset(runs):
-    assert read_results(runs[0]).summary["marks"] == {"fault onset": tonset_start()}
-    assert read_results(runs[1]).summary["marks"] == {"fault onset": 5.0}
+    assert read_results(runs[0]).summary["marks"] == [{"label": "fault onset", "time": tonset_start()}]
+    assert read_results(runs[1]).summary["marks"] == [{"label": "fault onset", "time": 5.0}]
 
 
 def svg_texts(path) -> list[str]:

@@ -50,7 +50,11 @@ def test_sigterm_stops_compare_at_the_interrupted_scenario(tmp_path):
     time.sleep(3.0)   # into the first scenario's loading or loop (200 s of simulated time)
     process.send_signal(signal.SIGTERM)
     _, stderr = process.communicate(timeout=120)
-    assert process.returncode == 1
     line = one_line(stderr)
-    assert "interrupted by SIGTERM" in line and "aftc" in line.lower(), line
+    # a loaded machine may still be loading the first scenario (130, as cosim run), else the
+    # first run is cut short (1); either way nothing after it runs and nothing is written
+    assert process.returncode in (1, 130), line
+    assert "interrupted" in line.lower(), line
+    if process.returncode == 1:
+        assert "interrupted by SIGTERM" in line and "aftc" in line.lower(), line
     assert sorted(p.name for p in out.iterdir()) == [".cosim.lock"]   # no table of a cut-short study

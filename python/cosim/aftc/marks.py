@@ -28,6 +28,8 @@ def fault_onset(recording) -> float | None:
 
 
 def marks(recording) -> dict:
-    """``{"marks": {"fault onset": t}}`` when the recording shows the fault, else {}."""
+    """``{"marks": [{"label": "fault onset", "time": t}]}`` when the recording shows the
+    fault, else {}. A list of instants, not a mapping of names to numbers: marks are not a
+    run's figures (:func:`cosim.verify.requirements.figures`)."""
     onset = fault_onset(recording)
-    return {} if onset is None else {"marks": {"fault onset": onset}}
+    return {} if onset is None else {"marks": [{"label": "fault onset", "time": onset}]}

@@ -7,7 +7,7 @@ The study behind ``section6_starts.*``, ``section6_starts_ranking.*``, ``section
 - :func:`mechanism`: why AFTC-ISM diverges as printed: the first sample's request against the
   drive limits, S's growth measured against beta Sig^g2(alpha F(e(0))) (the rate S leaves 0 at
   when the clamped torque cannot move the arm), and the deceleration that staying on mu' = 0
-  needs (alpha^2 r |e|^(2r-1)) against what the drives give (tauMax_i / M_ii(0)).
+  needs (``alpha^2 r |e|^(2r-1)``) against what the drives give (tauMax_i / M_ii(0)).
 - :func:`variants`: every law (the five scenarios of ``scenarios/section6/``) with the
   saturation readings R25-R27 (the ISM laws) and the blended start R28 with Tb in
   :data:`BLEND_TIMES`; they run as one Dask campaign (:func:`cosim.aftc.ensembles.run_study`),

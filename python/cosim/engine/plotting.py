@@ -5,7 +5,7 @@ A signal's group is its variable name without the element index and without a tr
 ``filter.y[2]`` in group ``y``). Each panel's vertical axis names the group and its
 units; each run's lines share one line style and carry the run's label in the legend. From
 each run's ``summary.json``: a field ``NAME_window: [from, to]`` is shaded, and each entry
-``label: t`` of ``marks`` (which a section's plug-in may write) is a dashed vertical line.
+each ``{label, time}`` of ``marks`` (which a section's plug-in may write) is a dashed vertical line.
 """
 
 from __future__ import annotations
@@ -68,7 +68,8 @@ def marks_of(runs) -> tuple[list[tuple[str, float, float]], list[tuple[str, floa
                 item = (key.replace("_", " "), float(value[0]), float(value[1]))
                 if item not in windows:
                     windows.append(item)
-        for label, t in (run.summary.get("marks") or {}).items():
+        for mark in run.summary.get("marks") or []:
+            label, t = mark.get("label"), mark.get("time")
             if isinstance(t, (int, float)) and (label, float(t)) not in instants:
                 instants.append((label, float(t)))
     return windows, instants
