@@ -53,7 +53,7 @@ from cosim.engine.yamlfile import read_mapping, validate
 from cosim.engine.errors import ScenarioError
 from cosim.engine.keypaths import PathError, split_path
 
-from .requirements import KINDS, Requirement
+from .requirement_kinds import KINDS, Requirement
 
 DISTRIBUTIONS = ("uniform", "normal", "choice", "relative")
 """The ``distribution`` values of a Monte Carlo entry."""

@@ -19,7 +19,8 @@ from cosim.engine.scenario import load_document
 from cosim.engine.tables import cell, markdown_table, text_table
 
 from .junit import junit_xml
-from .requirements import Evaluation, evaluate_all, parse_requirements
+from .requirement_base import Evaluation
+from .requirements import evaluate_all, parse_requirements
 from .runs import run_scenario_document
 
 
