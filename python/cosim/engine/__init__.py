@@ -14,7 +14,8 @@ application adds (named sources, scenario sections) reaches it through entry poi
   :mod:`~cosim.engine.fmu3`), :mod:`~cosim.engine.python_component`,
   :mod:`~cosim.engine.component`: the components; :mod:`~cosim.engine.fmu_archive`, the FMU
   files; :mod:`~cosim.engine.settings`, their parameter and start values;
-- :mod:`~cosim.engine.ssp_read`, :mod:`~cosim.engine.ssp_export`: SSP archives in and out;
+- :mod:`~cosim.engine.ssp_read`, :mod:`~cosim.engine.ssp_export`: SSP archives in and out,
+  with the format's names in :mod:`~cosim.engine.ssp_names`;
 - :mod:`~cosim.engine.output`, :mod:`~cosim.engine.tables`, :mod:`~cosim.engine.signals`:
   results, tables, windows.
 """

@@ -33,7 +33,7 @@ from .build import build
 from .errors import ScenarioError
 from .run import read
 from .scenario import parse
-from .ssp_read import (
+from .ssp_names import (
     COSIM, COSIM_TYPE, FMU_TYPE, KINDS, OSP, OSP_TYPE, SSC, SSD, SSD_NAME, SSV, TYPES, WRITTEN,
     qname, xml_value,
 )
