@@ -20,6 +20,10 @@ from pathlib import Path
 import yaml
 
 DATA_FILE = Path(__file__).with_name("paper_data.yaml")
+"""``paper_data.yaml`` beside this module: the published values and the readings.
+
+:meta hide-value:
+"""
 
 
 @dataclass(frozen=True)
@@ -44,10 +48,10 @@ class Assumption:
     text: str
 
 
-def load(path: Path = DATA_FILE) -> tuple[dict, dict, dict, dict]:
+def load(path: Path | None = None) -> tuple[dict, dict, dict, dict]:
     """(published values by table and law, rankings by table and index, readings by id,
-    the report's assumptions by group)."""
-    document = yaml.safe_load(path.read_text())
+    the report's assumptions by group), from ``path`` (default :data:`DATA_FILE`)."""
+    document = yaml.safe_load((path or DATA_FILE).read_text())
     readings = {r["id"]: Reading(r["id"], r["title"], r.get("parameters", "")) for r in document["readings"]}
     rankings = {table: {index: tuple(order) for index, order in by_index.items()}
                 for table, by_index in document["rankings"].items()}
