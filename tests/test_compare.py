@@ -14,8 +14,8 @@ import pytest
 from support.closed_loop import simulate
 from support.study_helpers import make_run as _run
 from cosim.aftc.compare import (
-    PUBLISHED, fault_rows, index_rows, main_compare, published_table,
-    saturation_rows,
+    PUBLISHED, fault_records, index_rows, main_compare, published_table,
+    saturation_records,
 )
 from cosim.aftc.controllers import CONTROLLERS
 
@@ -37,12 +37,13 @@ def test_fault_statistics_are_peak_and_rms_of_each_window():
     t = np.arange(0, 20.0001, 1e-3)
     A = np.where(t <= 8.0, 0.01, 0.03)
     e = np.c_[A * np.sin(2 * np.pi * t), -A * np.sin(2 * np.pi * t)]
-    rows = fault_rows([_run(t=t, e=e)], onset=8.0)
-    for row in rows:
-        assert row["peak before (rad)"] == pytest.approx(0.01, rel=1e-4)
-        assert row["RMS before (rad)"] == pytest.approx(0.01 / math.sqrt(2), rel=1e-3)
-        assert row["peak after (rad)"] == pytest.approx(0.03, rel=1e-4)
-        assert row["RMS after / before"] == pytest.approx(3.0, rel=2e-3)
+    joints = fault_records([_run(t=t, e=e)], onset=8.0)
+    assert [f.joint for f in joints] == [1, 2]
+    for f in joints:
+        assert f.peak_before == pytest.approx(0.01, rel=1e-4)
+        assert f.rms_before == pytest.approx(0.01 / math.sqrt(2), rel=1e-3)
+        assert f.peak_after == pytest.approx(0.03, rel=1e-4)
+        assert f.ratio == pytest.approx(3.0, rel=2e-3)
 
 
 def test_saturation_counts_samples_and_episodes():
@@ -52,10 +53,10 @@ def test_saturation_counts_samples_and_episodes():
     for start in (100, 400, 700):
         flags[start:start + 100, 0] = 1.0
     tau = np.where(flags > 0, 60.0, 10.0)
-    rows = saturation_rows([_run(t=t, tau=tau, tau_max=(51.2, 16.0), saturated=flags)])
-    assert rows[0]["saturated, all samples (%)"] == pytest.approx(30.0)
-    assert rows[0]["episodes"] == 3 and rows[1]["episodes"] == 0
-    assert rows[0]["peak request (N.m)"] == 60.0
+    joints = saturation_records([_run(t=t, tau=tau, tau_max=(51.2, 16.0), saturated=flags)])
+    assert joints[0].all_samples == pytest.approx(30.0)
+    assert joints[0].episodes == 3 and joints[1].episodes == 0
+    assert joints[0].peak_request == 60.0
 
 
 def test_index_rows_put_the_published_table_2_next_to_ours():

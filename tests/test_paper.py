@@ -18,10 +18,10 @@ def test_ranking_says_whether_aftc_ism_is_best():
     runs = [_run("AFTC-ISM", indexes={"Ep": 1.0, "Ev": 1.0, "Es": 1.0, "Etau": 30.0}),
             _run("FIBC", indexes={"Ep": 2.0, "Ev": 3.0, "Etau": 20.0}),
             _run("ANFTSMC", indexes={"Ep": 3.0, "Ev": 2.0, "Es": 2.0, "Etau": 25.0})]
-    rows = {r["index"]: r for r in paper.ranking(runs, "table2")}
-    assert rows["Ep"]["AFTC-ISM best"] == "yes" and rows["Ep"]["ours (best first)"] == "AFTC-ISM < FIBC < ANFTSMC"
-    assert rows["Ev"]["ours (best first)"] == "AFTC-ISM < ANFTSMC < FIBC"
-    assert rows["Etau"]["AFTC-ISM best"] == "no"
+    ranks = {r.index: r for r in paper.ranking(runs, "table2")}
+    assert ranks["Ep"].aftc_best and ranks["Ep"].ours == ("AFTC-ISM", "FIBC", "ANFTSMC")
+    assert ranks["Ev"].ours == ("AFTC-ISM", "ANFTSMC", "FIBC")
+    assert ranks["Etau"].aftc_best is False
 
 
 def test_torque_split_separates_sample_rate_switching():
@@ -31,10 +31,10 @@ def test_torque_split_separates_sample_rate_switching():
     k = np.arange(len(t))
     c, a = 3.0, 4.0
     tau = np.c_[c + a * (-1.0) ** k, np.zeros(len(t))]
-    row = paper.torque_split_rows([_run("AFTC-ISM", tau=tau, t=t)])[0]
-    assert row["Etau (N.m)"] == pytest.approx(5.0, rel=1e-9)
-    assert row["Etau of 10 ms average (N.m)"] == pytest.approx(c, rel=1e-3)
-    assert row["switching share of Etau^2 (%)"] == pytest.approx(100 * a**2 / (a**2 + c**2), rel=1e-3)
+    split = paper.torque_split([_run("AFTC-ISM", tau=tau, t=t)])[0]
+    assert split.etau == pytest.approx(5.0, rel=1e-9)
+    assert split.etau_smooth == pytest.approx(c, rel=1e-3)
+    assert split.switching_share == pytest.approx(100 * a**2 / (a**2 + c**2), rel=1e-3)
 
 
 MEMBERS = 4

@@ -64,8 +64,7 @@ def test_grid_values_are_the_section6_scenario_ones():
 
 
 def _row(T, J, limits, start, tracks, ep=1e-3):
-    return {"law": "AFTC-ISM", "T (ms)": T, "J1 = J2 (kg.m2)": J, "torque limits": limits, "start": start,
-            "Ep (rad)": ep, "tracks": tracks}
+    return section6_map.MapPoint("AFTC-ISM", T, J, limits, start, Ep=ep, tracks=tracks)
 
 
 def test_sentences_say_where_a_constructed_map_tracks(tmp_path):
@@ -73,7 +72,7 @@ def test_sentences_say_where_a_constructed_map_tracks(tmp_path):
     for T in (1.0, 2.0):
         for J in (5.0, 10.0):
             for limits, start in section6_map.CONDITIONS:
-                tracks = "yes" if (limits == "off" and (T == 1.0 or J == 10.0)) else "no"
+                tracks = limits == "off" and (T == 1.0 or J == 10.0)
                 table.append(_row(T, J, limits, start, tracks))
     lines = section6_map.map_sentences(table)
     assert lines[0] == "- AFTC-ISM tracks at 6 of 16 points of the map."

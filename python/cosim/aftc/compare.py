@@ -32,10 +32,11 @@ import numpy as np
 
 from cosim.engine.outfolder import claim_folder, folder_argument
 from cosim.engine.errors import Interrupted, RunError, ScenarioError, exit_code
-from cosim.engine.output import write_atomic, write_figure
+from cosim.engine.output import write_atomic
 from cosim.engine.signals import window_mask
 from cosim.engine.tables import records_markdown, write_table
 
+from .figures import study_figures
 from .indexes import TRANSIENT
 from .paper_data import PUBLISHED  # Tables 2 and 4 (paper_data.yaml)
 
@@ -46,9 +47,6 @@ TABLE_INDEXES = {"table2": ("Ep", "Ev", "Es", "Etau"), "table4": ("Ep", "Etau", 
 LABELS = {"AftcIsm": "AFTC-ISM", "RftcIsm": "RFTC-ISM", "Anftsmc": "ANFTSMC", "Fibc": "FIBC",
           "ComputedTorquePd": "PD (computed torque)"}
 """Row labels by controller class, as the paper names them."""
-
-S_UNITS = {"AftcIsm": "rad/s", "RftcIsm": "rad/s", "Anftsmc": "rad"}
-"""Unit of each law's sliding variable: (21) for the ISM laws, (63) for ANFTSMC."""
 
 LOST_TRACKING = 0.5
 """rad: a run whose |e_i| exceeds this after the transient (t > 3 s) has lost tracking."""
@@ -252,21 +250,51 @@ def error_statistics(t, e, lo, hi) -> tuple[list[float], list[float]]:
     return list(np.max(np.abs(seg), axis=0)), list(np.sqrt(np.mean(seg * seg, axis=0)))
 
 
-def fault_rows(runs, onset: float = 8.0) -> list[dict]:
-    """Position error before (3 s, onset] and after (onset, stop] the fault, per joint."""
-    rows = []
+@dataclass(frozen=True)
+class FaultStats:
+    """One joint's position error before (3 s, onset] and after (onset, stop] the fault.
+
+    Attributes
+    ----------
+    law, scenario : str
+        Row label and scenario name of the run.
+    joint : int
+        1 or 2.
+    peak_before, rms_before, peak_after, rms_after : float
+        Peak |e_i| and RMS e_i in each window, rad.
+    """
+
+    law: str
+    scenario: str
+    joint: int
+    peak_before: float
+    rms_before: float
+    peak_after: float
+    rms_after: float
+
+    @property
+    def ratio(self) -> float | None:
+        """RMS after / before."""
+        return self.rms_after / self.rms_before if self.rms_before else None
+
+
+def fault_records(runs, onset: float = 8.0) -> list[FaultStats]:
+    """Position error before (3 s, onset] and after (onset, stop] the fault, per run and joint."""
+    records = []
     for run in runs:
-        stop = float(run.t[-1])
         peak_b, rms_b = error_statistics(run.t, run.e, TRANSIENT, onset)
-        peak_a, rms_a = error_statistics(run.t, run.e, onset, stop)
-        for j in range(2):
-            rows.append({
-                "controller": run.label, "scenario": run.name, "joint": j + 1,
-                "peak before (rad)": peak_b[j], "RMS before (rad)": rms_b[j],
-                "peak after (rad)": peak_a[j], "RMS after (rad)": rms_a[j],
-                "RMS after / before": rms_a[j] / rms_b[j] if rms_b[j] else None,
-            })
-    return rows
+        peak_a, rms_a = error_statistics(run.t, run.e, onset, float(run.t[-1]))
+        records += [FaultStats(run.label, run.name, j + 1, peak_b[j], rms_b[j], peak_a[j], rms_a[j])
+                    for j in range(2)]
+    return records
+
+
+def fault_rows(records) -> list[dict]:
+    """The display rows of ``fault.csv`` from :func:`fault_records`."""
+    return [{"controller": f.law, "scenario": f.scenario, "joint": f.joint,
+             "peak before (rad)": f.peak_before, "RMS before (rad)": f.rms_before,
+             "peak after (rad)": f.peak_after, "RMS after (rad)": f.rms_after,
+             "RMS after / before": f.ratio} for f in records]
 
 
 def _episodes(flags: np.ndarray) -> int:
@@ -275,9 +303,39 @@ def _episodes(flags: np.ndarray) -> int:
     return int(on[0]) + int(np.count_nonzero(on[1:] & ~on[:-1]))
 
 
-def saturation_rows(runs) -> list[dict]:
+@dataclass(frozen=True)
+class Saturation:
+    """How often one run's torque request on one joint exceeded the drive's limit.
+
+    Attributes
+    ----------
+    law, scenario : str
+        Row label and scenario name of the run.
+    joint : int
+        1 or 2.
+    limit : float
+        The drive's limit, N.m.
+    all_samples, late : float or None
+        Share of saturated samples over the run and for t > 3 s, %.
+    episodes : int
+        Saturation episodes (rising edges).
+    peak_request : float
+        The controller's largest |tau_i|, N.m.
+    """
+
+    law: str
+    scenario: str
+    joint: int
+    limit: float
+    all_samples: float
+    late: float | None
+    episodes: int
+    peak_request: float
+
+
+def saturation_records(runs) -> list[Saturation]:
     """How often each run's torque request exceeded the drive limits, per joint."""
-    rows = []
+    records = []
     for run in runs:
         if run.tau_max is None:
             continue
@@ -285,15 +343,18 @@ def saturation_rows(runs) -> list[dict]:
         for j in range(2):
             request = np.abs(run.tau[:, j]) > run.tau_max[j]
             flags = run.saturated[:, j] if run.saturated is not None else request.astype(float)
-            rows.append({
-                "controller": run.label, "scenario": run.name, "joint": j + 1,
-                "limit (N.m)": run.tau_max[j],
-                "saturated, all samples (%)": 100.0 * float(np.mean(flags > 0.5)),
-                "saturated, t > 3 s (%)": 100.0 * float(np.mean(flags[late] > 0.5)) if late.any() else None,
-                "episodes": _episodes(flags),
-                "peak request (N.m)": float(np.max(np.abs(run.tau[:, j]))),
-            })
-    return rows
+            records.append(Saturation(
+                run.label, run.name, j + 1, run.tau_max[j], 100.0 * float(np.mean(flags > 0.5)),
+                100.0 * float(np.mean(flags[late] > 0.5)) if late.any() else None, _episodes(flags),
+                float(np.max(np.abs(run.tau[:, j])))))
+    return records
+
+
+def saturation_rows(records) -> list[dict]:
+    """The display rows of ``saturation.csv`` from :func:`saturation_records`."""
+    return [{"controller": s.law, "scenario": s.scenario, "joint": s.joint, "limit (N.m)": s.limit,
+             "saturated, all samples (%)": s.all_samples, "saturated, t > 3 s (%)": s.late,
+             "episodes": s.episodes, "peak request (N.m)": s.peak_request} for s in records]
 
 
 def run_records(runs) -> list[dict]:
@@ -316,147 +377,23 @@ def published_table(runs, choice: str = "auto") -> str:
 
 
 def write_study(runs, out: Path, table: str, prefix: str = "", onset: float = 8.0, figure_prefix=None) -> dict:
-    """Every table and figure of one study into ``out``; returns the rows by table name.
+    """Every table and figure of one study into ``out``; returns the index table's rows and the
+    fault and saturation records (:class:`FaultStats`, :class:`Saturation`).
 
     ``prefix`` starts the names of the fault, saturation and runs files; ``figure_prefix``
     (default ``prefix``) those of the figures. The index table is ``<table>.csv`` / ``.md``.
     """
     out.mkdir(parents=True, exist_ok=True)
-    tables = {table: index_rows(runs, table), f"{prefix}fault": fault_rows(runs, onset)}
-    saturation = saturation_rows(runs)
-    if saturation:
-        tables[f"{prefix}saturation"] = saturation
-    for stem, rows in tables.items():
-        write_table(rows, out, stem)
+    study = {"indexes": index_rows(runs, table), "fault": fault_records(runs, onset),
+             "saturation": saturation_records(runs)}
+    write_table(study["indexes"], out, table)
+    write_table(fault_rows(study["fault"]), out, f"{prefix}fault")
+    if study["saturation"]:
+        write_table(saturation_rows(study["saturation"]), out, f"{prefix}saturation")
     write_atomic(out / f"{prefix}runs.json",
                  (json.dumps(run_records(runs), indent=2, default=float) + "\n").encode())
     study_figures(runs, out, prefix if figure_prefix is None else figure_prefix, onset)
-    return tables
-
-
-# -- figures ---------------------------------------------------------------------------------
-
-STYLE = {"AFTC-ISM": ("C3", "-"), "RFTC-ISM": ("C1", "-."), "ANFTSMC": ("C0", "--"),
-         "FIBC": ("C2", ":"), "PD (computed torque)": ("C7", "-")}
-
-
-def _pyplot():
-    """matplotlib's pyplot on the Agg backend (files only, no display)."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    return plt
-
-
-def _legend_label(run, suffix=None) -> str:
-    """The run's label, with ``suffix(run)`` appended and a mark when it lost tracking."""
-    text = run.label + (f" [{suffix(run)}]" if suffix else "")
-    return text if run.tracks else f"{text} (lost tracking)"
-
-
-def _limits(runs, series, lo=None, hi=None, margin=1.15):
-    """Symmetric y-limits from the runs that track (all runs when none does)."""
-    chosen = [r for r in runs if r.tracks] or runs
-    peak = 0.0
-    for r in chosen:
-        y = series(r)
-        mask = np.ones(len(r.t), bool) if lo is None else (r.t >= lo) & (r.t <= hi)
-        if mask.any():
-            finite = y[mask][np.isfinite(y[mask])]
-            peak = max(peak, float(np.max(np.abs(finite), initial=0.0)))
-    peak = peak * margin or 1.0
-    return -peak, peak
-
-
-def _panel(ax, runs, series, ylabel, onset=None, zoom=None, scale_from=None, suffix=None):
-    """One joint's signal for every run, with a zoomed inset over ``zoom`` = (t0, t1); the
-    y-axis is scaled on t >= ``scale_from`` (all samples when None)."""
-    for r in runs:
-        color, style = STYLE.get(r.label, (None, "-"))
-        ax.plot(r.t, series(r), color=color, linestyle=style, linewidth=0.8, label=_legend_label(r, suffix))
-    stop = max(float(r.t[-1]) for r in runs)
-    ax.set_ylim(*(_limits(runs, series) if scale_from is None else _limits(runs, series, scale_from, stop)))
-    ax.set_ylabel(ylabel)
-    ax.grid(True, linewidth=0.3)
-    if onset is not None:
-        ax.axvline(onset, color="k", linewidth=0.6, linestyle="--")
-    if zoom is not None:
-        inset = ax.inset_axes([0.55, 0.55, 0.42, 0.4])
-        for r in runs:
-            color, style = STYLE.get(r.label, (None, "-"))
-            mask = (r.t >= zoom[0]) & (r.t <= zoom[1])
-            inset.plot(r.t[mask], series(r)[mask], color=color, linestyle=style, linewidth=0.7)
-        inset.set_xlim(*zoom)
-        inset.set_ylim(*_limits(runs, series, *zoom))
-        inset.tick_params(labelsize=6)
-        inset.grid(True, linewidth=0.3)
-        if onset is not None:
-            inset.axvline(onset, color="k", linewidth=0.6, linestyle="--")
-
-
-def _figure(runs, series_of, names, units, title, path, onset=None, zoom=None, limits=None, scale_from=None,
-            suffix=None):
-    """Two stacked panels (joints 1 and 2) of one signal for all runs."""
-    plt = _pyplot()
-    fig, axes = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
-    for j, ax in enumerate(axes):
-        _panel(ax, runs, lambda r, j=j: series_of(r)[:, j], f"{names}$_{j + 1}$ ({units})", onset, zoom,
-               scale_from, suffix)
-        if limits is not None:
-            for sign in (1, -1):
-                ax.axhline(sign * limits[j], color="k", linewidth=0.6, linestyle=":")
-    axes[0].set_title(title)
-    axes[-1].set_xlabel("time (s)")
-    axes[0].legend(loc="lower left", fontsize=7)
-    fig.tight_layout()
-    write_figure(fig, path)
-    plt.close(fig)
-
-
-def _positions_figure(run, path):
-    """Fig. 1 / Fig. 7: the positions of one controller and the reference."""
-    plt = _pyplot()
-    fig, axes = plt.subplots(2, 1, figsize=(8, 5), sharex=True)
-    for j, ax in enumerate(axes):
-        ax.plot(run.t, run.q_ref[:, j], "k--", linewidth=0.9, label=f"q$_{{ref,{j + 1}}}$")
-        ax.plot(run.t, run.q[:, j], color="C3", linewidth=0.9, label=f"q$_{j + 1}$ ({run.label})")
-        ax.set_ylabel(f"q$_{j + 1}$ (rad)")
-        ax.grid(True, linewidth=0.3)
-        ax.legend(loc="lower right", fontsize=7)
-    axes[0].set_title(f"Joint positions, {run.label} ({run.name})")
-    axes[-1].set_xlabel("time (s)")
-    fig.tight_layout()
-    write_figure(fig, path)
-    plt.close(fig)
-
-
-def study_figures(runs, out: Path, prefix: str = "", onset: float = 8.0) -> list[Path]:
-    """The paper-style figures of one study; returns the files written."""
-    stop = max(float(r.t[-1]) for r in runs)
-    zoom = (max(onset - 1.0, 0.0), min(onset + 4.0, stop))
-    files = []
-    main = next((r for r in runs if r.label == "AFTC-ISM"), runs[0])
-    if main.q is not None and main.q_ref is not None:
-        files.append(out / f"{prefix}positions.png")
-        _positions_figure(main, files[-1])
-    sliding = [r for r in runs if r.S is not None]
-    if sliding:
-        files.append(out / f"{prefix}sliding.png")
-        units = sorted({S_UNITS.get(r.info.get("class"), "?") for r in sliding})
-        _figure(sliding, lambda r: r.S, "S", " or ".join(units) + ", see legend",
-                "Sliding variables (each law's own S)", files[-1], onset, zoom,
-                suffix=lambda r: S_UNITS.get(r.info.get("class"), "?"))
-    torque_zoom = (onset - 0.1, onset + 0.1)
-    specs = [("position_errors", lambda r: r.e, "e", "rad", "Position tracking errors", zoom, None),
-             ("velocity_errors", lambda r: r.de, r"$\dot e$", "rad/s", "Velocity tracking errors", zoom, None),
-             ("torques", lambda r: r.tau, r"$\tau$", "N.m",
-              "Requested joint torques (axes scaled on t > 1 s; inset: 0.2 s around the fault)", torque_zoom, 1.0)]
-    tau_max = next((r.tau_max for r in runs if r.tau_max), None)
-    for stem, series, name, unit, title, window, scale_from in specs:
-        files.append(out / f"{prefix}{stem}.png")
-        _figure(runs, series, name, unit, title, files[-1], onset, window,
-                tau_max if stem == "torques" else None, scale_from)
-    return files
+    return study
 
 
 def parser() -> argparse.ArgumentParser:
@@ -498,8 +435,8 @@ def _compare(args) -> int:
     except (ScenarioError, RunError) as err:
         return exit_code(err)
     table = published_table(runs, args.published)
-    tables = write_study(runs, args.out, table, onset=args.onset)
-    print(records_markdown(tables[table]), end="")
+    study = write_study(runs, args.out, table, onset=args.onset)
+    print(records_markdown(study["indexes"]), end="")
     print(f"tables and figures in {args.out}")
     failed = [r.name for r in runs if r.status != "ok"]
     for r in runs:

@@ -28,6 +28,7 @@ import argparse
 import math
 import sys
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -39,8 +40,8 @@ from cosim.engine.signals import window_mask, windowed_rms
 from cosim.engine.tables import write_table
 from cosim.verify.cluster import close, local_cluster
 
-from . import render, spread_report, starts
-from .compare import run_scenario, saturation_rows, write_study
+from . import paper_tables, render, spread_report, starts
+from .compare import run_scenario, saturation_records, write_study
 from .ensembles import MEMBERS, perturbations
 from .indexes import TRANSIENT
 from .paper_data import PAPER_CONTROLLERS, RANKINGS
@@ -125,63 +126,116 @@ def rms(t, x, lo=TRANSIENT) -> float:
     return windowed_rms(t, x, lo, None)
 
 
-def torque_split_rows(runs, smoothing: float = 0.01) -> list[dict]:
+@dataclass(frozen=True)
+class TorqueSplit:
+    """Where one law's Section 5 torque goes (:func:`torque_split`).
+
+    Attributes
+    ----------
+    law : str
+        The law's label.
+    etau, etau_smooth : float
+        Etau of the torque and of its moving average over ``smoothing`` s, N.m.
+    smoothing : float
+        The averaging time, s.
+    parts : dict
+        RMS of the ISM parts tau0, tau1, tau2 (24), N.m (None when not recorded).
+    """
+
+    law: str
+    etau: float
+    etau_smooth: float
+    smoothing: float
+    parts: dict
+
+    @property
+    def switching_share(self) -> float | None:
+        """Share of Etau^2 carried by the sample-rate switching, %."""
+        return 100.0 * (1.0 - (self.etau_smooth / self.etau) ** 2) if self.etau else None
+
+
+def torque_split(runs, smoothing: float = 0.01) -> list[TorqueSplit]:
     """Etau, the Etau of the torque averaged over ``smoothing`` s (what remains without the
     sample-rate switching), and for the ISM laws the RMS of tau0, tau1, tau2 (24)."""
-    rows = []
+    records = []
     for run in runs:
         dt = float(np.median(np.diff(run.t)))
         n = max(1, int(round(smoothing / dt)))
-        etau = rms(run.t, run.tau)
-        smooth = rms(run.t, moving_average(run.tau, n))
-        row = {"controller": run.label, "Etau (N.m)": etau, f"Etau of {smoothing * 1e3:g} ms average (N.m)": smooth,
-               "switching share of Etau^2 (%)": 100.0 * (1.0 - (smooth / etau) ** 2) if etau else None}
-        for part in ("tau0", "tau1", "tau2"):
-            x = run.extra.get(part)
-            row[f"RMS {part} (N.m)"] = rms(run.t, x) if x is not None else None
-        rows.append(row)
-    return rows
+        parts = {p: rms(run.t, run.extra[p]) if run.extra.get(p) is not None else None
+                 for p in ("tau0", "tau1", "tau2")}
+        records.append(TorqueSplit(run.label, rms(run.t, run.tau), rms(run.t, moving_average(run.tau, n)),
+                                   smoothing, parts))
+    return records
 
 
-def sweep_rows(runs) -> list[dict]:
-    """One row per variant: the indexes, whether it tracks."""
-    return [{"variant": r.extra.get("variant", r.name), "tracks": "yes" if r.tracks else "no",
-             **{k: r.indexes.get(k) for k in ("Ep", "Ev", "Es", "Etau")}} for r in runs]
+@dataclass(frozen=True)
+class Ablation:
+    """One Section 6 variant of :data:`ABLATION6` (:func:`ablation`).
+
+    Attributes
+    ----------
+    variant : str
+        The variant's name.
+    tracks : bool
+        The run tracks (:attr:`cosim.aftc.compare.Run.tracks`).
+    late_peak : float or None
+        max |e_i| for t > 3 s, rad.
+    Ep, Etau : float or None
+        The indexes (66)-(67).
+    saturated : tuple or None
+        Share of saturated samples per joint, %.
+    k0_hat : float or None
+        The adaptive estimate (47) at the stop time, N.m.
+    """
+
+    variant: str
+    tracks: bool
+    late_peak: float | None
+    Ep: float | None
+    Etau: float | None
+    saturated: tuple | None
+    k0_hat: float | None
 
 
-def ablation_rows(runs) -> list[dict]:
+def ablation(runs) -> list[Ablation]:
     """Section 6 variants: tracking, late peak error, indexes, share of saturated samples."""
-    rows = []
+    records = []
     for r in runs:
         late = window_mask(r.t, TRANSIENT)
-        sat = saturation_rows([r])
-        rows.append({
-            "variant": r.extra.get("variant", r.name), "tracks": "yes" if r.tracks else "no",
-            "max abs(e_i), t > 3 s (rad)": float(np.max(np.abs(r.e[late]))) if late.any() else None,
-            "Ep": r.indexes.get("Ep"), "Etau": r.indexes.get("Etau"),
-            "saturated j1 (%)": sat[0]["saturated, all samples (%)"] if sat else None,
-            "saturated j2 (%)": sat[1]["saturated, all samples (%)"] if sat else None,
-            "k0_hat at stop (N.m)": float(r.extra["k0_hat"][-1]) if r.extra.get("k0_hat") is not None else None,
-        })
-    return rows
+        sat = saturation_records([r])
+        records.append(Ablation(
+            r.extra.get("variant", r.name), r.tracks, float(np.max(np.abs(r.e[late]))) if late.any() else None,
+            r.indexes.get("Ep"), r.indexes.get("Etau"), tuple(s.all_samples for s in sat) if sat else None,
+            float(r.extra["k0_hat"][-1]) if r.extra.get("k0_hat") is not None else None))
+    return records
 
 
-def ranking(runs, table: str) -> list[dict]:
+@dataclass(frozen=True)
+class Ranking:
+    """One published index's ranking (:func:`ranking`): the paper's order and ours, best first.
+
+    ``ours`` is None when a law's index is missing or not finite.
+    """
+
+    index: str
+    paper: tuple
+    ours: tuple | None
+
+    @property
+    def aftc_best(self) -> bool | None:
+        """AFTC-ISM is best in our order (None: no data)."""
+        return None if self.ours is None else self.ours[0] == "AFTC-ISM"
+
+
+def ranking(runs, table: str) -> list[Ranking]:
     """For each published index: the paper's order and ours among the paper's controllers."""
     by_label = {r.label: r for r in runs if r.label in PAPER_CONTROLLERS}
-    rows = []
+    records = []
     for index, paper_order in PAPER_ORDER[table].items():
         values = {label: by_label[label].indexes.get(index) for label in paper_order if label in by_label}
-        if any(v is None or not math.isfinite(v) for v in values.values()) or not values:
-            ours = "-"
-            holds = "no data"
-        else:
-            ours_order = sorted(values, key=values.get)
-            ours = " < ".join(ours_order)
-            holds = "yes" if ours_order[0] == "AFTC-ISM" else "no"
-        rows.append({"index": index, "paper (best first)": " < ".join(paper_order),
-                     "ours (best first)": ours, "AFTC-ISM best": holds})
-    return rows
+        finite = values and all(v is not None and math.isfinite(v) for v in values.values())
+        records.append(Ranking(index, tuple(paper_order), tuple(sorted(values, key=values.get)) if finite else None))
+    return records
 
 
 def run_campaigns(scenarios: Path, out: Path, client, members: int, map_campaign: Path, seed: int = 2026):
@@ -189,7 +243,7 @@ def run_campaigns(scenarios: Path, out: Path, client, members: int, map_campaign
     from cosim.verify.campaign import load_campaign
 
     from .ensembles import run_rows, run_study
-    from .section6_map import map_rows
+    from .section6_map import map_points
 
     from concurrent.futures import ThreadPoolExecutor
 
@@ -205,7 +259,7 @@ def run_campaigns(scenarios: Path, out: Path, client, members: int, map_campaign
                            client, members, seed)
         starts6 = run_study(starts.variants(files6), START6, folder, "section6_starts", client,
                             min(members, starts.MEMBERS), seed, choose=starts.choose_ensembles)
-        table = map_rows(map_runs.result(), campaign)
+        table = map_points(map_runs.result(), campaign)
     return {"study5": study5, "study6": study6, "starts6": starts6, "map6": table, "files5": files5,
             "files6": files6, "wall": time.perf_counter() - started}
 
@@ -224,7 +278,7 @@ def build_report(out: Path, scenarios: Path = Path("scenarios"), members: int = 
     """
     from concurrent.futures import ThreadPoolExecutor
 
-    from .compare import study_figures
+    from .figures import study_figures
     from .section6_map import CAMPAIGN, map_figure, map_sentences, map_summary
 
     out.mkdir(parents=True, exist_ok=True)
@@ -249,13 +303,12 @@ def build_report(out: Path, scenarios: Path = Path("scenarios"), members: int = 
     samples5, samples6 = done["study5"].samples, done["study6"].samples
     results = {
         "section5": s5, "section6": s6, "study5": done["study5"], "study6": done["study6"],
-        "table2": spread_report.table_rows(t5["table2"], s5, samples5, "table2"),
-        "table4": spread_report.table_rows(t6["table4"], s6, samples6, "table4"),
-        "fault5": t5["section5_fault"], "fault6": t6["section6_fault"],
-        "saturation6": t6.get("section6_saturation", []),
-        "split5": torque_split_rows(s5), "sweep5": spread_report.sweep_rows(samples5, SWEEP5),
-        "ablation6": ablation_rows(ablation6),
-        "fault_step5": spread_report.fault_step_rows(samples5, done["files5"]),
+        "table2": spread_report.table_rows(t5["indexes"], s5, samples5, "table2"),
+        "table4": spread_report.table_rows(t6["indexes"], s6, samples6, "table4"),
+        "fault5": t5["fault"], "fault6": t6["fault"], "saturation6": t6["saturation"],
+        "split5": torque_split(s5), "sweep5": spread_report.sweep(samples5, SWEEP5),
+        "ablation6": ablation(ablation6),
+        "fault_step5": spread_report.fault_step(samples5, done["files5"]),
         "ensembles": (spread_report.sensitivity_rows("5", done["study5"], done["files5"])
                       + spread_report.sensitivity_rows("6", done["study6"], done["files6"])),
         "ensemble_sentences": [spread_report.ensemble_sentence("Section 5", done["study5"], done["files5"]),
@@ -269,12 +322,9 @@ def build_report(out: Path, scenarios: Path = Path("scenarios"), members: int = 
     results.update(starts_results(out, scenarios / "section6", s5, s6, feasible, done))
     results["rank2"] = ranking(_with_centres(s5, samples5), "table2")
     results["rank4"] = ranking(_with_centres(s6, samples6), "table4")
-    for stem, key in (("table2", "table2"), ("table4", "table4"), ("section5_torque_split", "split5"),
-                      ("section5_sweep", "sweep5"), ("section6_ablation", "ablation6"),
-                      ("section5_ranking", "rank2"), ("section6_ranking", "rank4"),
-                      ("section5_fault_step", "fault_step5"), ("ensembles", "ensembles"),
-                      ("section6_map", "map6")):
-        write_table(results[key], out, stem)
+    tables = paper_tables.display(results)
+    for stem, key in paper_tables.STEMS:
+        write_table(tables[key], out, stem)
     for section, study in (("section5", done["study5"]), ("section6", done["study6"])):
         write_table(study.member_table(), out, f"ensemble_members_{section}")
     map_figure(done["map6"], out / "section6_map.png")

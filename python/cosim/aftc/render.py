@@ -12,7 +12,7 @@ from pathlib import Path
 from cosim.engine.signals import window_mask
 from cosim.engine.tables import records_markdown, write_table
 
-from .compare import STYLE, _pyplot
+from .figures import STYLE, pyplot
 from .paper_data import ASSUMPTIONS, READINGS
 from .starts import BLENDED, FEASIBLE_TB, crossing
 
@@ -68,7 +68,7 @@ def write_tables(out: Path, starts, ranks, units, verdicts, window) -> None:
 
 def windup_figure(run, path: Path, window: float = 0.5) -> None:
     """S, mu, and the requested against the applied torque over the first ``window`` s."""
-    plt = _pyplot()
+    plt = pyplot()
     fig, axes = plt.subplots(3, 2, figsize=(9, 7), sharex=True)
     mask = window_mask(run.t, None, window)
     t = run.t[mask]
@@ -99,7 +99,7 @@ def windup_figure(run, path: Path, window: float = 0.5) -> None:
 
 def window_figure(records, path: Path) -> None:
     """Ep and Ev over (t0, 20] against t0 for every law, Table 2's values dashed."""
-    plt = _pyplot()
+    plt = pyplot()
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
     for ax, key, name in ((axes[0], "ep", "Ep (rad)"), (axes[1], "ev", "Ev (rad/s)")):
         for law in dict.fromkeys(r.law for r in records):

@@ -7,13 +7,14 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 
 from cosim.engine.signals import window_mask
 from cosim.engine.tables import records_markdown
 
-from . import render, spread_report
+from . import paper_tables, render, spread_report
 from .indexes import TRANSIENT
 from .paper_data import PAPER_CONTROLLERS, PUBLISHED
 
@@ -67,9 +68,8 @@ def _by_label(runs, label):
     return next((r for r in runs if r.label == label), None)
 
 
-def _row(rows, key, value):
-    """The first table row whose ``key`` is ``value``."""
-    return next((r for r in rows if r.get(key) == value), None)
+def _does(tracks: bool) -> str:
+    return "tracks" if tracks else "does not track"
 
 
 def findings(results: dict) -> list[str]:
@@ -87,52 +87,52 @@ def findings_section5(results: dict) -> list[str]:
                  f"({', '.join(tracking5)}); no divergence, torques finite." if len(tracking5) == len(s5) else
                  f"- Section 5: only {', '.join(tracking5) or 'none'} track; "
                  f"{', '.join(r.label for r in s5 if not r.tracks)} lose tracking.")
-    holds = {row["index"]: row["AFTC-ISM best"] for row in results["rank2"]}
     lines.append("- Table 2's ranking (AFTC-ISM best among the paper's three): "
-                 + ", ".join(f"{k}: {'holds' if v == 'yes' else 'does not hold'}" for k, v in holds.items()) + ".")
-    aftc, split = _by_label(s5, "AFTC-ISM"), {r["controller"]: r for r in results["split5"]}
-    sweep = {r["variant"]: r for r in results["sweep5"]}
+                 + ", ".join(f"{r.index}: {'holds' if r.aftc_best else 'does not hold'}" for r in results["rank2"])
+                 + ".")
+    aftc, split = _by_label(s5, "AFTC-ISM"), {r.law: r for r in results["split5"]}
+    sweep = {r.variant: r.sample for r in results["sweep5"]}
     if aftc is not None and "AFTC-ISM" in split:
-        smooth_key = next(k for k in split["AFTC-ISM"] if k.startswith("Etau of"))
+        own = split["AFTC-ISM"]
         others = [lab for lab in ("FIBC", "ANFTSMC") if lab in split]
-        smooth = [split[lab][smooth_key] for lab in ["AFTC-ISM"] + others]
+        smooth = [split[lab].etau_smooth for lab in ["AFTC-ISM"] + others]
         same = max(smooth) <= 1.05 * min(smooth)
         lines.append(
-            f"- Torque: AFTC-ISM's Etau is {split['AFTC-ISM']['Etau (N.m)']:.3g} N.m against "
-            + ", ".join(f"{lab} {split[lab]['Etau (N.m)']:.3g}" for lab in others)
-            + f". Averaged over 10 ms the torques are {split['AFTC-ISM'][smooth_key]:.3g} (AFTC-ISM), "
-            + ", ".join(f"{split[lab][smooth_key]:.3g} ({lab})" for lab in others) + " N.m"
+            f"- Torque: AFTC-ISM's Etau is {own.etau:.3g} N.m against "
+            + ", ".join(f"{lab} {split[lab].etau:.3g}" for lab in others)
+            + f". Averaged over 10 ms the torques are {own.etau_smooth:.3g} (AFTC-ISM), "
+            + ", ".join(f"{split[lab].etau_smooth:.3g} ({lab})" for lab in others) + " N.m"
             + (": within 5 % of each other, so the slow torque the task needs is the same and "
                if same else ": they differ by more than 5 %; ")
-            + f"the sample-rate switching of b(S) is {split['AFTC-ISM']['switching share of Etau^2 (%)']:.0f} % "
-            f"of AFTC-ISM's Etau^2, carried by tau1 (RMS {split['AFTC-ISM']['RMS tau1 (N.m)']:.3g} N.m) and "
-            f"tau2 (RMS {split['AFTC-ISM']['RMS tau2 (N.m)']:.3g} N.m).")
+            + f"the sample-rate switching of b(S) is {own.switching_share:.0f} % "
+            f"of AFTC-ISM's Etau^2, carried by tau1 (RMS {own.parts['tau1']:.3g} N.m) and "
+            f"tau2 (RMS {own.parts['tau2']:.3g} N.m).")
         g1 = sweep.get("gamma0=1 (no tau2)")
         open_keys = ("Table 1 as specified", "coupling=delayed", "vartheta=0.1", "vartheta=10")
         open_choices = [sweep[k] for k in open_keys if k in sweep]
-        lo = min(r.get("Etau min", r["Etau"]) for r in open_choices)
-        hi = max(r.get("Etau max", r["Etau"]) for r in open_choices)
+        lo = min(r.low("Etau") for r in open_choices)
+        hi = max(r.high("Etau") for r in open_choices)
         inside = lo <= PUBLISHED["table2"]["AFTC-ISM"]["Etau"] <= hi
-        if g1:
+        if g1 is not None:
             lines.append(
                 f"- The sweep measures where that torque comes from: without tau2 (gamma0 = 1, i.e. no "
-                f"fault margin, an ablation) Etau falls to {g1['Etau']:.3g} N.m. Over the choices the paper "
+                f"fault margin, an ablation) Etau falls to {g1.center('Etau'):.3g} N.m. Over the choices the paper "
                 f"leaves open (vartheta in 0.1..10, solved or delayed coupling; every ensemble member) Etau spans "
                 f"{lo:.3g}..{hi:.3g} N.m, so the published 19.78 N.m is "
                 + ("inside that range." if inside else "outside that range: no open choice alone explains it."))
-        ep_ratio = _row(results["table2"], "controller", "AFTC-ISM")["Ep"] / PUBLISHED["table2"]["AFTC-ISM"]["Ep"]
+        ep = results["study5"].samples[Path(aftc.file).stem].center("Ep")   # the median of Table 2
+        ep_ratio = ep / PUBLISHED["table2"]["AFTC-ISM"]["Ep"]
         t5 = sweep.get("T=5 ms")
         if "Coriolis (53) as printed" in sweep:
             lines.append(spread_report.coriolis_sentence(results["study5"].samples))
         lines.append(spread_report.sweep_effects_sentence(results["sweep5"]))
-        ep = _row(results["table2"], "controller", "AFTC-ISM")["Ep"]
         lines.append(
             f"- Position error: our AFTC-ISM Ep ({ep:.3g} rad, median) is "
             + (f"{1 / ep_ratio:.3g} times smaller than" if ep_ratio < 1 else f"{ep_ratio:.3g} times")
             + " the published 1.7e-3 rad"
-            + ((f"; sampling at 5 ms still gives only {t5['Ep']:.2g} rad, so the sampling period does not "
-                "explain the published value" if t5["Ep"] < PUBLISHED["table2"]["AFTC-ISM"]["Ep"] else
-                f"; sampling at 5 ms gives {t5['Ep']:.2g} rad") if t5 else "")
+            + ((f"; sampling at 5 ms still gives only {t5.center('Ep'):.2g} rad, so the sampling period does "
+                "not explain the published value" if t5.center("Ep") < PUBLISHED["table2"]["AFTC-ISM"]["Ep"] else
+                f"; sampling at 5 ms gives {t5.center('Ep'):.2g} rad") if t5 is not None else "")
             + ". The paper's own text (steady-state errors of about 5e-3 and 10e-3 rad per joint) is "
             "larger again than its Table 2 Ep; we do not reproduce either magnitude.")
     if aftc is not None and aftc.S is not None:
@@ -146,13 +146,12 @@ def findings_section5(results: dict) -> list[str]:
         lines.append(f"- The index window: the {count} samples with {aftc.window[0]:g} s < t <= {aftc.window[1]:g} s "
                      "(t = 3 s excluded, t = 20 s included), the one rule `cosim.engine.signals.window_mask` "
                      "that (66)-(67) use as docs/equations.md (R17) reads them.")
-    fault = results["fault5"]
-    for label in ("AFTC-ISM",) + tuple(lab for lab in ("FIBC", "ANFTSMC", "RFTC-ISM", "PD (computed torque)")):
-        rows = [r for r in fault if r["controller"] == label]
-        if len(rows) == 2:
+    for label in ("AFTC-ISM", "FIBC", "ANFTSMC", "RFTC-ISM", "PD (computed torque)"):
+        joints = [f for f in results["fault5"] if f.law == label]
+        if len(joints) == 2:
             lines.append(f"- Fault at 8 s, {label}: RMS error after / before = "
-                         f"{rows[0]['RMS after / before']:.3g} (joint 1), {rows[1]['RMS after / before']:.3g} "
-                         f"(joint 2); peak after {rows[0]['peak after (rad)']:.2g} / {rows[1]['peak after (rad)']:.2g} rad.")
+                         f"{joints[0].ratio:.3g} (joint 1), {joints[1].ratio:.3g} "
+                         f"(joint 2); peak after {joints[0].peak_after:.2g} / {joints[1].peak_after:.2g} rad.")
     return lines
 
 
@@ -164,35 +163,33 @@ def findings_section6(results: dict) -> list[str]:
     lost6 = [r.label for r in s6 if not r.tracks]
     lines.append(f"- Section 6 (drive limits active): {', '.join(tracking6) or 'none'} track"
                  + (f"; {', '.join(lost6)} lose tracking." if lost6 else "."))
-    ab = {r["variant"]: r for r in results["ablation6"]}
-    if "as specified" in ab and ab["as specified"]["tracks"] == "no":
-        fixes = [k for k, r in ab.items() if r["tracks"] == "yes"]
+    ab = {r.variant: r for r in results["ablation6"]}
+    if "as specified" in ab and not ab["as specified"].tracks:
+        fixes = [k for k, r in ab.items() if r.tracks]
         spec = ab["as specified"]
         lines.append(
             "- The ablation locates AFTC-ISM's Section 6 failure. It tracks in these variants: "
             + ("; ".join(fixes) if fixes else "none") + ". As specified (q(0) = 0, so e(0) = [pi/4, -pi/4]) "
-            f"its request is over the limits on {spec['saturated j1 (%)']:.3g} / {spec['saturated j2 (%)']:.3g} % "
+            f"its request is over the limits on {spec.saturated[0]:.3g} / {spec.saturated[1]:.3g} % "
             "of the samples, S cannot be held at 0 and the adaptive law (47) winds up "
-            f"(k0_hat at 20 s: {spec['k0_hat at stop (N.m)']:.3g} N.m).")
+            f"(k0_hat at 20 s: {spec.k0_hat:.3g} N.m).")
         nl2, nl1 = ab.get("no torque limits"), ab.get("1 ms sampling, no torque limits")
         if nl2 and nl1:
-            verdict = {"yes": "track", "no": "do not track"}
-            lines.append(f"- Without torque limits the Table 3 gains {verdict[nl2['tracks']]} at 2 ms sampling "
-                         f"and {verdict[nl1['tracks']]} at 1 ms.")
+            verdict = {True: "track", False: "do not track"}
+            lines.append(f"- Without torque limits the Table 3 gains {verdict[nl2.tracks]} at 2 ms sampling "
+                         f"and {verdict[nl1.tracks]} at 1 ms.")
             fine = ab.get("no torque limits, fine encoder (1e12 counts/rev)")
             smooth = ab.get("no torque limits, no friction")
             if fine and smooth:
-                does = {"yes": "tracks", "no": "does not track"}
                 lines.append(
-                    f"- Without limits, with a 1e12-count encoder AFTC-ISM {does[fine['tracks']]} at 2 ms, "
-                    f"and with a drive without friction it {does[smooth['tracks']]}: at 2 ms the encoder and "
+                    f"- Without limits, with a 1e12-count encoder AFTC-ISM {_does(fine.tracks)} at 2 ms, "
+                    f"and with a drive without friction it {_does(smooth.tracks)}: at 2 ms the encoder and "
                     "friction do not decide it, the sampling period does. " + ism_gain_note())
             on_ref = ab.get("no torque limits, e(0) = 0")
             layer = ab.get("no torque limits, e(0) = 0, boundary layer R27 (phi = 1 rad/s)")
             if on_ref and layer:
-                does = {"yes": "tracks", "no": "does not track"}
                 lines.append(f"- Without limits and started on the reference (e(0) = 0), AFTC-ISM at 2 ms "
-                             f"{does[on_ref['tracks']]}; with the boundary layer R27 it {does[layer['tracks']]}: "
+                             f"{_does(on_ref.tracks)}; with the boundary layer R27 it {_does(layer.tracks)}: "
                              "a separate mechanism of the sampled switching, which the limits hide.")
     lines.append("- Where Section 6 works (`section6_map.*`, campaign `scenarios/campaigns/section6_map.yaml`: "
                  "sampling period x joint-side inertia across the band (12) allows x torque limits x "
@@ -201,8 +198,8 @@ def findings_section6(results: dict) -> list[str]:
     sat = results["saturation6"]
     if sat:
         lines.append("- Saturation (share of samples with the request over the limit, joint 1 / joint 2): "
-                     + "; ".join(f"{lab} {a['saturated, all samples (%)']:.3g} / {b['saturated, all samples (%)']:.3g} %"
-                                 for lab, a, b in ((r1["controller"], r1, r2) for r1, r2 in zip(sat[::2], sat[1::2]))) + ".")
+                     + "; ".join(f"{a.law} {a.all_samples:.3g} / {b.all_samples:.3g} %"
+                                 for a, b in zip(sat[::2], sat[1::2])) + ".")
     an = _by_label(s6, "ANFTSMC")
     if an is not None:
         lines.append(
@@ -216,6 +213,7 @@ def findings_section6(results: dict) -> list[str]:
 def readme(results: dict, wall: float) -> str:
     """The text of ``reports/paper/README.md``."""
     s5, s6 = results["section5"], results["section6"]
+    tables = paper_tables.display(results)
     lines = ["# The AFTC-ISM paper, rerun", "",
              f"Produced by `python -m cosim.aftc.paper` (`make paper`) in {wall:.0f} s "
              f"({results['timing']['campaign runs']} campaign runs on Dask in "
@@ -225,45 +223,45 @@ def readme(results: dict, wall: float) -> str:
     lines += findings(results)
     lines += [render.assumptions_section(), "## Rounding-level spread", "",
               "The largest relative change of each index under a 1e-12 rad change of q(0), and the laws "
-              "that therefore ran as ensembles (`ensembles.*`):", "", records_markdown(results["ensembles"]),
+              "that therefore ran as ensembles (`ensembles.*`):", "", records_markdown(tables["ensembles"]),
               "## Section 5: simulation study (Table 2)", "",
               "Our indexes next to the published Table 2 (`table2.csv`, `table2.md`); for an ensemble the "
               "index is the median and min / max the range, otherwise the run as specified and the range "
               "it spans with the 1e-12 rad perturbed run:", "",
-             records_markdown(results["table2"]), "Index by index:", ""]
+             records_markdown(tables["table2"]), "Index by index:", ""]
     lines += index_sentences(s5, "table2")
-    lines += ["", "The paper's ranking among its three controllers:", "", records_markdown(results["rank2"])]
+    lines += ["", "The paper's ranking among its three controllers:", "", records_markdown(tables["rank2"])]
     lines += ["Why the torque index differs: Etau split into its slow part (the torque averaged over "
               "10 ms) and the sample-rate switching of b(S), and the ISM parts (24) "
-              "(`section5_torque_split.*`):", "", records_markdown(results["split5"]),
+              "(`section5_torque_split.*`):", "", records_markdown(tables["split5"]),
               "AFTC-ISM in Section 5 with one option the paper leaves open changed at a time, Table 1 "
               "gains unchanged (`section5_sweep.*`); `difference` is the change of the median against "
               "Table 1 as specified, an effect when it exceeds the larger min-max range:", "",
-              records_markdown(results["sweep5"]),
+              records_markdown(tables["sweep5"]),
               "The fault's gain held over the 1 ms step against a 0.1 ms communication step for the fault "
-              "and the arm (`section5_fault_step.*`):", "", records_markdown(results["fault_step5"]),
+              "and the arm (`section5_fault_step.*`):", "", records_markdown(tables["fault_step5"]),
               "## Response to the fault at 8 s", "",
               "Position error before (3 s < t <= 8 s) and after (8 s < t <= 20 s) the fault, per joint "
-              "(`section5_fault.*`):", "", records_markdown(results["fault5"]),
+              "(`section5_fault.*`):", "", records_markdown(tables["fault5"]),
               "## Section 6: simulated SCARA experiment (Table 4)", "",
               "Our indexes next to the published Table 4 (`table4.csv`, `table4.md`):", "",
-              records_markdown(results["table4"])]
+              records_markdown(tables["table4"])]
     lines += _section6_controller_verdicts(s6)
     lines += ["", "Index by index:", ""] + index_sentences(s6, "table4")
-    lines += ["", "The paper's ranking:", "", records_markdown(results["rank4"]),
+    lines += ["", "The paper's ranking:", "", records_markdown(tables["rank4"]),
               "How often each controller's request exceeded the drive limits "
               "(`section6_saturation.*`; the drive's `saturated` flag, i.e. the request after the "
               "fault's gain over the limit; `peak request` is the controller's own):", "",
-              records_markdown(results["saturation6"]),
+              records_markdown(tables["saturation6"]),
               "AFTC-ISM in Section 6 with one assumption of the simulated experiment changed at a "
-              "time (`section6_ablation.*`):", "", records_markdown(results["ablation6"]),
+              "time (`section6_ablation.*`):", "", records_markdown(tables["ablation6"]),
               "Position error before and after the fault (`section6_fault.*`):", "",
-              records_markdown(results["fault6"]),
+              records_markdown(tables["fault6"]),
               ] + results["starts_section"] + [
               "## Where Section 6 works: the map", "",
               "`section6_map.png` and `section6_map.csv`, from the campaign "
               "`scenarios/campaigns/section6_map.yaml` run on Dask:", ""] + results["map_sentences"] + [
-              "", records_markdown(results["map6"]),
+              "", records_markdown(tables["map6"]),
               "## Figures", "",
               "- `section5_positions.png` (Fig. 1), `section5_sliding.png` (Fig. 2), "
               "`section5_position_errors.png` (Fig. 3), `section5_velocity_errors.png` (Fig. 4), "

@@ -13,6 +13,7 @@ eigenvalue of M(q) (52) within [5, 11] kg.m2 for every q (:func:`inertia_band`).
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -64,24 +65,60 @@ def start_text(q0) -> str:
     return "e(0) = ±pi/4" if all(x == 0.0 for x in q0) else "on the reference"
 
 
-def map_rows(rows: list[dict], campaign) -> list[dict]:
-    """One row per map run: law, T, J, limits, start, indexes, verdict."""
+@dataclass(frozen=True)
+class MapPoint:
+    """One run of the map: the law, the point of the grid, the indexes and the verdict.
+
+    Attributes
+    ----------
+    law : str
+        The law's label.
+    period : float
+        Sampling period T, ms.
+    J : float
+        J1 = J2, kg.m2.
+    limits, start : str
+        The condition, as :data:`CONDITIONS` names it (``"on"`` / ``"off"``; :func:`start_text`).
+    Ep, Etau : float or None
+        The indexes (66)-(67), rad and N.m.
+    tracks : bool
+        The run passed the campaign's requirements.
+    status : str
+        The run's status.
+    """
+
+    law: str
+    period: float
+    J: float
+    limits: str
+    start: str
+    Ep: float | None = None
+    Etau: float | None = None
+    tracks: bool = False
+    status: str = "completed"
+
+
+def map_points(rows: list[dict], campaign) -> list[MapPoint]:
+    """One point per map run (the campaign's result rows), in run order."""
     from cosim.verify.requirements import run_passed
 
     inertias = variant_inertias(campaign)
-    table = []
+    points = []
     for row in sorted(rows, key=lambda r: r["run_id"]):
         values, metrics = row["values"], row["metrics"]
         tau_max = values["components.drive.parameters.tauMax"]
-        table.append({
-            "law": variant_law(row["variant"]), "T (ms)": round(1e3 * values["time.step"], 6),
-            "J1 = J2 (kg.m2)": inertias[row["variant"]],
-            "torque limits": "off" if min(tau_max) >= LIMITS_OFF else "on",
-            "start": start_text(values["components.arm.start.q"]),
-            "Ep (rad)": metrics.get("Ep"), "Etau (N.m)": metrics.get("Etau"),
-            "tracks": "yes" if run_passed(row) else "no", "status": row["status"],
-        })
-    return table
+        points.append(MapPoint(
+            variant_law(row["variant"]), round(1e3 * values["time.step"], 6), inertias[row["variant"]],
+            "off" if min(tau_max) >= LIMITS_OFF else "on", start_text(values["components.arm.start.q"]),
+            metrics.get("Ep"), metrics.get("Etau"), run_passed(row), row["status"]))
+    return points
+
+
+def map_rows(points) -> list[dict]:
+    """``section6_map``: one row per :class:`MapPoint`."""
+    return [{"law": p.law, "T (ms)": p.period, "J1 = J2 (kg.m2)": p.J, "torque limits": p.limits,
+             "start": p.start, "Ep (rad)": p.Ep, "Etau (N.m)": p.Etau, "tracks": "yes" if p.tracks else "no",
+             "status": p.status} for p in points]
 
 
 CONDITIONS = (("on", "e(0) = ±pi/4"), ("on", "on the reference"), ("off", "e(0) = ±pi/4"),
@@ -91,21 +128,20 @@ CONDITIONS = (("on", "e(0) = ±pi/4"), ("on", "on the reference"), ("off", "e(0)
 
 def _axes(table, law):
     """The sorted periods and inertias of one law's rows."""
-    rows = [r for r in table if r["law"] == law]
-    return sorted({r["T (ms)"] for r in rows}), sorted({r["J1 = J2 (kg.m2)"] for r in rows}), rows
+    rows = [r for r in table if r.law == law]
+    return sorted({r.period for r in rows}), sorted({r.J for r in rows}), rows
 
 
 def _cell(rows, T, J, limits, start):
-    return next((r for r in rows if r["T (ms)"] == T and r["J1 = J2 (kg.m2)"] == J
-                 and r["torque limits"] == limits and r["start"] == start), None)
+    return next((r for r in rows if (r.period, r.J, r.limits, r.start) == (T, J, limits, start)), None)
 
 
 def map_figure(table: list[dict], path: Path) -> Path:
     """One panel per (law, condition): period across, inertia up; green tracks, red does not; Ep in each cell."""
-    from .compare import _pyplot
+    from .figures import pyplot
 
-    plt = _pyplot()
-    laws = list(dict.fromkeys(r["law"] for r in table))
+    plt = pyplot()
+    laws = list(dict.fromkeys(r.law for r in table))
     fig, axes = plt.subplots(len(laws), len(CONDITIONS), figsize=(3.2 * len(CONDITIONS), 2.8 * len(laws)),
                              squeeze=False)
     for i, law in enumerate(laws):
@@ -118,8 +154,8 @@ def map_figure(table: list[dict], path: Path) -> Path:
                     cell = _cell(rows, T, J, limits, start)
                     if cell is None:
                         continue
-                    grid[a, b] = 1.0 if cell["tracks"] == "yes" else 0.0
-                    ep = cell["Ep (rad)"]
+                    grid[a, b] = 1.0 if cell.tracks else 0.0
+                    ep = cell.Ep
                     ax.text(b, a, "-" if ep is None else f"{ep:.1e}", ha="center", va="center", fontsize=6)
             ax.imshow(grid, cmap="RdYlGn", vmin=0.0, vmax=1.0, origin="lower", aspect="auto")
             ax.set_xticks(range(len(periods)), [f"{T:g}" for T in periods], fontsize=7)
@@ -137,6 +173,11 @@ def map_figure(table: list[dict], path: Path) -> Path:
     return path
 
 
+def _tracks(point) -> bool:
+    """The point exists and tracks."""
+    return point is not None and point.tracks
+
+
 def _listed(values, unit) -> str:
     return ", ".join(f"{v:g}" for v in values) + f" {unit}" if values else "none"
 
@@ -145,7 +186,7 @@ def _condition_sentence(rows, periods, inertias, limits, start) -> str:
     """At which periods one law tracks at every inertia, at none, or at some."""
     always, never, parts = [], [], []
     for T in periods:
-        ok = [J for J in inertias if (_cell(rows, T, J, limits, start) or {}).get("tracks") == "yes"]
+        ok = [J for J in inertias if _tracks(_cell(rows, T, J, limits, start))]
         if len(ok) == len(inertias):
             always.append(T)
         elif not ok:
@@ -162,12 +203,12 @@ def _condition_sentence(rows, periods, inertias, limits, start) -> str:
 def map_sentences(table: list[dict]) -> list[str]:
     """What the map shows, per law and condition, from the rows."""
     lines = []
-    for law in dict.fromkeys(r["law"] for r in table):
+    for law in dict.fromkeys(r.law for r in table):
         periods, inertias, rows = _axes(table, law)
-        tracking = sum(r["tracks"] == "yes" for r in rows)
+        tracking = sum(r.tracks for r in rows)
         lines.append(f"- {law} tracks at {tracking} of {len(rows)} points of the map.")
         lines += [_condition_sentence(rows, periods, inertias, limits, start) for limits, start in CONDITIONS]
-        paper = [J for J in inertias if (_cell(rows, 2.0, J, "on", "e(0) = ±pi/4") or {}).get("tracks") == "yes"]
+        paper = [J for J in inertias if _tracks(_cell(rows, 2.0, J, "on", "e(0) = ±pi/4"))]
         lines.append("  - The paper's experiment (T = 2 ms, torque limits on, e(0) = ±pi/4): "
                      + (f"tracks for J = {_listed(paper, 'kg.m2')}." if paper else
                         "tracks at no inertia of the band."))
@@ -176,8 +217,7 @@ def map_sentences(table: list[dict]) -> list[str]:
 
 def _verdicts(table, limits, start) -> dict:
     """{(law, T, J): tracks} for one condition."""
-    return {(r["law"], r["T (ms)"], r["J1 = J2 (kg.m2)"]): r["tracks"] == "yes" for r in table
-            if r["torque limits"] == limits and r["start"] == start}
+    return {(r.law, r.period, r.J): r.tracks for r in table if (r.limits, r.start) == (limits, start)}
 
 
 def map_summary(table: list[dict]) -> list[str]:
@@ -195,14 +235,14 @@ def map_summary(table: list[dict]) -> list[str]:
     lines.append("- Without the limits, from e(0) = ±pi/4, the longest sampling period that tracks at each "
                  "inertia: " + "; ".join(
                      f"{law} " + ", ".join(f"J = {J:g}: {_longest(table, law, J)}" for J in
-                                           sorted({r['J1 = J2 (kg.m2)'] for r in table if r['law'] == law}))
-                     for law in dict.fromkeys(r["law"] for r in table)) + ".")
+                                           sorted({r.J for r in table if r.law == law}))
+                     for law in dict.fromkeys(r.law for r in table)) + ".")
     return lines
 
 
 def _longest(table, law, J) -> str:
     """The longest period at which ``law`` tracks at inertia J (no limits, e(0) = ±pi/4), every shorter one too."""
-    periods = sorted({r["T (ms)"] for r in table if r["law"] == law})
+    periods = sorted({r.period for r in table if r.law == law})
     v = _verdicts(table, "off", "e(0) = ±pi/4")
     longest = None
     for T in periods:

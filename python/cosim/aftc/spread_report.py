@@ -10,6 +10,7 @@ evaluated at a 0.1 ms communication step (:data:`FAULT_STEP`).
 from __future__ import annotations
 
 import re
+from dataclasses import dataclass
 from pathlib import Path
 
 from cosim.engine.yamlfile import parse_yaml
@@ -76,42 +77,84 @@ def table_rows(rows: list[dict], runs, samples: dict, table: str) -> list[dict]:
     return result
 
 
-def sweep_rows(samples: dict, sweep) -> list[dict]:
-    """One row per sweep option: median, range, the difference to Table 1 as specified and its verdict."""
+@dataclass(frozen=True)
+class SweepOption:
+    """One option of the Section 5 sweep against Table 1 as specified (:func:`sweep`).
+
+    ``versus`` holds, per index, :func:`cosim.aftc.ensembles.compare` of the option's sample
+    against the law's (empty for Table 1 as specified itself).
+    """
+
+    variant: str
+    sample: object
+    versus: dict
+
+    def effects(self) -> list[str]:
+        """The indexes the option changes by more than the spread."""
+        return [k for k in INDEXES if self.versus and self.versus[k]["effect"]]
+
+
+def sweep(samples: dict, options) -> list[SweepOption]:
+    """Table 1 as specified, then one record per sweep option."""
     reference = samples["aftc_ism"]
-    rows = []
-    for name in [AS_SPECIFIED] + [n for n, _ in sweep]:
+    records = []
+    for name in [AS_SPECIFIED] + [n for n, _ in options]:
         sample = sweep_sample(samples, name)
-        row = {"variant": name, "runs": runs_text(sample), "tracks": "yes" if sample.tracks else "no"}
+        versus = {} if name == AS_SPECIFIED else {k: compare(reference, sample, k) for k in INDEXES}
+        records.append(SweepOption(name, sample, versus))
+    return records
+
+
+def sweep_rows(records) -> list[dict]:
+    """``section5_sweep``: median, range, the difference to Table 1 as specified and its verdict."""
+    rows = []
+    for r in records:
+        row = {"variant": r.variant, "runs": runs_text(r.sample), "tracks": "yes" if r.sample.tracks else "no"}
         for key in INDEXES:
-            result = compare(reference, sample, key)
-            row.update({key: sample.center(key), f"{key} min": sample.low(key), f"{key} max": sample.high(key)})
-            same = name == AS_SPECIFIED
-            row.update({f"{key} difference": None if same else result["difference"],
-                        f"{key} vs spread": None if same else effect_word(result)})
+            result = r.versus.get(key)
+            row.update({key: r.sample.center(key), f"{key} min": r.sample.low(key),
+                        f"{key} max": r.sample.high(key)})
+            row.update({f"{key} difference": result["difference"] if result else None,
+                        f"{key} vs spread": effect_word(result) if result else None})
         rows.append(row)
     return rows
 
 
-def fault_step_rows(samples: dict, files) -> list[dict]:
-    """Per law and index: the fault held over 1 ms against 0.1 ms, the difference and the spread."""
-    rows = []
+@dataclass(frozen=True)
+class FaultStep:
+    """One law's index with the fault held over 1 ms (``held``) and at a 0.1 ms step (``fine``)."""
+
+    law: str
+    index: str
+    held: object
+    fine: object
+    result: dict
+
+    @property
+    def relative(self) -> float | None:
+        """The difference relative to the held value."""
+        centre = self.held.center(self.index)
+        return self.result["difference"] / centre if self.result["difference"] is not None and centre else None
+
+
+def fault_step(samples: dict, files) -> list[FaultStep]:
+    """Per law and index: the fault held over 1 ms against 0.1 ms, compared with the spread."""
+    records = []
     for f in files:
         held, fine = samples[f.stem], samples[f.stem + FAULT_SUFFIX]
-        label = law_label(f)
-        for key in INDEXES:
-            if held.center(key) is None:
-                continue
-            result = compare(held, fine, key)
-            rows.append({"controller": label, "index": key, "held 1 ms": held.center(key),
-                         "held min": held.low(key), "held max": held.high(key),
-                         "0.1 ms": fine.center(key), "0.1 ms min": fine.low(key), "0.1 ms max": fine.high(key),
-                         "difference": result["difference"],
-                         "relative difference": (result["difference"] / held.center(key)
-                                                 if result["difference"] is not None and held.center(key) else None),
-                         "spread": result["spread"],
-                         "verdict": effect_word(result)})
-    return rows
+        records += [FaultStep(law_label(f), key, held, fine, compare(held, fine, key))
+                    for key in INDEXES if held.center(key) is not None]
+    return records
+
+
+def fault_step_rows(records) -> list[dict]:
+    """``section5_fault_step``: one row per :class:`FaultStep`."""
+    return [{"controller": r.law, "index": r.index, "held 1 ms": r.held.center(r.index),
+             "held min": r.held.low(r.index), "held max": r.held.high(r.index),
+             "0.1 ms": r.fine.center(r.index), "0.1 ms min": r.fine.low(r.index),
+             "0.1 ms max": r.fine.high(r.index), "difference": r.result["difference"],
+             "relative difference": r.relative, "spread": r.result["spread"],
+             "verdict": effect_word(r.result)} for r in records]
 
 
 def law_label(file) -> str:
@@ -172,32 +215,29 @@ def coriolis_sentence(samples: dict, sweep_name: str = "Coriolis (53) as printed
             f"the difference {result['difference']:.2g} rad is {verdict} ({result['spread']:.2g} rad).")
 
 
-def sweep_effects_sentence(rows: list[dict]) -> str:
+def sweep_effects_sentence(records) -> str:
     """Which sweep options change which index by more than the spread."""
-    parts = []
-    for row in rows[1:]:
-        effects = [k for k in INDEXES if row.get(f"{k} vs spread") == "effect"]
-        parts.append(f"{row['variant']}: {', '.join(effects) if effects else 'no index'}")
+    parts = [f"{r.variant}: {', '.join(r.effects()) or 'no index'}" for r in records[1:]]
     return ("- Sweep, each option against Table 1 as specified (an effect: the difference of the medians "
             "exceeds the larger min-max range): " + "; ".join(parts) + ".")
 
 
-def fault_step_sentence(rows: list[dict]) -> str:
+def fault_step_sentence(records) -> str:
     """The fault gain's communication step: the changes larger than the spread, and whether the hold stays."""
     def relative(r):
-        return abs(r["difference"]) / abs(r["held 1 ms"]) if r["difference"] is not None and r["held 1 ms"] else 0.0
+        return abs(r.relative) if r.relative is not None else 0.0
 
-    effects = [r for r in rows if r["verdict"] == "effect"]
+    effects = [r for r in records if r.result["effect"]]
     head = ("- The fault's gain Gamma(t) of (58) held over each 1 ms step against a 0.1 ms communication "
             "step for the fault and the arm (the controller still at 1 ms, `section5_fault_step.*`): ")
     if not effects:
         return head + "no index of any law changes by more than its spread, so the hold is kept."
     largest = max(effects, key=relative)
-    within = sorted({r["controller"] for r in rows} - {r["controller"] for r in effects})
-    text = (head + "larger than the spread for " + ", ".join(f"{r['controller']} {r['index']} "
-                                                              f"({100 * relative(r):.2g} %)" for r in effects)
+    within = sorted({r.law for r in records} - {r.law for r in effects})
+    text = (head + "larger than the spread for " + ", ".join(f"{r.law} {r.index} ({100 * relative(r):.2g} %)"
+                                                              for r in effects)
             + (f"; within the spread for every index of {', '.join(within)}" if within else "")
-            + f". The largest change is {100 * relative(largest):.2g} % ({largest['controller']} {largest['index']})")
+            + f". The largest change is {100 * relative(largest):.2g} % ({largest.law} {largest.index})")
     if relative(largest) < THRESHOLD:
         return text + f", below {100 * THRESHOLD:g} % of the index: the hold is kept."
     return text + f": the hold changes the result by more than {100 * THRESHOLD:g} %."
