@@ -129,7 +129,7 @@ def test_section6_chain_matches_the_independent_loop():
     against tests/support/closed_loop.py's Python plant and drive: same Ep, Etau, and saturation."""
     from support.closed_loop import reference68
     from cosim.aftc.arm import ArmModel
-    from cosim.aftc.compare import run_scenario
+    from cosim.aftc.runs import run_scenario
     from cosim.aftc.sensors import EncoderSensor
 
     run = run_scenario(ROOT / "scenarios" / "section6" / "pd.yaml", SHORT)

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from cosim.aftc import ensembles, paper
-from cosim.aftc.compare import run_scenario
+from cosim.aftc.runs import run_scenario
 from cosim.aftc.ensembles import Sample, compare, perturbations
 from conftest import ROOT
 

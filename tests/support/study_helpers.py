@@ -7,12 +7,12 @@ from pathlib import Path
 
 import numpy as np
 
-from cosim.aftc.compare import Run
+from cosim.aftc.runs import Run
 
 
 def make_run(label="AFTC-ISM", t=None, e=None, tau=None, tau_max=None, saturated=None, indexes=None,
              name="section5_x", file=Path("x.yaml")):
-    """A synthetic :class:`cosim.aftc.compare.Run`: zero signals on a 20 s, 1 ms grid unless given."""
+    """A synthetic :class:`cosim.aftc.runs.Run`: zero signals on a 20 s, 1 ms grid unless given."""
     t = np.arange(0, 20.0001, 1e-3) if t is None else t
     zeros = np.zeros((len(t), 2))
     return Run(file=file, name=name, label=label, status="ok", t=t, q=zeros, q_ref=zeros,

@@ -32,7 +32,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from .compare import LOST_TRACKING
+from .runs import LOST_TRACKING
 from .indexes import TRANSIENT
 
 THRESHOLD = 0.01

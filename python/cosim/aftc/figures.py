@@ -1,5 +1,5 @@
 """The paper-style figures of one study (Figs. 1-5 and 7-9): positions, sliding variables,
-errors and torques of the :class:`cosim.aftc.compare.Run` records, PNG with units on every axis."""
+errors and torques of the :class:`cosim.aftc.runs.Run` records, PNG with units on every axis."""
 
 from __future__ import annotations
 

@@ -41,7 +41,8 @@ from cosim.engine.tables import write_table
 from cosim.verify.cluster import close, local_cluster
 
 from . import paper_tables, render, spread_report, starts
-from .compare import run_scenario, saturation_records, write_study
+from .compare import saturation_records, write_study
+from .runs import run_scenario
 from .ensembles import MEMBERS, perturbations
 from .indexes import TRANSIENT
 from .paper_data import PAPER_CONTROLLERS, RANKINGS
@@ -177,7 +178,7 @@ class Ablation:
     variant : str
         The variant's name.
     tracks : bool
-        The run tracks (:attr:`cosim.aftc.compare.Run.tracks`).
+        The run tracks (:attr:`cosim.aftc.runs.Run.tracks`).
     late_peak : float or None
         max |e_i| for t > 3 s, rad.
     Ep, Etau : float or None
@@ -303,8 +304,8 @@ def build_report(out: Path, scenarios: Path = Path("scenarios"), members: int = 
     samples5, samples6 = done["study5"].samples, done["study6"].samples
     results = {
         "section5": s5, "section6": s6, "study5": done["study5"], "study6": done["study6"],
-        "table2": spread_report.table_rows(t5["indexes"], s5, samples5, "table2"),
-        "table4": spread_report.table_rows(t6["indexes"], s6, samples6, "table4"),
+        "table2": spread_report.table_rows(s5, samples5, "table2"),
+        "table4": spread_report.table_rows(s6, samples6, "table4"),
         "fault5": t5["fault"], "fault6": t6["fault"], "saturation6": t6["saturation"],
         "split5": torque_split(s5), "sweep5": spread_report.sweep(samples5, SWEEP5),
         "ablation6": ablation(ablation6),

@@ -15,7 +15,8 @@ from pathlib import Path
 
 from cosim.engine.yamlfile import parse_yaml
 
-from .compare import LABELS, PUBLISHED, TABLE_INDEXES
+from .compare import PUBLISHED, TABLE_INDEXES
+from .runs import LABELS
 from .ensembles import (INDEXES, SHIFT, THRESHOLD, Variant, compare, effect_word, max_change, needs_ensemble,
                         runs_text)
 
@@ -57,14 +58,14 @@ def sweep_sample(samples: dict, variant: str):
     return samples["aftc_ism"] if variant == AS_SPECIFIED else samples[SWEEP_PREFIX + slug(variant)]
 
 
-def table_rows(rows: list[dict], runs, samples: dict, table: str) -> list[dict]:
+def table_rows(runs, samples: dict, table: str) -> list[dict]:
     """``index_rows`` with each index as median (or the run as specified), min and max, and how many runs."""
     published = PUBLISHED.get(table, {})
     keys_published = {k for values in published.values() for k in values}
     result = []
-    for row, run in zip(rows, runs):
+    for run in runs:
         sample = samples[Path(run.file).stem]
-        new = {"controller": row["controller"], "scenario": row["scenario"],
+        new = {"controller": run.label, "scenario": run.name,
                "tracks": "yes" if run.tracks and sample.tracks else "no", "runs": runs_text(sample)}
         for key in TABLE_INDEXES.get(table, INDEXES):
             centre = sample.center(key)

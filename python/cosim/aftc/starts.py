@@ -30,7 +30,7 @@ import numpy as np
 from cosim.engine.signals import window_mask, windowed_rms
 
 from .arm import ArmModel
-from .compare import LABELS, LOST_TRACKING
+from .runs import LABELS, LOST_TRACKING
 from .controllers.ism import f_manifold
 from .controllers.common import sig
 from .ensembles import INDEXES, Variant, compare, ensemble_names, runs_text
