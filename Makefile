@@ -57,7 +57,7 @@ BIN      := $(BUILD)/bin
 DRIVERS := $(BUILD)/driver/fmi_driver $(BUILD)/driver/fmi_driver.exe $(BUILD)/driver/fmi_driver-aarch64
 KERNEL  := python/cosim/engine/_kernel$(shell $(PYTHON) -c "import sysconfig; print(sysconfig.get_config_var('EXT_SUFFIX'))")
 
-.PHONY: all venv fmus docs models-doc wheel drivers interop kernel asan run images test test-fast paper benchmarks clean FORCE
+.PHONY: all venv dev fmus docs models-doc wheel drivers interop kernel asan run images test test-fast paper benchmarks clean FORCE
 
 all: fmus kernel
 
@@ -65,13 +65,27 @@ all: fmus kernel
 
 venv: $(STAMP)
 
-# --no-compile: Python compiles a module when it is first imported, not every module at install.
+# The venv with what the tests, the documentation and the wheel need too.
+dev: $(DEV_STAMP)
+
+# uv (pinned, from PyPI) installs the locked packages: it takes seconds where pip takes
+# half a minute, and installs exactly what the lock says. It does not compile modules at
+# install: Python compiles a module when it is first imported.
+UV      := $(VENV)/bin/uv
+UV_PIN  := uv==0.13.8
+DEV_STAMP := $(VENV)/.installed-dev
+
+# What `cosim` needs to run (requirements.lock), and the package itself, editable.
 $(STAMP): requirements.lock pyproject.toml
 	@command -v $(PYTHON) >/dev/null || { echo "error: $(PYTHON) not found (the project needs Python 3.11)"; exit 2; }
-	$(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet --no-compile -r requirements.lock
-	$(PY) -m pip install --quiet --no-compile --no-deps --no-build-isolation -e .
+	[ -x $(UV) ] || { $(PYTHON) -m venv $(VENV) && $(PY) -m pip install --quiet --disable-pip-version-check $(UV_PIN); }
+	$(UV) pip install --quiet --python $(PY) -r requirements.lock
+	$(UV) pip install --quiet --python $(PY) --no-deps --no-build-isolation -e .
+	touch $@
+
+# What the tests, the documentation site and the wheel add (requirements-dev.lock).
+$(DEV_STAMP): requirements-dev.lock $(STAMP)
+	$(UV) pip install --quiet --python $(PY) -r requirements-dev.lock
 	touch $@
 
 # fmpy ships the standard FMI headers in its c-code folder: the FMI 2.0 type headers (the
@@ -86,12 +100,12 @@ models-doc: $(STAMP)
 	$(PY) -m fmus.generate docs docs/models.md $(MODELS:%=fmus/%)
 
 # The documentation site: docs/ by Sphinx (docs/conf.py) into docs/_build/html, warnings as errors.
-docs: $(STAMP) kernel
+docs: $(DEV_STAMP) kernel
 	$(VENV)/bin/sphinx-build -q -W --keep-going -b html docs docs/_build/html
 
 # A wheel with the kernel, every FMU and the scenarios (setup.py), in dist/; `auditwheel show`
 # names its manylinux tag.
-wheel: $(STAMP)
+wheel: $(DEV_STAMP)
 	$(PY) -m pip wheel --quiet --no-deps --no-build-isolation --wheel-dir dist .
 	$(VENV)/bin/auditwheel show dist/aftc_cosim-*.whl
 
@@ -183,7 +197,7 @@ $(BUILD)/driver/fmi_driver-aarch64: tests/driver/fmi_driver.c $(STAMP)
 FMI_SIM_CACHE ?= $(HOME)/.cache/aftc-cosim/fmi-sim-0.7.0
 FMI_SIM := $(FMI_SIM_CACHE)/bin/fmi-sim
 
-interop: $(STAMP) fmus $(FMI_SIM)
+interop: $(DEV_STAMP) fmus $(FMI_SIM)
 	FMI_SIM=$(FMI_SIM) $(VENV)/bin/pytest -q -s tests/test_fmu_interop.py tests/test_fmu_libcosim.py
 
 $(FMI_SIM):
@@ -198,13 +212,30 @@ $(BUILD)/asan/fuzz_%: tests/fuzz/fmi_fuzz.c fmus/%/model.c $(BUILD)/%/gen/config
 	@mkdir -p $(dir $@)
 	$(CC) $(ASFLAGS) $(FMU_INC) -o $@ tests/fuzz/fmi_fuzz.c fmus/common/fmu2.c -lm
 
-# Only what scenarios/section5.yaml names: the venv, the kernel and its FMUs.
+# The first run: the venv (runtime packages only), the kernel, and the FMUs
+# scenarios/section5.yaml names, with this machine's binary only (fmus/build/host/): the other
+# platforms' C libraries take zig a minute to build on a fresh machine. `make fmus` builds the
+# archives with every platform's binary; named FMUs are found in fmus/dist/ first.
 RUN_SCENARIO := scenarios/section5.yaml
-RUN_FMUS := $(patsubst ../%,%,$(shell sed -n 's/^ *fmu: *\([^ #]*\.fmu\).*/\1/p' $(RUN_SCENARIO)))
+RUN_MODELS := $(shell sed -n 's/^ *fmu: *\([A-Za-z0-9_]*\)\( .*\)\{0,1\}$$/\1/p' $(RUN_SCENARIO))
+# This machine as FMI2_PLATFORMS names it (FOLDER:BUILT:EXT), where the build makes its binary.
+HOST_ID := $(shell uname -s)-$(shell uname -m)
+HOST_FMI2 := $(patsubst $(HOST_ID):%,%,$(filter $(HOST_ID):%,Linux-x86_64:linux64:x86_64-linux:so))
+HOST_WORDS := $(subst :, ,$(HOST_FMI2))
+RUN_DIR := $(if $(HOST_FMI2),$(BUILD)/host,$(DIST))
+RUN_FMUS := $(RUN_MODELS:%=$(RUN_DIR)/%.fmu)
 
 run: $(STAMP) kernel $(RUN_FMUS)
-	$(VENV)/bin/cosim run $(RUN_SCENARIO) --out results/section5
+	COSIM_FMU_PATH=$(RUN_DIR) $(VENV)/bin/cosim run $(RUN_SCENARIO) --out results/section5
 
+# An FMI 2.0 archive with this machine's binary only.
+$(BUILD)/host/%.fmu: $(BIN)/fmi2/$(word 2,$(HOST_WORDS))/%.$(word 3,$(HOST_WORDS)) \
+                     $(BUILD)/%/gen/modelDescription.xml tools/fmu_zip.py
+	@rm -rf $(BUILD)/host/$*
+	@mkdir -p $(BUILD)/host/$*
+	$(call copy_binaries,$(BUILD)/host/$*,fmi2,$(HOST_FMI2))
+	cp $(GEN)/modelDescription.xml $(BUILD)/host/$*/modelDescription.xml
+	$(call ZIP,$@,$(BUILD)/host/$*)
 
 # The front page's picture: `cosim plot` of `make run`'s results (committed: about 100 kB).
 images: docs/images/section5.png
@@ -214,19 +245,19 @@ docs/images/section5.png: run
 	$(VENV)/bin/cosim plot results/section5 --signals q tau gamma e --out $@
 
 # The test suite, then the docstrings' examples as doctests.
-test: $(STAMP) fmus kernel asan drivers
+test: $(DEV_STAMP) fmus kernel asan drivers
 	$(VENV)/bin/pytest -q
 	$(VENV)/bin/pytest -q --doctest-modules python/cosim
 
 # The edit loop: every package's tests but the slow ones and those needing external FMU tools,
 # on two processes (pytest-xdist).
-test-fast: $(STAMP) fmus kernel
+test-fast: $(DEV_STAMP) fmus kernel
 	$(VENV)/bin/pytest -q -n 2 -m "not slow and not fmu_tools"
 
 paper: $(STAMP) fmus kernel
 	$(PY) -m cosim.aftc.paper --out reports/paper --scenarios scenarios
 
-benchmarks: $(STAMP) fmus kernel
+benchmarks: $(DEV_STAMP) fmus kernel
 	$(PY) benchmarks/master_overhead.py
 	$(PY) benchmarks/whole_run.py
 	$(PY) benchmarks/robustness_fmu.py

@@ -16,14 +16,15 @@ components:                            # instance name -> exactly one of source 
     period: 0.001                      # s, a multiple of time.step (default: time.step)
     parameters: {}                     # keyword arguments of the class's __init__ (names checked)
   fault:
-    fmu: ../fmus/dist/ActuatorFault.fmu   # relative to this file; defaults are (58)
+    fmu: ActuatorFault                 # an FMU by name (`cosim fmu` lists them), or a path
+                                       # ending in .fmu, relative to this file; defaults are (58)
   drive:
-    fmu: ../fmus/dist/HarmonicDrive.fmu
+    fmu: HarmonicDrive
     parameters:                        # FMU parameters by variable name; a list sets an array:
       tauMax: [1.0e+6, 1.0e+6]         # tauMax[1], tauMax[2]. Write exponents with a sign:
                                        # YAML 1.1 reads 1.0e6 as a string
   arm:
-    fmu: ../fmus/dist/TwoLinkArm.fmu
+    fmu: TwoLinkArm
     parameters: {disturbance: true}    # Boolean parameters as YAML booleans
     start: {q: [1.0, 1.0], dq: [0.0, 0.0]}   # start values of the states
 connections:                           # "source.output -> destination.input"

@@ -2,7 +2,9 @@
 
 A wheel carries its FMUs in ``cosim/data/fmus/`` and its scenarios and campaigns in
 ``cosim/data/scenarios/``. In a source checkout without that folder, the same names find the
-FMUs ``make fmus`` builds (``fmus/dist/``) and the checkout's ``scenarios/``.
+FMUs ``make fmus`` builds (``fmus/dist/``), else those ``make run`` builds for this machine
+only (``fmus/build/host/``), and the checkout's ``scenarios/``. The folders listed in the
+environment variable ``COSIM_FMU_PATH`` (separated as ``PATH`` is) are searched first.
 
 An FMU's name is its path in the FMU folder without ``.fmu``: ``TwoLinkArm`` (FMI 2.0),
 ``fmi3/TwoLinkArm`` (FMI 3.0). A scenario's ``fmu:`` that does not end in ``.fmu`` is such a
@@ -22,6 +24,7 @@ Examples
 
 from __future__ import annotations
 
+import os
 import re
 from pathlib import Path
 
@@ -45,6 +48,15 @@ CHECKOUT = {"fmus": PACKAGE.parents[1] / "fmus" / "dist", "scenarios": PACKAGE.p
 :meta hide-value:
 """
 
+CHECKOUT_HOST = PACKAGE.parents[1] / "fmus" / "build" / "host"
+"""A checkout's FMUs with this machine's binary only (``make run``), after ``fmus/dist``.
+
+:meta hide-value:
+"""
+
+FMU_PATH_VARIABLE = "COSIM_FMU_PATH"
+"""The environment variable of folders searched first for a named FMU."""
+
 FMU_PATH = re.compile(r"""(?<![\w./-])([\w./-]+\.fmu)(?![\w.])""")
 """An FMU path in a scenario's text: a run of path characters ending in ``.fmu``."""
 
@@ -57,6 +69,13 @@ def folder(kind: str) -> Path | None:
     return None
 
 
+def fmu_folders() -> list[Path]:
+    """The folders a named FMU is looked up in, in order: ``COSIM_FMU_PATH``'s, the package's,
+    the checkout's (those that exist)."""
+    listed = [Path(p) for p in os.environ.get(FMU_PATH_VARIABLE, "").split(os.pathsep) if p]
+    return [f for f in (*listed, DATA / "fmus", CHECKOUT["fmus"], CHECKOUT_HOST) if f.is_dir()]
+
+
 def fmu_name(relative: str | Path) -> str:
     """The name of an FMU from its path in the FMU folder (``/`` separated, no ``.fmu``)."""
     return Path(relative).with_suffix("").as_posix()
@@ -67,22 +86,20 @@ def is_fmu_name(text: str) -> bool:
     return not str(text).lower().endswith(".fmu")
 
 
-def _names(kind: str, suffix: str) -> list[str]:
-    """The names of the files of one kind, sorted."""
-    top = folder(kind)
-    if top is None:
-        return []
-    return sorted(fmu_name(p.relative_to(top)) for p in top.rglob(f"*{suffix}"))
+def _names(tops: list[Path], suffix: str) -> list[str]:
+    """The names of the files of one kind in any of the folders ``tops``, sorted."""
+    return sorted({fmu_name(p.relative_to(top)) for top in tops for p in top.rglob(f"*{suffix}")})
 
 
 def fmu_names() -> list[str]:
     """The names of every shipped FMU, e.g. ``['ActuatorFault', ..., 'fmi3/TwoLinkArm']``."""
-    return _names("fmus", ".fmu")
+    return _names(fmu_folders(), ".fmu")
 
 
 def scenario_names() -> list[str]:
     """The names of every shipped scenario and campaign, e.g. ``['campaigns/robustness', ...]``."""
-    return _names("scenarios", ".yaml")
+    top = folder("scenarios")
+    return _names([top] if top is not None else [], ".yaml")
 
 
 def fmu_file(name: str, where: str = "fmu") -> Path:
@@ -93,13 +110,12 @@ def fmu_file(name: str, where: str = "fmu") -> Path:
     ScenarioError
         ``where``: no such FMU, with the names there are.
     """
-    top = folder("fmus")
     inside = not Path(name).is_absolute() and ".." not in Path(name).parts
-    path = top / f"{name}.fmu" if top is not None and inside else None
-    if path is None or not path.is_file():
+    found = [top / f"{name}.fmu" for top in fmu_folders() if inside and (top / f"{name}.fmu").is_file()]
+    if not found:
         raise ScenarioError(where, f"no FMU named '{name}' is installed ({_choices(fmu_names())}); "
                                    "a path to an FMU file ends in .fmu")
-    return path
+    return found[0]
 
 
 def scenario_file(text: str | Path) -> Path:
