@@ -2,6 +2,9 @@
 # `make run` and `make test` do all set-up themselves on a fresh machine.
 # Two jobs at a time unless the command line says otherwise (`make -j1`, `make -j8`).
 MAKEFLAGS += -j2
+# The venv's modules are compiled when first imported, not all at install (that would add
+# seconds to the first run): Python must be allowed to keep what it compiled.
+unexport PYTHONDONTWRITEBYTECODE
 
 PYTHON  ?= python3.11
 VENV    := .venv
