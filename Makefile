@@ -10,6 +10,7 @@ PYTHON  ?= python3.11
 VENV    := .venv
 PY      := $(VENV)/bin/python
 STAMP   := $(VENV)/.installed
+DEV_STAMP := $(VENV)/.installed-dev
 # Every FMU: one folder fmus/<Model>/ with model.toml and model.c, listed in fmus/models.txt.
 PLANTS  := $(shell sed -n 's/^plant[[:space:]]\{1,\}//p' fmus/models.txt)
 CONTROLLERS := $(shell sed -n 's/^controller[[:space:]]\{1,\}//p' fmus/models.txt)
@@ -76,7 +77,6 @@ dev: $(DEV_STAMP)
 # install: Python compiles a module when it is first imported.
 UV      := $(VENV)/bin/uv
 UV_PIN  := uv==0.13.8
-DEV_STAMP := $(VENV)/.installed-dev
 
 # What `cosim` needs to run (requirements.lock), and the package itself, editable.
 $(STAMP): requirements.lock pyproject.toml

@@ -4,6 +4,7 @@ path; a name outside the shipped folder, or unknown, is refused with one line.""
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import numpy as np
@@ -20,11 +21,12 @@ SHORT = ["time.stop=0.5", "metrics.window=[0.1,0.5]"]
 
 
 def test_an_fmu_named_runs_the_same_samples_as_its_path():
-    by_path = run(SECTION5, SHORT).recording
-    names = [f"components.{c}.fmu={m}" for c, m in
+    dist = ROOT / "fmus" / "dist"
+    paths = [f"components.{c}.fmu={dist / m}.fmu" for c, m in
              (("arm", "TwoLinkArm"), ("drive", "HarmonicDrive"), ("fault", "ActuatorFault"))]
-    by_name = run(SECTION5, SHORT + names)
-    assert by_name.built.fmus["arm"].path == ROOT / "fmus" / "dist" / "TwoLinkArm.fmu"
+    by_path = run(SECTION5, SHORT + paths).recording
+    by_name = run(SECTION5, SHORT)
+    assert by_name.built.fmus["arm"].path == dist / "TwoLinkArm.fmu"
     assert by_name.recording.names == by_path.names
     assert np.array_equal(by_name.recording.data, by_path.data)
 
@@ -43,9 +45,10 @@ def test_a_name_that_is_no_shipped_fmu_is_refused(name):
 
 
 def test_paths_to_shipped_fmus_become_names_and_others_stay():
-    text = SECTION5.read_text()
-    named = shipped.name_fmus(text + "x: ../elsewhere/My.fmu\n", SECTION5.parent, ROOT / "fmus" / "dist")
-    assert "fmu: TwoLinkArm\n" in named and "fmu: ActuatorFault   # relative" in named
+    chain = ROOT / "scenarios" / "chain_fmu.yaml"
+    text = chain.read_text()
+    named = shipped.name_fmus(text + "x: ../elsewhere/My.fmu\n", chain.parent, ROOT / "fmus" / "dist")
+    assert "fmu: TwoLinkArm\n" in named and "fmu: ActuatorFault        # defaults" in named
     assert named.endswith("x: ../elsewhere/My.fmu\n")
     assert named.count("\n") == text.count("\n") + 1 and "../fmus/dist" not in named
 
@@ -56,6 +59,18 @@ def test_the_command_line_takes_a_shipped_scenario_by_name(capsys):
     assert "section5.yaml: ok" in capsys.readouterr().out
     assert main(["validate", "no_such_scenario"]) == 2
     assert "no_such_scenario" in capsys.readouterr().err
+
+
+def test_the_folders_of_cosim_fmu_path_are_searched_first(tmp_path, monkeypatch):
+    """A named FMU is taken from the first folder of COSIM_FMU_PATH that has it (as ``make run``
+    takes the FMUs it built for this machine), else from the package's or checkout's folder."""
+    empty, mine = tmp_path / "empty", tmp_path / "mine"
+    empty.mkdir(), mine.mkdir()
+    (mine / "TwoLinkArm.fmu").write_bytes((ROOT / "fmus" / "dist" / "TwoLinkArm.fmu").read_bytes())
+    monkeypatch.setenv("COSIM_FMU_PATH", os.pathsep.join([str(empty), str(mine)]))
+    built = prepare(SECTION5, SHORT)
+    assert built.fmus["arm"].path == mine / "TwoLinkArm.fmu"
+    assert built.fmus["drive"].path == ROOT / "fmus" / "dist" / "HarmonicDrive.fmu"
 
 
 def test_a_copied_campaign_finds_the_scenarios_it_varies(tmp_path, capsys):
