@@ -247,9 +247,9 @@ docs/images/section5.png: run
 	@mkdir -p $(dir $@)
 	$(VENV)/bin/cosim plot results/section5 --signals q tau gamma e --out $@
 
-# The test suite, then the docstrings' examples as doctests.
+# The test suite on two processes (pytest-xdist), then the docstrings' examples as doctests.
 test: $(DEV_STAMP) fmus kernel asan drivers
-	$(VENV)/bin/pytest -q
+	$(VENV)/bin/pytest -q -n 2
 	$(VENV)/bin/pytest -q --doctest-modules python/cosim
 
 # The edit loop: every package's tests but the slow ones and those needing external FMU tools,
