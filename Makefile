@@ -93,7 +93,8 @@ $(DEV_STAMP): requirements-dev.lock $(STAMP)
 
 # fmpy ships the standard FMI headers in its c-code folder: the FMI 2.0 type headers (the
 # function declarations are fmus/common/fmi2Functions.h) and the FMI 3.0 headers.
-FMI_INC = $(shell $(PY) -c "import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), 'c-code'))")
+# Asked of the venv's Python once, when a recipe first needs it (after the venv is built).
+FMI_INC = $(eval FMI_INC := $(shell $(PY) -c "import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), 'c-code'))"))$(FMI_INC)
 
 fmus: $(FMUS)
 	@echo "fmus: built FMI 2.0 linux64 win64 darwin64, FMI 3.0 $(PLATFORMS3)"
