@@ -16,8 +16,8 @@ components:                            # instance name -> exactly one of source 
     period: 0.001                      # s, a multiple of time.step (default: time.step)
     parameters: {}                     # keyword arguments of the class's __init__ (names checked)
   fault:
-    fmu: ActuatorFault                 # an FMU by name (`cosim fmu` lists them), or a path
-                                       # ending in .fmu, relative to this file; defaults are (58)
+    fmu: ActuatorFault                 # an FMU by name (`cosim fmu` lists them) or the path
+                                       # of an FMU file, relative to this file; defaults are (58)
   drive:
     fmu: HarmonicDrive
     parameters:                        # FMU parameters by variable name; a list sets an array:
