@@ -122,3 +122,21 @@ def test_a_bad_format_is_one_line_and_exit_2(tmp_path, capsys):
     err = capsys.readouterr().err
     assert "record.format" in err and len(err.strip().splitlines()) == 1
     assert not (tmp_path / "b").exists() or not any((tmp_path / "b").iterdir())
+
+
+def test_the_file_written_while_the_loop_runs_is_the_csv_bit_for_bit(tmp_path):
+    """The all-FMU loop runs in C, its samples written as row groups between two calls."""
+    scenario = ROOT / "scenarios" / "section5_fmu" / "aftc_ism.yaml"
+    fmu_file("AftcIsm")
+    stop = ["--set", "time.stop=70", "--no-progress"]
+    assert cli.main(["run", str(scenario), "--out", str(tmp_path / "csv"), *stop]) == 0
+    assert cli.main(["run", str(scenario), "--out", str(tmp_path / "pq"), "--format", "parquet", *stop]) == 0
+    header, values = csv_columns(tmp_path / "csv" / "timeseries.csv")
+    written = pq.ParquetFile(tmp_path / "pq" / "timeseries.parquet")
+    assert written.metadata.num_row_groups > 1
+    table = written.read()
+    assert table.column_names == header and table.num_rows == 70001
+    for i, name in enumerate(header):
+        assert np.array_equal(bits(table.column(name).to_numpy()), bits(values[:, i])), name
+    assert sorted(p.name for p in (tmp_path / "pq").iterdir()) == [".cosim.lock", "summary.json",
+                                                                   "timeseries.parquet"]

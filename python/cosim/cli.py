@@ -157,10 +157,10 @@ def show_progress(stream, n_steps: int, n_components: int, disabled: bool = Fals
     return not disabled and bool(isatty and isatty()) and expected > 1.0
 
 
-def _write(output, out: Path, outcome, format) -> None:
+def _write(output, out: Path, outcome, format, stream=None) -> None:
     """Write the run's files; a write that fails (a full disk) leaves none of them."""
     try:
-        output.write(out, outcome, format)
+        output.write(out, outcome, format, stream)
     except OSError as err:
         raise ScenarioError("--out", f"{out}: cannot write the results: {err.strerror or err} "
                                      "(nothing of this run is kept)", "command line") from None
@@ -171,19 +171,24 @@ def _run(args) -> int:
     metrics."""
     from .engine import output
     from .engine.outfolder import claim_folder
-    from .engine.results import preload
-    from .engine.run import execute
+    from .engine.results import FORMATS
+    from .engine.run import execute, parquet_stream
     from .verify.requirements import figures
     built = _prepare(args)
-    if (args.format or built.scenario.record.format) == "parquet":
-        preload()
+    format = args.format or built.scenario.record.format
     out = Path(args.out or Path("results") / built.scenario.name)
     master = built.master
     progress = show_progress(sys.stderr, master.n_steps, len(master.components), args.no_progress)
     with claim_folder(out, replaces=output.FILES):
-        outcome = execute(built, progress)
+        stream = parquet_stream(built, out / FORMATS[format]) if format == "parquet" else None
+        try:
+            outcome = execute(built, progress, stream and stream.rows)
+        except BaseException:
+            if stream is not None:
+                stream.abort()
+            raise
         with held_signals() as received:
-            _write(output, out, outcome, args.format)
+            _write(output, out, outcome, format, stream)
     if received:
         print(f"error: interrupted after the run; its results are written to {out}", file=sys.stderr)
         return EXIT_INTERRUPTED

@@ -65,7 +65,11 @@ class Schedule:
         return set(self.master.links.values()) | set(self.master.record)
 
     def _assign_slots(self) -> None:
-        """One slot per output read; an FMU's early and late outputs are each contiguous."""
+        """One slot per output read; an FMU's early and late outputs are each contiguous.
+
+        An FMU's early outputs are those a component evaluated before it consumes; the others,
+        recorded ones too, are read with its late outputs, in one call after its inputs are
+        set: an FMU then computes its outputs once a step (fmus/common/instance.c)."""
         master = self.master
         needed = self._needed()
         position = {name: i for i, name in enumerate(master.order)}
@@ -79,11 +83,9 @@ class Schedule:
                 early, rest = outputs, []
             elif name not in position:
                 early, rest = outputs, []
-            elif self._read_before(name, [o for o in outputs if o not in late], position):
-                early = [o for o in outputs if o not in late]
-                rest = [o for o in outputs if o in late]
-            else:
-                early, rest = [], outputs
+            else:  # early: what is consumed before its evaluation; the rest once its inputs are set
+                early = [o for o in outputs if o not in late and self._read_before(name, [o], position)]
+                rest = [o for o in outputs if o not in early]
             if component.kind == "fmu":  # connected first: one contiguous range to check
                 connected = set(master.links.values())
                 early.sort(key=lambda o: (name, o) not in connected)
@@ -296,14 +298,20 @@ class Schedule:
 
     # -- the loop ---------------------------------------------------------------------------
 
-    def execute(self, progress: bool) -> Recording:
-        """Run the loop; a :class:`RunError` ends it with the samples recorded so far."""
+    def execute(self, progress: bool, sink=None) -> Recording:
+        """Run the loop; a :class:`RunError` ends it with the samples recorded so far.
+        ``sink(time, columns)``, if given, takes the samples as they are recorded, in pieces
+        (``columns``: one row per recorded variable), between two calls of the C loop."""
         master = self.master
         n, every = master.n_steps, master.record_every
         rows = n // every + 1 + (1 if n % every else 0)
         self.data = sample_buffer(self.width, rows)  # column by column: data[j] is column j
         self.block = record_block(self.width)
         self.whole.plan.rows, self.whole.plan.block = rows, ctypes.addressof(self.block)
+        sample_k = np.append(np.arange(0, n + 1, every), [n] if n % every else [])
+        self.sample_time = (master.start + sample_k * master.step if self.times is None
+                            else self.times[sample_k.astype(int)])
+        self.sink, self.sent = sink, 0
         self.row = 0
         self.k = 0
         bar = _progress_bar(n, progress)
@@ -326,10 +334,16 @@ class Schedule:
         record_end(self.block, self.width, self.data, self.row)
         wall = wallclock.perf_counter() - began
         rec = self.data[:, : self.row].T  # rows of samples, each column contiguous
-        sample_k = np.append(np.arange(0, n + 1, every), [n] if n % every else [])
-        times = (master.start + sample_k[: self.row] * master.step if self.times is None
-                 else self.times[sample_k[: self.row].astype(int)])
-        return Recording(times, master.record_names, rec, error, wall, min(self.k, n))
+        return Recording(self.sample_time[: self.row], master.record_names, rec, error, wall,
+                         min(self.k, n))
+
+    def _send(self) -> None:
+        """The samples the C loop has put into their columns since the last call, to the sink
+        (the last rows wait in the gathering block)."""
+        done = self.row - self.row % (len(self.block) // max(1, self.width))
+        if self.sink is not None and done > self.sent:
+            self.sink(self.sample_time[self.sent:done], self.data[:, self.sent:done])
+            self.sent = done
 
     def _steps(self, first: int, end: int) -> None:
         """Base steps ``first`` .. ``end - 1`` (the last one, k = n, without fmi2DoStep):
@@ -353,6 +367,7 @@ class Schedule:
                 self.k, self.row = whole.at.k, whole.at.row
                 raise
             self.k = k
+            self._send()
             if k < end and evaluate[k % self.cycle] is WholeSteps.PYTHON:
                 self._python_steps(k, k + 1)  # keeps self.k and self.row, also on a failure
                 k += 1

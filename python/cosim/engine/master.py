@@ -309,7 +309,7 @@ class Master:
 
     # -- run ---------------------------------------------------------------------------------
 
-    def run(self, progress: bool = False) -> Recording:
+    def run(self, progress: bool = False, sink=None) -> Recording:
         """Instantiate, step to ``stop`` and return the recorded samples.
 
         A :class:`RunError` does not propagate: the returned :class:`Recording` holds the samples
@@ -319,6 +319,9 @@ class Master:
         ----------
         progress : bool
             Show a tqdm progress bar on stderr.
+        sink : callable, optional
+            ``sink(time, columns)`` takes the samples while the loop runs
+            (:meth:`cosim.engine.loop.Schedule.execute`).
         """
         try:
             passes = self.initialization == "propagate"  # in initialization mode
@@ -347,7 +350,7 @@ class Master:
             self.close()
             raise
         try:
-            return plan.execute(progress)
+            return plan.execute(progress, sink)
         finally:
             self.close()
 

@@ -161,19 +161,27 @@ def summary(outcome) -> dict:
     return document
 
 
-def write(out: Path, outcome, format: str | None = None) -> None:
+def write(out: Path, outcome, format: str | None = None, stream=None) -> None:
     """Write the time series then ``summary.json`` into the existing folder ``out``.
 
     ``format`` (``csv`` or ``parquet``) defaults to the scenario's ``record.format``. The
     summary is serialized before anything is written, so one that cannot be leaves the folder
-    as it was.
+    as it was. ``stream``: the :class:`~cosim.engine.results.ParquetStream` that took the
+    samples while the loop ran, finished here (it is then the time series).
     """
     out = Path(out)
     format = format or outcome.built.scenario.record.format
-    document = summary(outcome)
-    document["timeseries"] = FORMATS[format]
-    summary_data = json_bytes(document)
-    if format == "parquet":
+    try:
+        document = summary(outcome)
+        document["timeseries"] = FORMATS[format]
+        summary_data = json_bytes(document)
+    except BaseException:
+        if stream is not None:
+            stream.abort()
+        raise
+    if stream is not None:
+        stream.finish(outcome.recording)
+    elif format == "parquet":
         write_parquet(out / FORMATS[format], outcome.to_arrow())
     else:
         write_atomic(out / FORMATS[format], timeseries_chunks(outcome.recording))

@@ -24,6 +24,7 @@ Examples
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import json
 import os
@@ -44,19 +45,6 @@ UNITS_KEY, SHA_KEY, NAME_KEY = b"cosim.units", b"cosim.scenario_sha256", b"cosim
 PAGE_SIZE = 1 << 20
 """Bytes of a Parquet data page: samples of float64 written as they are (no compression, no
 dictionary: they would not shrink), in large pages (fewer page headers to write and read)."""
-
-
-def preload():
-    """Import pyarrow's Parquet writer in a thread of its own and return the thread: started
-    before a run's loop, which runs without the GIL, the import costs the run nothing."""
-    import threading
-
-    def load():
-        import pyarrow.parquet  # noqa: F401
-
-    thread = threading.Thread(target=load, name="import pyarrow", daemon=True)
-    thread.start()
-    return thread
 
 
 @dataclass
@@ -146,6 +134,11 @@ def to_pandas(table):
     return table.to_pandas()
 
 
+WRITE_OPTIONS = dict(compression="none", use_dictionary=False, write_statistics=False,
+                     data_page_size=PAGE_SIZE)
+"""The Parquet writer's options (:data:`PAGE_SIZE`)."""
+
+
 def write_parquet(path: Path, table) -> None:
     """Write ``table`` to ``path`` whole or not at all (temporary file, fsync, rename)."""
     import pyarrow.parquet as pq
@@ -153,12 +146,9 @@ def write_parquet(path: Path, table) -> None:
     path = Path(path)
     handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     try:
-        mask = os.umask(0o022)
-        os.umask(mask)
-        os.fchmod(handle, 0o666 & ~mask)
+        os.fchmod(handle, 0o666 & ~_umask())
         with os.fdopen(handle, "wb") as stream:
-            pq.write_table(table, stream, compression="none", use_dictionary=False,
-                           write_statistics=False, data_page_size=PAGE_SIZE)
+            pq.write_table(table, stream, **WRITE_OPTIONS)
             stream.flush()
             os.fsync(stream.fileno())
         os.replace(temporary, path)
@@ -166,6 +156,91 @@ def write_parquet(path: Path, table) -> None:
         if os.path.exists(temporary):
             os.unlink(temporary)
         raise
+
+
+def _umask() -> int:
+    """The process's file creation mask."""
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+class ParquetStream:
+    """A run's ``timeseries.parquet`` written while its loop runs: the samples recorded so far
+    go to a temporary file as row groups, from a thread of their own (the loop runs in C
+    without the GIL, so the writing takes the other core); :meth:`finish` writes the rest,
+    flushes the file to disk and renames it into place, :meth:`abort` removes it. The file
+    holds what :func:`write_parquet` writes of the whole table, in several row groups.
+
+    Parameters
+    ----------
+    path : Path
+        The file to write.
+    names, units, sha256, scenario
+        As :func:`arrow_table` takes them.
+    """
+
+    def __init__(self, path: Path, names, units: dict, sha256=None, scenario=None):
+        import queue
+        import threading
+
+        self.path, self.table = Path(path), lambda t, d: arrow_table(t, names, d, units, sha256, scenario)
+        self.done, self.error = 0, None
+        handle, self.temporary = tempfile.mkstemp(prefix=f".{self.path.name}.", suffix=".tmp",
+                                                  dir=self.path.parent)
+        os.fchmod(handle, 0o666 & ~_umask())
+        os.close(handle)
+        self.queue = queue.SimpleQueue()
+        self.thread = threading.Thread(target=self._write, name="write Parquet", daemon=True)
+        self.thread.start()
+
+    def rows(self, time, columns) -> None:
+        """The next samples: ``time`` and ``columns`` (one row per recorded variable), kept
+        unchanged until the file is finished."""
+        self.queue.put((time, columns.T))
+        self.done += len(time)
+
+    def _write(self) -> None:
+        """The writer thread: a row group per piece, until None."""
+        import pyarrow.parquet as pq
+
+        try:
+            writer = None
+            while (piece := self.queue.get()) is not None:
+                table = self.table(*piece)
+                writer = writer or pq.ParquetWriter(self.temporary, table.schema, **WRITE_OPTIONS)
+                writer.write_table(table)
+            writer.close()
+        except BaseException as err:  # raised by finish
+            self.error = err
+
+    def finish(self, recording) -> None:
+        """Write the samples of ``recording`` not yet written, then make the file durable and
+        put it in place; an OSError if the writing failed (the file is then removed)."""
+        try:
+            if self.done == 0 or self.done < len(recording.time):
+                self.queue.put((recording.time[self.done:], recording.data[self.done:]))
+            self.queue.put(None)
+            self.thread.join()
+            if self.error is not None:
+                raise self.error
+            handle = os.open(self.temporary, os.O_RDONLY)
+            try:
+                os.fsync(handle)
+            finally:
+                os.close(handle)
+            os.replace(self.temporary, self.path)
+        except BaseException:
+            self.abort()
+            raise
+
+    def abort(self) -> None:
+        """Stop writing and remove the temporary file."""
+        if self.thread.is_alive():
+            self.queue.put(None)
+            self.thread.join()
+        with contextlib.suppress(FileNotFoundError):
+            os.unlink(self.temporary)
 
 
 def read_results(folder) -> Results:

@@ -56,13 +56,10 @@ class Outcome:
     def to_arrow(self):
         """The recording as a :class:`pyarrow.Table`: ``time`` then the recorded variables,
         float64, the units and the scenario's sha256 in its metadata."""
-        from .fmu_archive import sha256_of
-        from .results import arrow_table, units_of
+        from .results import arrow_table
 
-        rec, built = self.recording, self.built
-        sha = sha256_of(built.file) if built.file.is_file() else None
-        return arrow_table(rec.time, rec.names, rec.data, units_of(built.master.components, rec.names),
-                           sha, built.scenario.name)
+        rec = self.recording
+        return arrow_table(rec.time, rec.names, rec.data, *table_metadata(self.built, rec.names))
 
     def to_pandas(self):
         """The recording as a :class:`pandas.DataFrame` (pandas is optional)."""
@@ -74,6 +71,24 @@ class Outcome:
         """The recorded signals by name."""
         rec = self.recording
         return {name: rec.data[:, i] for i, name in enumerate(rec.names)}
+
+
+def table_metadata(built: Built, names) -> tuple:
+    """The units, the scenario's sha256 and its name: the metadata of a run's table."""
+    from .fmu_archive import sha256_of
+    from .results import units_of
+
+    sha = sha256_of(built.file) if built.file.is_file() else None
+    return units_of(built.master.components, names), sha, built.scenario.name
+
+
+def parquet_stream(built: Built, path: Path):
+    """A :class:`~cosim.engine.results.ParquetStream` to ``path`` of the run of ``built``: pass
+    its ``rows`` to :func:`execute` as the sink."""
+    from .results import ParquetStream
+
+    names = built.master.record_names
+    return ParquetStream(path, names, *table_metadata(built, names))
 
 
 def read(source, overrides=(), file=None) -> tuple[dict, Path]:
@@ -107,10 +122,11 @@ def prepare(source, overrides=(), file=None) -> Built:
     return built
 
 
-def execute(built: Built, progress: bool = False) -> Outcome:
-    """Run a prepared scenario and let its sections summarize the recording."""
+def execute(built: Built, progress: bool = False, sink=None) -> Outcome:
+    """Run a prepared scenario and let its sections summarize the recording (``sink``: see
+    :meth:`cosim.engine.master.Master.run`)."""
     try:
-        recording = built.master.run(progress=progress)
+        recording = built.master.run(progress=progress, sink=sink)
     except ScenarioError as err:
         err.file = str(built.file)
         raise
