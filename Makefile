@@ -40,7 +40,9 @@ FMU_CFLAGS := $(CFLAGS) -fvisibility=hidden
 # one compiler for every platform: the same bytes on every machine, Linux against glibc 2.17,
 # macOS 11 or later. FMI 3.0 platform folder -> zig target and file extension (fmus/README.md).
 ZIG      = $(PY) -m ziglang cc
-ZIG_FLAGS := $(FMU_CFLAGS) -ffp-contract=off -s
+# -fno-math-errno: no libm call sets errno, so clang fuses sin and cos of one angle into one
+# sincos call and inlines sqrt; no result changes (the FMUs never read errno).
+ZIG_FLAGS := $(FMU_CFLAGS) -ffp-contract=off -fno-math-errno -s
 PLATFORMS3 := x86_64-linux aarch64-linux x86_64-windows x86_64-darwin aarch64-darwin
 TARGET_x86_64-linux   := x86_64-linux-gnu.2.17
 TARGET_aarch64-linux  := aarch64-linux-gnu.2.17

@@ -55,7 +55,10 @@ static inline bool integrate_dp54(ModelData *d, double h, double rtol, double at
     int n = 0;
     if (N_STATES == 0) return true;
     for (int i = 0; i < N_STATES; i++) x[i] = d->r[STATE_VRS[i]];
-    model_derivatives(d, t, x, k[0]);
+    if (d->outputsValid && d->outputsTime == t)  /* model_outputs computed f(t, x): its derivatives */
+        for (int i = 0; i < N_STATES; i++) k[0][i] = d->r[DERIVATIVE_VRS[i]];
+    else
+        model_derivatives(d, t, x, k[0]);
     while (t < tEnd) {
         double err, factor;
         const bool last = t + step >= tEnd - 1e-12 * fmax(1.0, fabs(tEnd));

@@ -101,14 +101,26 @@ static void refresh_outputs(ModelData *d)
     if (!d->outputsValid) {
         model_outputs(d);
         d->outputsValid = true;
+        d->outputsTime = d->time;
     }
 }
 
+/* True when one of the variables is calculated (by model_outputs); parameters, inputs and the
+ * states whose start value is set are stored as they are. */
+static bool any_calculated(const unsigned *vr, size_t nvr)
+{
+    for (size_t i = 0; i < nvr; i++)
+        if (REAL_VARS[vr[i]].kind == VAR_OUTPUT || REAL_VARS[vr[i]].kind == VAR_LOCAL) return true;
+    return false;
+}
+
+/* A read of stored variables alone (the arm's q and dq) computes nothing: the outputs are
+ * computed once the inputs of the step are set, not also before. */
 static bool get_reals(ModelData *d, const char *fn, const unsigned *vr, size_t nvr, double *value,
                       char *msg, size_t n)
 {
     if (!in_mode(d, fn, READ_MODES, msg, n) || !real_vrs_ok(fn, vr, nvr, msg, n)) return false;
-    refresh_outputs(d);
+    if (any_calculated(vr, nvr)) refresh_outputs(d);
     for (size_t i = 0; i < nvr; i++) value[i] = d->r[vr[i]];
     return true;
 }
@@ -197,6 +209,7 @@ static bool exit_initialization(ModelData *d, const char *fn, Mode next, char *m
     model_event(d);
     model_outputs(d);
     d->outputsValid = true;
+    d->outputsTime = d->time;
     d->mode = next;
     return true;
 }

@@ -79,6 +79,7 @@ typedef struct {
     double hNext;                 /* the integrator's next step-size proposal */
     double nextEventTime;         /* +INFINITY: none */
     bool outputsValid;
+    double outputsTime;           /* the d->time at which model_outputs computed them */
     bool coSimulation;            /* the interface this instance was created for */
     Mode mode;
 } ModelData;
@@ -102,7 +103,8 @@ static bool model_check(const ModelData *d, char *msg, size_t n);
 /* Completes initialization: initial values of states that are computed, first time event. */
 static void model_initialize(ModelData *d);
 
-/* Computes every calculated variable at d->time from parameters, inputs and states. */
+/* Computes every calculated variable at d->time from parameters, inputs and states, the
+ * states' derivatives included (dp54.c takes them as the first stage of the next step). */
 static void model_outputs(ModelData *d);
 
 /* dx = f(t, x) with the inputs held at their current values. */

@@ -90,9 +90,13 @@ void model_derivatives(const ModelData *d, double t, const double *x, double *dx
 
 void model_event(ModelData *d) { d->nextEventTime = INFINITY; }
 
-/* The first local variable (state) that is not finite, or -1. */
+/* The first local variable (state) that is not finite, or -1. The first loop, branch-free
+ * (vectorized), is the test; parameters and inputs are finite (the glue refuses others). */
 static inline int non_finite_state(const ModelData *d)
 {
+    bool any = false;
+    for (size_t i = 0; i < N_REALS; i++) any |= !is_finite(d->r[i]);
+    if (!any) return -1;
     for (size_t i = 0; i < N_REALS; i++)
         if ((REAL_VARS[i].kind == VAR_LOCAL || REAL_VARS[i].kind == VAR_OUTPUT) && !isfinite(d->r[i])) return (int)i;
     return -1;
