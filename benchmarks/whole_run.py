@@ -152,6 +152,9 @@ def report(steps, repeat, fmpy_t, runs, loops, replays, held) -> None:
     print(f"    sum                          {total * us:7.2f}         {total_held * us:7.2f}")
     print(f"  loop / sum of its FMUs alone  : {loop_m / total:.2f} (goal <= 1.5); "
           f"against the FMUs with inputs held: {loop_m / total_held:.2f}")
+    print(f"  the goal 0.25 x fmpy is {0.25 * fmpy_m * us:.2f} us a step; its FMUs alone on the loop's "
+          f"inputs are {total / fmpy_m:.2f} x fmpy, the master's share {(loop_m - total) / fmpy_m:.2f}, "
+          f"the rest {(run_m - loop_m) / fmpy_m:.2f}")
 
 
 if __name__ == "__main__":

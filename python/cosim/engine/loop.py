@@ -26,8 +26,9 @@ from .kernel import (
 )
 from .recording import Recording
 
-CHUNK = 1 << 16
-"""Most steps per call into ``kernel_steps`` (Python sees a Ctrl-C between two calls)."""
+CHUNK = 1 << 14
+"""Most steps per call into ``kernel_steps``: Python sees a Ctrl-C, and a sink takes the samples,
+between two calls."""
 
 
 def _gather(indices):
