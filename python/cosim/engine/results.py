@@ -167,10 +167,11 @@ def _umask() -> int:
 
 class ParquetStream:
     """A run's ``timeseries.parquet`` written while its loop runs: the samples recorded so far
-    go to a temporary file as row groups, from a thread of their own (the loop runs in C
-    without the GIL, so the writing takes the other core); :meth:`finish` writes the rest,
-    flushes the file to disk and renames it into place, :meth:`abort` removes it. The file
-    holds what :func:`write_parquet` writes of the whole table, in several row groups.
+    go to a temporary file as row groups, each flushed to disk, from a thread of their own
+    (the loop runs in C without the GIL, so the writing takes the other core); :meth:`finish`
+    writes the rest, flushes it to disk and renames the file into place, :meth:`abort` removes
+    it. The file holds what :func:`write_parquet` writes of the whole table, in several row
+    groups.
 
     Parameters
     ----------
@@ -189,7 +190,7 @@ class ParquetStream:
         handle, self.temporary = tempfile.mkstemp(prefix=f".{self.path.name}.", suffix=".tmp",
                                                   dir=self.path.parent)
         os.fchmod(handle, 0o666 & ~_umask())
-        os.close(handle)
+        self.handle = handle  # kept for fsync: pyarrow writes through a descriptor of its own
         self.queue = queue.SimpleQueue()
         self.thread = threading.Thread(target=self._write, name="write Parquet", daemon=True)
         self.thread.start()
@@ -210,6 +211,7 @@ class ParquetStream:
                 table = self.table(*piece)
                 writer = writer or pq.ParquetWriter(self.temporary, table.schema, **WRITE_OPTIONS)
                 writer.write_table(table)
+                os.fsync(self.handle)  # to disk while the loop runs, not all at the end
             writer.close()
         except BaseException as err:  # raised by finish
             self.error = err
@@ -224,11 +226,9 @@ class ParquetStream:
             self.thread.join()
             if self.error is not None:
                 raise self.error
-            handle = os.open(self.temporary, os.O_RDONLY)
-            try:
-                os.fsync(handle)
-            finally:
-                os.close(handle)
+            os.fsync(self.handle)
+            os.close(self.handle)
+            self.handle = None
             os.replace(self.temporary, self.path)
         except BaseException:
             self.abort()
@@ -239,6 +239,9 @@ class ParquetStream:
         if self.thread.is_alive():
             self.queue.put(None)
             self.thread.join()
+        if self.handle is not None:
+            os.close(self.handle)
+            self.handle = None
         with contextlib.suppress(FileNotFoundError):
             os.unlink(self.temporary)
 
