@@ -12,18 +12,37 @@ static void coefficients(const double *r, double W[6])
     arm_coefficients(r[VR_m1], r[VR_m2], r[VR_l1], r[VR_l2], r[VR_J1], r[VR_J2], r[VR_g], W);
 }
 
-/* (56), zero when the disturbance is switched off. */
+enum { AUX_KEPT = 0, AUX_TIME = 1, AUX_DGEN = 2 };
+
+/* (56), zero when the disturbance is switched off. Once the parameters are fixed (after
+ * initialization) the last value is kept in aux, a memo of a function of t alone: the
+ * integrator evaluates its last two stages at one instant (Dormand-Prince c6 = c7 = 1), and the
+ * outputs at the instant the step ended. The memo is a cache, so model_derivatives keeps the
+ * const of its interface for what the FMU shows. */
 static void disturbance(const ModelData *d, double t, double dGen[2])
 {
     const double *r = d->r;
+    double *memo = ((ModelData *)d)->aux;
+    const bool fixed = (d->mode & (MODE_STEP_COMPLETE | MODE_EVENT | MODE_CONTINUOUS)) != 0;
     double hf;
     if (!d->b[VB_disturbance]) {
         dGen[0] = dGen[1] = 0.0;
         return;
     }
+    if (fixed && memo[AUX_KEPT] == 1.0 && memo[AUX_TIME] == t) {
+        dGen[0] = memo[AUX_DGEN];
+        dGen[1] = memo[AUX_DGEN + 1];
+        return;
+    }
     hf = r[VR_dAmpHF] * sin(r[VR_dOmegaHF] * t);
     dGen[0] = r[VR_dAmp1] * sin(r[VR_dOmega1] * t) + hf;
     dGen[1] = r[VR_dAmp2] * cos(r[VR_dOmega2] * t) + hf;
+    if (fixed) {
+        memo[AUX_KEPT] = 1.0;
+        memo[AUX_TIME] = t;
+        memo[AUX_DGEN] = dGen[0];
+        memo[AUX_DGEN + 1] = dGen[1];
+    }
 }
 
 /* ddq = M(q)^-1 (tau + d + dGen - C(q, dq) dq - G(q)), from (1) with (52)-(54); also dGen (56).
@@ -52,7 +71,7 @@ bool model_check(const ModelData *d, char *msg, size_t n)
     return true;  /* every parameter is checked on its own when it is set */
 }
 
-void model_initialize(ModelData *d) { (void)d; }
+void model_initialize(ModelData *d) { d->aux[AUX_KEPT] = 0.0; }
 
 void model_derivatives(const ModelData *d, double t, const double *x, double *dx)
 {
