@@ -193,11 +193,13 @@ class ParquetStream:
         self.handle = handle  # kept for fsync: pyarrow writes through a descriptor of its own
         self.queue = queue.SimpleQueue()
         self.thread = threading.Thread(target=self._write, name="write Parquet", daemon=True)
-        self.thread.start()
 
     def rows(self, time, columns) -> None:
         """The next samples: ``time`` and ``columns`` (one row per recorded variable), kept
-        unchanged until the file is finished."""
+        unchanged until the file is finished. The first starts the writer thread: its import
+        of pyarrow then runs beside the loop, not beside the Python work before it."""
+        if not self.thread.is_alive() and not self.thread.ident:
+            self.thread.start()
         self.queue.put((time, columns.T))
         self.done += len(time)
 
@@ -221,7 +223,7 @@ class ParquetStream:
         put it in place; an OSError if the writing failed (the file is then removed)."""
         try:
             if self.done == 0 or self.done < len(recording.time):
-                self.queue.put((recording.time[self.done:], recording.data[self.done:]))
+                self.rows(recording.time[self.done:], recording.data[self.done:].T)
             self.queue.put(None)
             self.thread.join()
             if self.error is not None:
