@@ -64,3 +64,27 @@ def _numpy_errors_raise():
     saved = np.geterr()
     yield
     np.seterr(**saved)
+
+
+ONE_WORKER = ("tests/test_paper.py", "tests/test_docs.py", "tests/test_fmu_vdmcheck.py",
+              "tests/test_maestro.py", "tests/test_fmu_reproducible.py", "tests/test_install.py",
+              "tests/test_campaign_timeseries.py", "tests/test_compare.py", "tests/test_report_html.py")
+"""The modules whose tests share one expensive module fixture (a whole `make paper`, the
+Sphinx site, one VDMCheck2 run of every FMU, a wheel, ...): with ``pytest -n N`` each runs
+whole on one worker, so that its fixture is made once."""
+
+
+@pytest.hookimpl(optionalhook=True)
+def pytest_xdist_make_scheduler(config, log):
+    """``-n N`` (pytest-xdist's ``load``): every test on its own, except that each module of
+    ONE_WORKER goes whole to one worker, these first (xdist orders work units by size)."""
+    if config.getvalue("dist") != "load":
+        return None
+    from xdist.scheduler import LoadScopeScheduling
+
+    class OneWorkerModules(LoadScopeScheduling):
+        def _split_scope(self, nodeid: str) -> str:
+            module = nodeid.split("::", 1)[0]
+            return module if module in ONE_WORKER else nodeid
+
+    return OneWorkerModules(config, log)
