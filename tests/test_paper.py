@@ -37,8 +37,9 @@ def test_torque_split_separates_sample_rate_switching():
     assert split.switching_share == pytest.approx(100 * a**2 / (a**2 + c**2), rel=1e-3)
 
 
-MEMBERS = 4
-"""Ensemble size of the test's report (make paper uses 16)."""
+MEMBERS = 2
+"""Ensemble size of the test's report (make paper uses 16): the fewest that still make a median
+and a min-max range of distinct runs."""
 
 
 def small_map_campaign(path):

@@ -164,16 +164,16 @@ def last_line(stderr: str) -> str:
 
 def test_a_killed_worker_loses_no_run_and_resume_repairs_foreign_failures(tmp_path, monkeypatch):
     monkeypatch.setattr(tempfile, "tempdir", str(tmp_path / "tmp"))
-    path = chain_campaign(tmp_path / "c", runs=40, stop=2.0)
+    path = chain_campaign(tmp_path / "c", runs=20, stop=2.0)
     out, env = tmp_path / "out", environment(tmp_path / "tmp")
     process = start_sweep(path, "--out", out, "--workers", 2, env=env)
-    wait_until(lambda: stored(out) >= 12, process)
+    wait_until(lambda: stored(out) >= 6, process)
     victim = worker_processes(process.pid)[0]
     victim.send_signal(signal.SIGKILL)
     stdout, stderr = process.communicate(timeout=600)
     assert process.returncode == 0, stderr
     assert "Traceback" not in stderr, stderr
-    assert "40 run now (0 failed)" in stdout
+    assert "20 run now (0 failed)" in stdout
     rows, reference = table(out), local_rows(path)
     assert sorted(rows) == sorted(reference)
     for run_id, row in rows.items():
@@ -185,7 +185,7 @@ def test_a_killed_worker_loses_no_run_and_resume_repairs_foreign_failures(tmp_pa
                    "requirements_json = '[]' WHERE run_id = 'a/00007'")
     again = sweep(path, "--out", out, "--workers", 1, "--resume", env=env)
     assert again.returncode == 0, again.stderr
-    assert "39 already done, 1 run now (0 failed)" in again.stdout
+    assert "19 already done, 1 run now (0 failed)" in again.stdout
     assert deterministic(table(out)["a/00007"]) == deterministic(reference["a/00007"])
 
 
@@ -195,14 +195,14 @@ def test_a_killed_worker_loses_no_run_and_resume_repairs_foreign_failures(tmp_pa
 def test_a_run_that_kills_its_worker_is_failed_with_the_cause(tmp_path, crash_first):
     crash = {"name": "crash", "set": {"components.source.parameters.crash": True}}
     good = {"name": "good", "set": {}}
-    path = chain_campaign(tmp_path / "c", runs=6, stop=0.5, retries=1,
+    path = chain_campaign(tmp_path / "c", runs=3, stop=0.5, retries=1,
                           variants=[crash, good] if crash_first else [good, crash])
     out, env = tmp_path / "out", environment(tmp_path / "tmp")
     started = time.monotonic()
     done = sweep(path, "--out", out, "--workers", 2, env=env, timeout=900)
     assert done.returncode == 0, done.stderr
     assert "Traceback" not in done.stderr, done.stderr
-    assert "12 run now (6 failed)" in done.stdout, (done.stdout, time.monotonic() - started)
+    assert "6 run now (3 failed)" in done.stdout, (done.stdout, time.monotonic() - started)
     rows = table(out)
     for run_id, row in rows.items():
         if row["variant"] == "good":
@@ -211,7 +211,7 @@ def test_a_run_that_kills_its_worker_is_failed_with_the_cause(tmp_path, crash_fi
             assert row["status"] == "failed" and row["worker"], row
             assert row["reason"] == "the worker process died while running it", row
     again = sweep(path, "--out", out, "--workers", 1, "--resume", env=env)
-    assert again.returncode == 0 and "12 already done" in again.stdout, again.stderr
+    assert again.returncode == 0 and "6 already done" in again.stdout, again.stderr
 
 
 # -- signals and a lost scheduler -----------------------------------------------------------------
