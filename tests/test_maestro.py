@@ -25,6 +25,8 @@ pytestmark = pytest.mark.fmu_tools
 
 AGREEMENT = 1e-9
 COSIM = ROOT / ".venv" / "bin" / "cosim"
+SECTION5_STOP = 9.0
+"""The Section 5 runs' stop time, s: 1 s after the fault (58) sets in at 8 s, the arm on (57)."""
 
 
 @pytest.fixture(scope="module")
@@ -86,12 +88,13 @@ def test_maestro_runs_the_chain(maestro, tmp_path, initialization):
     ("pd", "start"), ("aftc_ism", "start"), ("rftc_ism", "start"), ("anftsmc", "start"),
     ("fibc", "start"), ("fibc", "propagate")])
 def test_maestro_runs_the_section5_loop(maestro, tmp_path, law, initialization):
-    """The all-FMU Section 5 loop: Maestro = cosim, to 1e-9, every output, 20 s (FIBC also with
-    the passes in initialization mode, which its controller sees)."""
+    """The all-FMU Section 5 loop: Maestro = cosim, to 1e-9, every output, for SECTION5_STOP s,
+    through the fault's onset (FIBC also with the passes in initialization mode, which its
+    controller sees)."""
     scenario = ROOT / "scenarios" / "section5_fmu" / f"{law}.yaml"
-    setting = f"initialization={initialization}"
-    header, theirs = run_in_maestro(maestro, scenario, tmp_path / law, setting)
-    recording = ours(scenario, setting)
+    settings = (f"initialization={initialization}", f"time.stop={SECTION5_STOP}")
+    header, theirs = run_in_maestro(maestro, scenario, tmp_path / law, *settings)
+    recording = ours(scenario, *settings)
     difference = compare(header, theirs, recording)
     print(f"section 5 {law}, {initialization}: |Maestro - cosim| = {difference:.1e}")
     assert abs(recording.column("arm.q[1]")[-1] - 1.25) < 0.05, "the arm should track (57)"
