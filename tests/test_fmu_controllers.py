@@ -234,7 +234,7 @@ def metrics_of(section: str, law: str, overrides: tuple = ()) -> dict[str, float
     return compute(result, binding.signals, binding.window)
 
 
-def ulp_runs(section: str, law: str, steps=tuple(n for n in range(-8, 9) if n)) -> list[dict[str, float]]:
+def ulp_runs(section: str, law: str, steps=(-8, -4, -2, -1, 1, 2, 4, 8)) -> list[dict[str, float]]:
     """The Python scenario with q(0) moved by a few ulp: the loop's own rounding spread."""
     built, _, _ = python_run(section, law)
     q0 = [float(v) for v in built.scenario.components["arm"].start["q"]]
@@ -250,7 +250,7 @@ def ulp_runs(section: str, law: str, steps=tuple(n for n in range(-8, 9) if n)) 
 @pytest.mark.parametrize("law", LAWS)
 def test_all_fmu_scenario_metrics_match_the_python_scenario(section, law):
     """Smooth laws: the metrics to 1e-3. AFTC-ISM, RFTC-ISM: within twice the largest deviation
-    from the Python run that moving q(0)[1] by 1 to 8 ulp causes in the Python loop itself (the FMU
+    from the Python run that moving q(0)[1] by 1, 2, 4 or 8 ulp either way causes in the Python loop itself (the FMU
     loop's first differences are of that size: its clock is t + h, the Python sources' t0 + k h)."""
     python = metrics_of(section, law)
     fmu = metrics_of(f"{section}_fmu", law)
@@ -262,7 +262,7 @@ def test_all_fmu_scenario_metrics_match_the_python_scenario(section, law):
         return
     runs = ulp_runs(section, law)
     spread = {k: max(abs(r[k] - python[k]) for r in runs) / abs(python[k]) for k in python}
-    print(f"  rounding spread (q(0)[1] moved by -8..8 ulp): {spread}")
+    print(f"  rounding spread (q(0)[1] moved by ±1, 2, 4, 8 ulp): {spread}")
     for k in python:
         assert difference[k] <= max(2.0 * spread[k], 1e-9), (k, difference[k], spread[k])
 
