@@ -250,8 +250,9 @@ def ulp_runs(section: str, law: str, steps=(-8, -4, -2, -1, 1, 2, 4, 8)) -> list
 @pytest.mark.parametrize("law", LAWS)
 def test_all_fmu_scenario_metrics_match_the_python_scenario(section, law):
     """Smooth laws: the metrics to 1e-3. AFTC-ISM, RFTC-ISM: within twice the largest deviation
-    from the Python run that moving q(0)[1] by 1, 2, 4 or 8 ulp either way causes in the Python loop itself (the FMU
-    loop's first differences are of that size: its clock is t + h, the Python sources' t0 + k h)."""
+    from the Python run that moving q(0)[1] by 1, 2, 4 or 8 ulp either way causes in the Python
+    loop itself (the FMU loop's first differences are of that size: its clock is t + h, the
+    Python sources' t0 + k h)."""
     python = metrics_of(section, law)
     fmu = metrics_of(f"{section}_fmu", law)
     assert set(fmu) == set(python)
