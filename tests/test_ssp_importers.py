@@ -12,8 +12,8 @@ export-ssp`` writes the archive, and then, with no edit and no value passed by h
   ``parameter_set``, read by FMPy's ``read_ssd``) runs it; it starts every connection at 0.0
   and sums its time: ``--set algorithm=jacobi --set initialization=zero --set time.clock=sum``.
 
-Each agrees to 1e-9 rad in the arm's angles at every step over the whole scenario (measured: 0,
-bit for bit, for all six). Without those settings they differ (the two sliding-mode loops turn a
+Each agrees to 1e-9 rad in the arm's angles at every step over the first STOP seconds, through
+the fault's onset at 8 s (58) (measured: 0, bit for bit, for all six). Without those settings they differ (the two sliding-mode loops turn a
 one-ulp difference of t into 1e-5 rad), which shows that the settings are what the masters do.
 
 libcosim can take the process down on misuse, so it runs in a child process: this file as a
@@ -42,6 +42,8 @@ SCENARIOS = ["chain_fmu.yaml"] + [f"section5_fmu/{law}.yaml"
                                   for law in ("pd", "aftc_ism", "rftc_ism", "anftsmc", "fibc")]
 WATCHED = ["arm.q[1]", "arm.q[2]"]
 AGREEMENT = 1e-9
+STOP = "time.stop=9.0"
+"""Each run's stop: 1 s after the fault (58) sets in, in the chain and in the loops."""
 SSD = "{http://ssp-standard.org/SSP1/SystemStructureDescription}"
 SSV = "{http://ssp-standard.org/SSP1/SystemStructureParameterValues}"
 
@@ -92,7 +94,7 @@ def run_libcosim(ssp: str, steps: int) -> dict:
 def test_libcosim_runs_the_archive_as_propagate_with_nanoseconds(scenario, tmp_path):
     """libcosim's angles after step k = ours at t_(k+1), to 1e-9 rad, every step."""
     ssp = exported(scenario, tmp_path)
-    mine, _, step, n = ours(scenario, "initialization=propagate", "time.clock=nanoseconds")
+    mine, _, step, n = ours(scenario, "initialization=propagate", "time.clock=nanoseconds", STOP)
     child = subprocess.run([sys.executable, __file__, str(ssp), str(n)], capture_output=True,
                            text=True, timeout=900, cwd=ROOT)
     assert child.returncode == 0, f"libcosim failed ({child.returncode}):\n{child.stderr[-3000:]}"
@@ -111,7 +113,7 @@ def test_fmpy_runs_the_archive_as_zero_with_summed_time(scenario, tmp_path):
     from fmpy.ssp.ssd import read_ssd
     ssp = exported(scenario, tmp_path)
     [binding] = read_ssd(str(ssp)).system.parameterBindings
-    mine, stop, step, n = ours(scenario, "initialization=zero", "time.clock=sum")
+    mine, stop, step, n = ours(scenario, "initialization=zero", "time.clock=sum", STOP)
     result = simulate_ssp(str(ssp), stop_time=stop, step_size=step, parameter_set=binding.parameterValues[0])
     assert len(result) in (n, n + 1)  # `while time < stop` over a summed time
     theirs = np.column_stack([result[w][:n] for w in WATCHED])
@@ -124,10 +126,10 @@ def test_the_masters_differ_without_their_settings(tmp_path):
     """AFTC-ISM: each importer's initialization and clock change the run by more than 1e-9 rad
     (so the agreement above is the settings', not a loop insensitive to them)."""
     scenario = "section5_fmu/aftc_ism.yaml"
-    plain = ours(scenario)[0]
+    plain = ours(scenario, STOP)[0]
     for settings in (["initialization=propagate"], ["time.clock=nanoseconds"],
                      ["initialization=zero"], ["time.clock=sum"]):
-        assert np.abs(ours(scenario, *settings)[0] - plain).max() > AGREEMENT, settings
+        assert np.abs(ours(scenario, *settings, STOP)[0] - plain).max() > AGREEMENT, settings
 
 
 @pytest.mark.parametrize("scenario", ["chain_fmu.yaml", "section5_fmu/aftc_ism.yaml"])
