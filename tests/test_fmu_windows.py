@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from support.fmi_ctypes_run import CASES
-from support.fmu_drivers import build_drivers, trajectory
+from support.fmu_drivers import build_drivers, persistent_wineserver, trajectory
 
 pytestmark = pytest.mark.fmu_tools
 
@@ -25,7 +25,10 @@ AGREEMENT = 1e-12
 
 @pytest.fixture(scope="module", autouse=True)
 def drivers():
+    """The drivers built, and one wineserver for the module's runs."""
     build_drivers(["x86_64-windows"])
+    with persistent_wineserver():
+        yield
 
 
 @pytest.mark.parametrize("fmi3", [False, True], ids=["fmi2", "fmi3"])

@@ -9,6 +9,8 @@ and the outputs after every step.
 
 from __future__ import annotations
 
+import contextlib
+
 import os
 import shutil
 import subprocess
@@ -53,10 +55,30 @@ def build_drivers(platforms) -> None:
         pytest.fail(f"`make drivers` failed:\n{build.stdout}\n{build.stderr}")
 
 
+def _wine_environment() -> dict:
+    return dict(os.environ, WINEPREFIX=str(WINE_PREFIX), WINEDEBUG="-all")
+
+
+@contextlib.contextmanager
+def persistent_wineserver():
+    """One wineserver for the prefix while the block runs (``wineserver -p``), with the prefix
+    booted (``wineboot``), so that each Wine start in it finds the server and its services up
+    instead of starting them; ``wineserver -k`` ends them. They hold no pipe of the caller's."""
+    env = _wine_environment()
+    WINE_PREFIX.mkdir(parents=True, exist_ok=True)
+    detached = dict(env=env, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                    start_new_session=True, timeout=300)
+    subprocess.run(["wineserver", "-p"], check=True, **detached)
+    subprocess.run(["wine", "wineboot"], check=True, **detached)
+    try:
+        yield
+    finally:
+        subprocess.run(["wineserver", "-k"], **detached)
+
+
 def _command(platform: str) -> tuple[list[str], dict | None]:
     if platform == "x86_64-windows":
-        env = dict(os.environ, WINEPREFIX=str(WINE_PREFIX), WINEDEBUG="-all")
-        return ["wine", str(DRIVERS / "fmi_driver.exe")], env
+        return ["wine", str(DRIVERS / "fmi_driver.exe")], _wine_environment()
     if platform == "aarch64-linux":
         return ["qemu-aarch64", "-L", str(AARCH64_GLIBC), str(DRIVERS / "fmi_driver-aarch64")], None
     return [str(DRIVERS / "fmi_driver")], None
