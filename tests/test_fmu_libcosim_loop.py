@@ -35,6 +35,7 @@ a script (``python test_fmu_libcosim_loop.py LAW``) prints the run as JSON on st
 
 from __future__ import annotations
 
+import functools
 import json
 import subprocess
 import sys
@@ -150,7 +151,9 @@ def fmpy_loop(law: str, libcosim: bool) -> np.ndarray:
     return np.array(rows)
 
 
+@functools.lru_cache(maxsize=None)
 def libcosim_rows(law: str) -> np.ndarray:
+    """libcosim's run of the wired loop (once per law: three tests compare it)."""
     child = subprocess.run([sys.executable, __file__, law], capture_output=True, text=True,
                            timeout=600, cwd=ROOT)
     assert child.returncode == 0, f"libcosim run failed ({child.returncode}):\n{child.stderr}"
