@@ -63,11 +63,11 @@ $(EXP_DIST)/fmi3/%.fmu: $(EXPORTED)/fmi3/%/modelDescription.xml $(EXP_DEPS)
 $(EXP_DIST)/%.fmu: $(EXPORTED)/fmi2/%/modelDescription.xml $(EXP_DEPS)
 	$(call exported_fmu,fmi2,$(EXP_FMI2),,$(EXP_COPY2))
 
-export: $(STAMP)
+export: $(DEV_STAMP)
 	exporter=$$(PYTHON=$(abspath $(PY)) tools/build_exporter.sh) && \
 	  $(PY) tools/export_fmus.py "$$exporter"
 	$(MAKE) exported
 
-export-check: $(STAMP)
+export-check: $(DEV_STAMP)
 	exporter=$$(PYTHON=$(abspath $(PY)) tools/build_exporter.sh) && \
 	  $(PY) tools/export_fmus.py "$$exporter" --check
