@@ -124,6 +124,7 @@ def test_a_bad_format_is_one_line_and_exit_2(tmp_path, capsys):
     assert not (tmp_path / "b").exists() or not any((tmp_path / "b").iterdir())
 
 
+@pytest.mark.slow
 def test_the_file_written_while_the_loop_runs_is_the_csv_bit_for_bit(tmp_path):
     """The all-FMU loop runs in C, its samples written as row groups between two calls."""
     scenario = ROOT / "scenarios" / "section5_fmu" / "aftc_ism.yaml"
