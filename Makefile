@@ -134,9 +134,22 @@ $(DATE_STAMP): FORCE
 	@mkdir -p $(dir $@)
 	@echo '$(GEN_DATE)' | cmp -s - $@ || echo '$(GEN_DATE)' > $@
 
+# zig builds a platform's C library the first time it links for it (Windows': a minute on 2
+# cores): once per platform, in a job of its own, before the binaries that need it, so that no
+# other job holds a slot of `make -j` waiting for it.
+ZIG_LIBCS := $(PLATFORMS3:%=$(BUILD)/zig/%.built)
+define libc_rule
+$(BUILD)/zig/$(1).built: $(STAMP)
+	@mkdir -p $$(dir $$@)
+	@printf 'int libc_built(void);\nint libc_built(void) { return 0; }\n' > $(BUILD)/zig/$(1).c
+	$$(ZIG) -target $(TARGET_$(1)) $$(ZIG_FLAGS) -shared -o $(BUILD)/zig/$(1).$(call EXT,$(1)) $(BUILD)/zig/$(1).c -lm
+	@touch $$@
+endef
+$(foreach p,$(PLATFORMS3),$(eval $(call libc_rule,$(p))))
+
 # $(call binary_rule,FMI,PLATFORM,TRANSLATION_UNIT,COMMON): one model's binary for one platform.
 define binary_rule
-$(BIN)/$(1)/$(2)/%.$(call EXT,$(2)): fmus/%/model.c $(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(4) $(CONTROL) $(STAMP)
+$(BIN)/$(1)/$(2)/%.$(call EXT,$(2)): fmus/%/model.c $(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(4) $(CONTROL) $(STAMP) | $(BUILD)/zig/$(2).built
 	@mkdir -p $$(dir $$@)
 	$$(ZIG) -target $(TARGET_$(2)) $$(ZIG_FLAGS) -shared $$(FMU_INC) $$(LINK_$(call EXT,$(2))) -o $$@ fmus/common/$(3) -lm
 endef
@@ -189,11 +202,11 @@ $(BUILD)/driver/fmi_driver: tests/driver/fmi_driver.c $(STAMP)
 	@mkdir -p $(dir $@)
 	$(CC) $(DRIVER_FLAGS) -isystem $(FMI_INC) -o $@ $< -ldl
 
-$(BUILD)/driver/fmi_driver.exe: tests/driver/fmi_driver.c $(STAMP)
+$(BUILD)/driver/fmi_driver.exe: tests/driver/fmi_driver.c $(STAMP) | $(BUILD)/zig/x86_64-windows.built
 	@mkdir -p $(dir $@)
 	$(ZIG) -target $(TARGET_x86_64-windows) $(DRIVER_FLAGS) -s -isystem $(FMI_INC) -o $@ $<
 
-$(BUILD)/driver/fmi_driver-aarch64: tests/driver/fmi_driver.c $(STAMP)
+$(BUILD)/driver/fmi_driver-aarch64: tests/driver/fmi_driver.c $(STAMP) | $(BUILD)/zig/aarch64-linux.built
 	@mkdir -p $(dir $@)
 	$(ZIG) -target $(TARGET_aarch64-linux) $(DRIVER_FLAGS) -s -isystem $(FMI_INC) -o $@ $< -ldl
 
