@@ -136,12 +136,14 @@ $(DATE_STAMP): FORCE
 
 # zig builds a platform's C library the first time it links for it (Windows': a minute on 2
 # cores): once per platform, in a job of its own, before the binaries that need it, so that no
-# other job holds a slot of `make -j` waiting for it.
+# other job holds a slot of `make -j` waiting for it. (A macOS library exporting nothing
+# crashes zig's linker: the one function is exported.)
 ZIG_LIBCS := $(PLATFORMS3:%=$(BUILD)/zig/%.built)
 define libc_rule
 $(BUILD)/zig/$(1).built: $(STAMP)
 	@mkdir -p $$(dir $$@)
-	@printf 'int libc_built(void);\nint libc_built(void) { return 0; }\n' > $(BUILD)/zig/$(1).c
+	@printf '__attribute__((visibility("default"))) int libc_built(void);\nint libc_built(void) { return 0; }\n' \
+	  > $(BUILD)/zig/$(1).c
 	$$(ZIG) -target $(TARGET_$(1)) $$(ZIG_FLAGS) -shared -o $(BUILD)/zig/$(1).$(call EXT,$(1)) $(BUILD)/zig/$(1).c -lm
 	@touch $$@
 endef
