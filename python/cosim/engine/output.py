@@ -16,7 +16,6 @@ import json
 import math
 import os
 import platform
-import tempfile
 from functools import cache
 from importlib import metadata
 from pathlib import Path
@@ -25,7 +24,7 @@ import numpy as np
 
 from .fmu_archive import sha256_of
 from .kernel import csv_rows
-from .results import FORMATS, units_of, write_parquet
+from .results import FORMATS, temporary_beside, units_of, write_parquet
 
 TOP_PACKAGE = __name__.split(".")[0]
 FILES = ("summary.json", *FORMATS.values())
@@ -46,9 +45,8 @@ def write_atomic(path: Path, data) -> None:
     """Write ``data`` (bytes, or an iterable of bytes written one after the other) to ``path``
     whole or not at all (temporary file, fsync, rename); an OSError names ``path``."""
     path = Path(path)
-    handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    handle, temporary = temporary_beside(path)
     try:
-        os.fchmod(handle, 0o666 & ~_umask())  # as an open() would create it, not mkstemp's 0600
         with os.fdopen(handle, "wb") as stream:
             for piece in (data,) if isinstance(data, (bytes, bytearray)) else data:
                 stream.write(piece)
@@ -68,13 +66,6 @@ def write_figure(figure, path: Path, dpi: int = 110) -> None:
     buffer = io.BytesIO()
     figure.savefig(buffer, format=Path(path).suffix.lstrip(".") or "png", dpi=dpi)
     write_atomic(path, buffer.getvalue())
-
-
-def _umask() -> int:
-    """The process's file creation mask."""
-    mask = os.umask(0o022)
-    os.umask(mask)
-    return mask
 
 
 def timeseries_chunks(recording):

@@ -144,9 +144,8 @@ def write_parquet(path: Path, table) -> None:
     import pyarrow.parquet as pq
 
     path = Path(path)
-    handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    handle, temporary = temporary_beside(path)
     try:
-        os.fchmod(handle, 0o666 & ~_umask())
         with os.fdopen(handle, "wb") as stream:
             pq.write_table(table, stream, **WRITE_OPTIONS)
             stream.flush()
@@ -158,11 +157,15 @@ def write_parquet(path: Path, table) -> None:
         raise
 
 
-def _umask() -> int:
-    """The process's file creation mask."""
+def temporary_beside(path: Path) -> tuple[int, str]:
+    """A new hidden temporary file in ``path``'s folder, to be renamed to ``path`` once whole:
+    its descriptor and name. Its permissions are those an ``open()`` would give, not
+    mkstemp's 0600."""
+    handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     mask = os.umask(0o022)
     os.umask(mask)
-    return mask
+    os.fchmod(handle, 0o666 & ~mask)
+    return handle, temporary
 
 
 class ParquetStream:
@@ -187,10 +190,8 @@ class ParquetStream:
 
         self.path, self.table = Path(path), lambda t, d: arrow_table(t, names, d, units, sha256, scenario)
         self.done, self.error = 0, None
-        handle, self.temporary = tempfile.mkstemp(prefix=f".{self.path.name}.", suffix=".tmp",
-                                                  dir=self.path.parent)
-        os.fchmod(handle, 0o666 & ~_umask())
-        self.handle = handle  # kept for fsync: pyarrow writes through a descriptor of its own
+        # The handle is kept for fsync: pyarrow writes through a descriptor of its own.
+        self.handle, self.temporary = temporary_beside(self.path)
         self.queue = queue.SimpleQueue()
         self.thread = threading.Thread(target=self._write, name="write Parquet", daemon=True)
 
