@@ -43,7 +43,13 @@ FMU_CFLAGS := $(CFLAGS) -fvisibility=hidden
 # Every FMU binary is built by zig's C compiler (`ziglang`, pinned in requirements.lock), the
 # one compiler for every platform: the same bytes on every machine, Linux against glibc 2.17,
 # macOS 11 or later. FMI 3.0 platform folder -> zig target and file extension (fmus/README.md).
-ZIG      = $(PY) -m ziglang cc
+# zig is installed once per machine, outside the checkout: zig keeps the C libraries it builds
+# (the Windows one takes a minute or more) under the path of its installation, so every clone
+# and worktree that uses this one finds them built.
+ZIG_VERSION := $(shell sed -n 's/^ziglang==//p' requirements.lock)
+ZIG_HOME ?= $(HOME)/.cache/aftc-cosim/ziglang-$(ZIG_VERSION)
+ZIG_BIN  := $(ZIG_HOME)/ziglang/zig
+ZIG      = $(ZIG_BIN) cc
 # -fno-math-errno: no libm call sets errno, so clang fuses sin and cos of one angle into one
 # sincos call and inlines sqrt; no result changes (the FMUs never read errno).
 ZIG_FLAGS := $(FMU_CFLAGS) -ffp-contract=off -fno-math-errno -s
@@ -93,6 +99,13 @@ $(DEV_STAMP): requirements-dev.lock $(STAMP)
 	$(UV) pip install --quiet --python $(PY) -r requirements-dev.lock
 	touch $@
 
+# zig for the FMUs (see ZIG_HOME), from the same locked wheel; installed beside and renamed, so
+# that two clones building at once never see half of it.
+$(ZIG_BIN): | $(STAMP)
+	rm -rf $(ZIG_HOME).$$$$ && $(UV) pip install --quiet --python $(PY) --target $(ZIG_HOME).$$$$ ziglang==$(ZIG_VERSION) \
+	  && { mv -T $(ZIG_HOME).$$$$ $(ZIG_HOME) 2>/dev/null || rm -rf $(ZIG_HOME).$$$$; }
+	touch $@
+
 # fmpy ships the standard FMI headers in its c-code folder: the FMI 2.0 type headers (the
 # function declarations are fmus/common/fmi2Functions.h) and the FMI 3.0 headers.
 # Asked of the venv's Python once, when a recipe first needs it (after the venv is built).
@@ -140,7 +153,7 @@ $(DATE_STAMP): FORCE
 # crashes zig's linker: the one function is exported.)
 ZIG_LIBCS := $(PLATFORMS3:%=$(BUILD)/zig/%.built)
 define libc_rule
-$(BUILD)/zig/$(1).built: $(STAMP)
+$(BUILD)/zig/$(1).built: $(STAMP) $(ZIG_BIN)
 	@mkdir -p $$(dir $$@)
 	@printf '__attribute__((visibility("default"))) int libc_built(void);\nint libc_built(void) { return 0; }\n' \
 	  > $(BUILD)/zig/$(1).c
@@ -151,7 +164,7 @@ $(foreach p,$(PLATFORMS3),$(eval $(call libc_rule,$(p))))
 
 # $(call binary_rule,FMI,PLATFORM,TRANSLATION_UNIT,COMMON): one model's binary for one platform.
 define binary_rule
-$(BIN)/$(1)/$(2)/%.$(call EXT,$(2)): fmus/%/model.c $(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(4) $(CONTROL) $(STAMP) | $(BUILD)/zig/$(2).built
+$(BIN)/$(1)/$(2)/%.$(call EXT,$(2)): fmus/%/model.c $(BUILD)/%/gen/config.h $(BUILD)/%/gen/variables.c $(4) $(CONTROL) $(STAMP) | $(ZIG_BIN) $(BUILD)/zig/$(2).built
 	@mkdir -p $$(dir $$@)
 	$$(ZIG) -target $(TARGET_$(2)) $$(ZIG_FLAGS) -shared $$(FMU_INC) $$(LINK_$(call EXT,$(2))) -o $$@ fmus/common/$(3) -lm
 endef
@@ -204,11 +217,11 @@ $(BUILD)/driver/fmi_driver: tests/driver/fmi_driver.c $(STAMP)
 	@mkdir -p $(dir $@)
 	$(CC) $(DRIVER_FLAGS) -isystem $(FMI_INC) -o $@ $< -ldl
 
-$(BUILD)/driver/fmi_driver.exe: tests/driver/fmi_driver.c $(STAMP) | $(BUILD)/zig/x86_64-windows.built
+$(BUILD)/driver/fmi_driver.exe: tests/driver/fmi_driver.c $(STAMP) | $(ZIG_BIN) $(BUILD)/zig/x86_64-windows.built
 	@mkdir -p $(dir $@)
 	$(ZIG) -target $(TARGET_x86_64-windows) $(DRIVER_FLAGS) -s -isystem $(FMI_INC) -o $@ $<
 
-$(BUILD)/driver/fmi_driver-aarch64: tests/driver/fmi_driver.c $(STAMP) | $(BUILD)/zig/aarch64-linux.built
+$(BUILD)/driver/fmi_driver-aarch64: tests/driver/fmi_driver.c $(STAMP) | $(ZIG_BIN) $(BUILD)/zig/aarch64-linux.built
 	@mkdir -p $(dir $@)
 	$(ZIG) -target $(TARGET_aarch64-linux) $(DRIVER_FLAGS) -s -isystem $(FMI_INC) -o $@ $< -ldl
 

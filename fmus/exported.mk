@@ -57,10 +57,10 @@ EXP_COPY2 = $(call exported_copy,fmi2,x86_64-linux,linux64) && $(call exported_c
 
 EXP_DEPS := $(EXPORTED)/manifest.json fmus/exported.mk tools/fmu_zip.py tools/lipo.py $(STAMP)
 
-$(EXP_DIST)/fmi3/%.fmu: $(EXPORTED)/fmi3/%/modelDescription.xml $(EXP_DEPS) | $(ZIG_LIBCS)
+$(EXP_DIST)/fmi3/%.fmu: $(EXPORTED)/fmi3/%/modelDescription.xml $(EXP_DEPS) | $(ZIG_BIN) $(ZIG_LIBCS)
 	$(call exported_fmu,fmi3,$(PLATFORMS3),$(EXP_FMI3_FLAGS),$(EXP_COPY3))
 
-$(EXP_DIST)/%.fmu: $(EXPORTED)/fmi2/%/modelDescription.xml $(EXP_DEPS) | $(ZIG_LIBCS)
+$(EXP_DIST)/%.fmu: $(EXPORTED)/fmi2/%/modelDescription.xml $(EXP_DEPS) | $(ZIG_BIN) $(ZIG_LIBCS)
 	$(call exported_fmu,fmi2,$(EXP_FMI2),,$(EXP_COPY2))
 
 export: $(DEV_STAMP)
