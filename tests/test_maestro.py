@@ -20,6 +20,7 @@ import numpy as np
 import pytest
 
 from conftest import ROOT
+from support.java import JAVA
 
 pytestmark = pytest.mark.fmu_tools
 
@@ -46,7 +47,7 @@ def run_in_maestro(jar: Path, scenario: Path, out: Path, *settings) -> tuple[lis
     done = subprocess.run([COSIM, "export-maestro", scenario, "--out", out, *sets],
                           capture_output=True, text=True, cwd=ROOT)
     assert done.returncode == 0, done.stderr
-    run = subprocess.run(["java", "-jar", jar, "interpret", "spec.mabl", "-output", "results"],
+    run = subprocess.run([*JAVA, "-jar", jar, "interpret", "spec.mabl", "-output", "results"],
                          capture_output=True, text=True, cwd=out, timeout=1200)
     assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-3000:]
     with open(out / "results" / "outputs.csv") as handle:

@@ -24,6 +24,8 @@ import re
 import subprocess
 from pathlib import Path
 
+from support.java import JAVA
+
 STANDARD = "https://fmi-standard.org/docs/3.0/"
 """What VDMCheckPlus writes for <FMI2_STANDARD> and <FMI3_STANDARD> (its -h default)."""
 
@@ -52,7 +54,7 @@ def convert(folder: Path, xml_files: dict[str, Path], out: Path) -> dict[str, Pa
     arguments = []
     for name, xml in xml_files.items():
         arguments += [str(xml), str(out / f"{name}.vdmsl"), name]
-    run = subprocess.run(["java", "-cp", "xsd2vdm.jar", str(CONVERTER), str(folder / "fmi2schema" / "fmi2.xsd"),
+    run = subprocess.run([*JAVA, "-cp", "xsd2vdm.jar", str(CONVERTER), str(folder / "fmi2schema" / "fmi2.xsd"),
                           *arguments], cwd=folder, capture_output=True, text=True, timeout=300)
     said = [line for line in (run.stdout + run.stderr).splitlines() if not line.startswith("converting ")]
     if run.returncode != 0 or said:
@@ -82,7 +84,7 @@ def evaluate(folder: Path, checker: str, values: dict[str, Path], out: Path,
     calls = {name: spec["call"].format(name) for name in values}
     script = out / f"{checker}.script"
     script.write_text("".join(f"print {call}\n" for call in calls.values()) + "quit\n")
-    command = ["java", "-Xmx1g", *spec["options"], "-cp", ":".join(spec["classpath"]),
+    command = [*JAVA, "-Xmx1g", *spec["options"], "-cp", ":".join(spec["classpath"]),
                "com.fujitsu.vdmj.VDMJ", "-vdmsl", "-q", "-annotations", "-i",
                *spec["models"](folder), *map(str, values.values())]
     process = subprocess.Popen(command, cwd=folder, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
