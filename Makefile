@@ -25,9 +25,9 @@ DIST    ?= fmus/dist
 FMUS    := $(MODELS:%=$(DIST)/%.fmu) $(MODELS:%=$(DIST)/fmi3/%.fmu)
 FUZZERS := $(MODELS:%=$(BUILD)/asan/fuzz_%)
 # An FMU is one translation unit, fmus/common/fmu2.c, which includes the rest (fmus/README.md).
-COMMON  := fmus/common/fmu2.c fmus/common/fmi2_glue.c fmus/common/instance.c fmus/common/dp54.c fmus/common/model.h \
+COMMON  := fmus/common/fmu2.c fmus/common/fmi2_glue.c fmus/common/instance.c fmus/common/dop853.c fmus/common/dop853_tableau.h fmus/common/model.h \
            fmus/common/arm.h fmus/common/fmi2Functions.h
-COMMON3 := fmus/common/fmu3.c fmus/common/fmi3_glue.c fmus/common/instance.c fmus/common/dp54.c fmus/common/model.h \
+COMMON3 := fmus/common/fmu3.c fmus/common/fmi3_glue.c fmus/common/instance.c fmus/common/dop853.c fmus/common/dop853_tableau.h fmus/common/model.h \
            fmus/common/arm.h
 # What the controller FMUs share: the sample clock, the nominal arm, the ISM law (fmus/README.md).
 CONTROL := $(wildcard fmus/control/*.h)

@@ -15,10 +15,11 @@ static void coefficients(const double *r, double W[6])
 enum { AUX_KEPT = 0, AUX_TIME = 1, AUX_DGEN = 2 };
 
 /* (56), zero when the disturbance is switched off. Once the parameters are fixed (after
- * initialization) the last value is kept in aux, a memo of a function of t alone: the
- * integrator evaluates its last two stages at one instant (Dormand-Prince c6 = c7 = 1), and the
- * outputs at the instant the step ended. The memo is a cache, so model_derivatives keeps the
- * const of its interface for what the FMU shows. */
+ * initialization) the last value is kept in aux, a memo of a function of t alone: a step of
+ * the integrator ends at the instant of its last stage (DOP853's c12 = 1), where the next
+ * step's first stage, or the outputs and the next doStep's first stage, are evaluated too. The
+ * memo is a cache, so model_derivatives keeps the const of its interface for what the FMU
+ * shows. */
 static void disturbance(const ModelData *d, double t, double dGen[2])
 {
     const double *r = d->r;
@@ -103,5 +104,5 @@ void model_event(ModelData *d) { d->nextEventTime = INFINITY; }
 bool model_do_step(ModelData *d, double h, char *msg, size_t n)
 {
     const double rtol = d->tolerance > 0 ? d->tolerance : d->r[VR_rtol];
-    return integrate_dp54(d, h, rtol, d->r[VR_atol], msg, n);
+    return integrate_dop853(d, h, rtol, d->r[VR_atol], msg, n);
 }

@@ -1,7 +1,7 @@
 /* FMI 2.0 glue shared by every model: the state machine, argument checks, logging, FMU state
  * handling, Co-Simulation stepping and Model Exchange calls, in FMI 2.0's types over the
  * version-independent checks of instance.c. The physics is in model.c, the variable table in
- * the generated variables.c, the Co-Simulation integrator in dp54.c.
+ * the generated variables.c, the Co-Simulation integrator in dop853.c.
  *
  * Errors: a call in the wrong mode, an unknown value reference, a value outside a variable's
  * valid interval, a NaN or an infinity returns fmi2Error and logs one message naming the

@@ -6,6 +6,6 @@
  *     cc -std=c99 -shared -fPIC -fvisibility=hidden -I. -o TwoLinkArm.so fmu2.c -lm */
 #include "variables.c"
 #include "model.c"
-#include "dp54.c"
+#include "dop853.c"
 #include "instance.c"
 #include "fmi2_glue.c"

@@ -4,11 +4,11 @@
  * fmus/generate writes from model.toml the config.h that this header includes (GUID, sizes,
  * the value references VR_<name> and VB_<name>), the variable table variables.c (REAL_VARS,
  * BOOL_VARS, STATE_VRS, DERIVATIVE_VRS) and modelDescription.xml. The glue owns the FMI state
- * machine, argument checks, logging and FMU state save/restore; dp54.c the embedded Runge-Kutta
+ * machine, argument checks, logging and FMU state save/restore; dop853.c the embedded Runge-Kutta
  * integrator; model.c only equations. Variables live in one array per type, indexed by value
  * reference. fmus/README.md says how to add a model.
  *
- * An FMU is one translation unit (fmu2.c or fmu3.c includes variables.c, model.c, dp54.c,
+ * An FMU is one translation unit (fmu2.c or fmu3.c includes variables.c, model.c, dop853.c,
  * instance.c and the glue), and
  * everything declared here is static: only the FMI functions have external linkage, so several
  * FMUs link into one program and none exports its internals. model.c defines the functions below
@@ -104,7 +104,7 @@ static bool model_check(const ModelData *d, char *msg, size_t n);
 static void model_initialize(ModelData *d);
 
 /* Computes every calculated variable at d->time from parameters, inputs and states, the
- * states' derivatives included (dp54.c takes them as the first stage of the next step). */
+ * states' derivatives included (dop853.c takes them as the first stage of the next step). */
 static void model_outputs(ModelData *d);
 
 /* dx = f(t, x) with the inputs held at their current values. */
@@ -117,12 +117,12 @@ static void model_event(ModelData *d);
  * d->time); returns false with a message in msg on failure. */
 static bool model_do_step(ModelData *d, double h, char *msg, size_t n);
 
-/* Provided by dp54.c -------------------------------------------------------------------- */
+/* Provided by dop853.c ------------------------------------------------------------------ */
 
-/* Integrates the continuous states in d->r from d->time to d->time + h with the embedded
- * Dormand-Prince 5(4) pair under error control; returns false with a message on failure.
- * (inline: a model without states does not call it, and is compiled without a warning) */
-static inline bool integrate_dp54(ModelData *d, double h, double rtol, double atol, char *msg, size_t n);
+/* Integrates the continuous states in d->r from d->time to d->time + h with the
+ * Dormand-Prince 8(5,3) method (DOP853) under error control; returns false with a message on
+ * failure. (inline: a model without states does not call it, and is compiled without a warning) */
+static inline bool integrate_dop853(ModelData *d, double h, double rtol, double atol, char *msg, size_t n);
 
 /* Shared numerics --------------------------------------------------------------------- */
 

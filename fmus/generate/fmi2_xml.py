@@ -53,7 +53,7 @@ def model_structure_2(model: Model) -> list[str]:
     return lines + ["  </ModelStructure>"]
 
 
-SOURCE_FILES = ("fmu2.c",)  # includes variables.c, model.c, dp54.c, fmi2_glue.c
+SOURCE_FILES = ("fmu2.c",)  # includes variables.c, model.c, dop853.c, fmi2_glue.c
 
 
 def model_description_2(model: Model, date: str | None) -> str:

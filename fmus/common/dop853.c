@@ -1,0 +1,118 @@
+/* The Dormand-Prince 8(5,3) method (DOP853 of Hairer, Norsett and Wanner, Solving ODEs I,
+ * section II.10) with error control that integrates a model's continuous states inside a
+ * Co-Simulation step (model_do_step calls it), inputs held. An eighth-order step costs 11
+ * derivative evaluations, and one more at its end when the next step starts there; at the
+ * tolerances of the arm (rtol 1e-10) one step spans a 1 ms communication step where the
+ * Dormand-Prince 5(4) pair needs three. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "dop853_tableau.h"
+#include "model.h"
+
+enum { NX = DIM(N_STATES), MAX_SUBSTEPS = 100000 };
+
+/* Step-size control: safety factor, the limits of one change, the error's exponent -1/8 (the
+ * estimate is of order 7 in h). */
+#define DOP853_SAFETY 0.9
+#define DOP853_MIN_FACTOR 0.2
+#define DOP853_MAX_FACTOR 5.0
+#define DOP853_EXPONENT (-1.0 / 8.0)
+
+static bool all_finite(const double *v)
+{
+    for (int i = 0; i < N_STATES; i++)
+        if (!is_finite(v[i])) return false;
+    return true;
+}
+
+/* One DOP853 step of size h from (t, x) with k[0] = f(t, x) given: evaluates stages 2 to 12
+ * into k, writes the eighth-order solution to xn and returns the scaled error norm
+ * err5^2 / sqrt(err5^2 + 0.01 err3^2), err5 and err3 the root mean squares of the fifth- and
+ * third-order estimates over atol + rtol max(|x|, |xn|) (the estimate of DOP853, as scipy's
+ * solve_ivp computes it); NaN when the new state is not finite. */
+static double dop853_step(const ModelData *d, double t, const double *x, double h,
+                          double k[DOP853_STAGES][NX], double *xn, double rtol, double atol)
+{
+    double xs[NX], e5 = 0.0, e3 = 0.0;
+    for (int s = 1; s < DOP853_STAGES; s++) {
+        for (int i = 0; i < N_STATES; i++) {
+            double acc = 0.0;
+            for (int j = 0; j < s; j++) acc += DOP853_A[s][j] * k[j][i];
+            xs[i] = x[i] + h * acc;
+        }
+        model_derivatives(d, t + DOP853_C[s] * h, xs, k[s]);
+    }
+    for (int i = 0; i < N_STATES; i++) {
+        double b = 0.0, r5 = 0.0, r3 = 0.0, sc;
+        for (int j = 0; j < DOP853_STAGES; j++) {
+            b += DOP853_B[j] * k[j][i];
+            r5 += DOP853_E5[j] * k[j][i];
+            r3 += DOP853_E3[j] * k[j][i];
+        }
+        xn[i] = x[i] + h * b;
+        sc = atol + rtol * fmax(fabs(x[i]), fabs(xn[i]));
+        e5 += (r5 / sc) * (r5 / sc);
+        e3 += (r3 / sc) * (r3 / sc);
+    }
+    if (!all_finite(xn)) return NAN;
+    if (e5 == 0.0 && e3 == 0.0) return 0.0;
+    return h * e5 / sqrt((e5 + 0.01 * e3) * N_STATES);
+}
+
+static inline bool integrate_dop853(ModelData *d, double h, double rtol, double atol, char *msg, size_t msgLen)
+{
+    double x[NX], xn[NX], k[DOP853_STAGES][NX];
+    double t = d->time;
+    const double tEnd = d->time + h;
+    double step = d->hNext > 0 ? fmin(d->hNext, h) : h;
+    bool rejected = false;  /* the step from this t was rejected before: do not grow it */
+    int n = 0;
+    if (N_STATES == 0) return true;
+    for (int i = 0; i < N_STATES; i++) x[i] = d->r[STATE_VRS[i]];
+    if (d->outputsValid && d->outputsTime == t)  /* model_outputs computed f(t, x): its derivatives */
+        for (int i = 0; i < N_STATES; i++) k[0][i] = d->r[DERIVATIVE_VRS[i]];
+    else
+        model_derivatives(d, t, x, k[0]);
+    while (t < tEnd) {
+        double err, factor;
+        const bool last = t + step >= tEnd - 1e-12 * fmax(1.0, fabs(tEnd));
+        const double hs = last ? tEnd - t : step;
+        if (++n > MAX_SUBSTEPS || !(hs > 0)) {
+            snprintf(msg, msgLen, "integrator needs more than %d steps (last step %g s at t = %g)", MAX_SUBSTEPS, hs, t);
+            return false;
+        }
+        err = dop853_step(d, t, x, hs, k, xn, rtol, atol);
+        /* the next step's first stage f(t + hs, xn); the step that ends the interval needs none */
+        if (is_finite(err) && err <= 1.0 && !last) {
+            model_derivatives(d, t + hs, xn, k[1]);
+            if (!all_finite(k[1])) err = NAN;
+        }
+        if (!is_finite(err)) {
+            if (hs < 1e-14 * fmax(1.0, fabs(t))) {
+                snprintf(msg, msgLen, "the state became non-finite at t = %.17g", t);
+                return false;
+            }
+            step = hs * 0.1;
+            rejected = true;
+            continue;
+        }
+        factor = err > 0 ? fmin(DOP853_MAX_FACTOR, fmax(DOP853_MIN_FACTOR, DOP853_SAFETY * pow(err, DOP853_EXPONENT)))
+                         : DOP853_MAX_FACTOR;
+        if (err <= 1.0) {
+            if (rejected) factor = fmin(1.0, factor);
+            t = last ? tEnd : t + hs;
+            memcpy(x, xn, sizeof x);
+            memcpy(k[0], k[1], sizeof k[0]);
+            if (!last || hs >= step) step = hs * factor;
+            rejected = false;
+        } else {
+            step = hs * factor;
+            rejected = true;
+        }
+    }
+    for (int i = 0; i < N_STATES; i++) d->r[STATE_VRS[i]] = x[i];
+    d->hNext = step;
+    return true;
+}
