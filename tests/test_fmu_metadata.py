@@ -66,7 +66,7 @@ def test_model_exchange_at_the_default_tolerance_agrees_with_co_simulation():
 def arm_cs(tolerance: float | None = None, rtol: float | None = None) -> np.ndarray:
     with FmuDriver("TwoLinkArm") as fmu:
         fmu.initialize({**ARM_START, **({"rtol": rtol} if rtol else {})}, tolerance=tolerance)
-        return run_cs(fmu, 2.0, 0.1, ["q[1]", "q[2]", "dq[1]", "dq[2]"])  # steps that need substeps
+        return run_cs(fmu, 2.0, 0.5, ["q[1]", "q[2]", "dq[1]", "dq[2]"])  # steps that need substeps
 
 
 def test_co_simulation_honours_the_experiment_tolerance():
