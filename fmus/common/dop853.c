@@ -27,6 +27,17 @@ static bool all_finite(const double *v)
     return true;
 }
 
+/* sum[i] = sum over j < m of w[j] k[j][i], term by term in the order of j; the tableau's
+ * zeros are skipped (about a third of its coefficients). */
+static void weighted_sum(const double *w, int m, double k[DOP853_STAGES][NX], double *sum)
+{
+    for (int i = 0; i < N_STATES; i++) sum[i] = 0.0;
+    for (int j = 0; j < m; j++) {
+        if (w[j] == 0.0) continue;
+        for (int i = 0; i < N_STATES; i++) sum[i] += w[j] * k[j][i];
+    }
+}
+
 /* One DOP853 step of size h from (t, x) with k[0] = f(t, x) given: evaluates stages 2 to 12
  * into k, writes the eighth-order solution to xn and returns the scaled error norm
  * err5^2 / sqrt(err5^2 + 0.01 err3^2), err5 and err3 the root mean squares of the fifth- and
@@ -35,26 +46,21 @@ static bool all_finite(const double *v)
 static double dop853_step(const ModelData *d, double t, const double *x, double h,
                           double k[DOP853_STAGES][NX], double *xn, double rtol, double atol)
 {
-    double xs[NX], e5 = 0.0, e3 = 0.0;
+    double xs[NX], r5[NX], r3[NX], e5 = 0.0, e3 = 0.0;
     for (int s = 1; s < DOP853_STAGES; s++) {
-        for (int i = 0; i < N_STATES; i++) {
-            double acc = 0.0;
-            for (int j = 0; j < s; j++) acc += DOP853_A[s][j] * k[j][i];
-            xs[i] = x[i] + h * acc;
-        }
+        weighted_sum(DOP853_A[s], s, k, xs);
+        for (int i = 0; i < N_STATES; i++) xs[i] = x[i] + h * xs[i];
         model_derivatives(d, t + DOP853_C[s] * h, xs, k[s]);
     }
+    weighted_sum(DOP853_B, DOP853_STAGES, k, xs);
+    weighted_sum(DOP853_E5, DOP853_STAGES, k, r5);
+    weighted_sum(DOP853_E3, DOP853_STAGES, k, r3);
     for (int i = 0; i < N_STATES; i++) {
-        double b = 0.0, r5 = 0.0, r3 = 0.0, sc;
-        for (int j = 0; j < DOP853_STAGES; j++) {
-            b += DOP853_B[j] * k[j][i];
-            r5 += DOP853_E5[j] * k[j][i];
-            r3 += DOP853_E3[j] * k[j][i];
-        }
-        xn[i] = x[i] + h * b;
+        double sc;
+        xn[i] = x[i] + h * xs[i];
         sc = atol + rtol * fmax(fabs(x[i]), fabs(xn[i]));
-        e5 += (r5 / sc) * (r5 / sc);
-        e3 += (r3 / sc) * (r3 / sc);
+        e5 += (r5[i] / sc) * (r5[i] / sc);
+        e3 += (r3[i] / sc) * (r3[i] / sc);
     }
     if (!all_finite(xn)) return NAN;
     if (e5 == 0.0 && e3 == 0.0) return 0.0;
