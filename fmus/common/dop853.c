@@ -1,9 +1,9 @@
 /* The Dormand-Prince 8(5,3) method (DOP853 of Hairer, Norsett and Wanner, Solving ODEs I,
  * section II.10) with error control that integrates a model's continuous states inside a
  * Co-Simulation step (model_do_step calls it), inputs held. An eighth-order step costs 11
- * derivative evaluations, and one more at its end when the next step starts there; at the
- * tolerances of the arm (rtol 1e-10) one step spans a 1 ms communication step where the
- * Dormand-Prince 5(4) pair needs three. */
+ * derivative evaluations, and one more at its end when the next step starts there: in the
+ * Section 5 loop at the arm's default tolerances (rtol 1e-10, atol 1e-12) one step spans each
+ * 1 ms communication step, where the Dormand-Prince 5(4) pair took three. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -90,7 +90,8 @@ static inline bool integrate_dop853(ModelData *d, double h, double rtol, double 
             return false;
         }
         err = dop853_step(d, t, x, hs, k, xn, rtol, atol);
-        /* the next step's first stage f(t + hs, xn); the step that ends the interval needs none */
+        /* the next step's first stage f(t + hs, xn); after the step that ends the interval, the
+         * next doStep takes it from the outputs or evaluates it with its own inputs */
         if (is_finite(err) && err <= 1.0 && !last) {
             model_derivatives(d, t + hs, xn, k[1]);
             if (!all_finite(k[1])) err = NAN;
@@ -110,7 +111,7 @@ static inline bool integrate_dop853(ModelData *d, double h, double rtol, double 
             if (rejected) factor = fmin(1.0, factor);
             t = last ? tEnd : t + hs;
             memcpy(x, xn, sizeof x);
-            memcpy(k[0], k[1], sizeof k[0]);
+            if (!last) memcpy(k[0], k[1], sizeof k[0]);
             if (!last || hs >= step) step = hs * factor;
             rejected = false;
         } else {
