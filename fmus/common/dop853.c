@@ -13,11 +13,11 @@
 
 enum { NX = DIM(N_STATES), MAX_SUBSTEPS = 100000 };
 
-/* Step-size control: safety factor, the limits of one change, the error's exponent -1/8 (the
- * estimate is of order 7 in h). */
+/* Step-size control as in HNW's dop853.f: safety factor, the limits of one change (FAC1 and
+ * FAC2 there), the error's exponent -1/8 (the estimate is of order 7 in h). */
 #define DOP853_SAFETY 0.9
-#define DOP853_MIN_FACTOR 0.2
-#define DOP853_MAX_FACTOR 5.0
+#define DOP853_MIN_FACTOR 0.333
+#define DOP853_MAX_FACTOR 6.0
 #define DOP853_EXPONENT (-1.0 / 8.0)
 
 static bool all_finite(const double *v)
