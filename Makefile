@@ -236,7 +236,7 @@ interop: $(DEV_STAMP) fmus $(FMI_SIM)
 
 $(FMI_SIM):
 	@command -v cargo >/dev/null || { echo "error: cargo not found (rustup or the Debian package cargo)"; exit 2; }
-	@[ -n "$$(ls /usr/lib/llvm-*/lib/libclang*.so* 2>/dev/null)" ] || { echo "error: libclang not found: apt-get install libclang-dev"; exit 2; }
+	@[ -n "$$(ls /usr/lib/llvm-*/lib/libclang.so /usr/lib/llvm-*/lib/libclang-[0-9]*.so 2>/dev/null)" ] || { echo "error: libclang not found: apt-get install libclang-dev"; exit 2; }
 	cargo install fmi-sim --version 0.7.0 --locked --root $(FMI_SIM_CACHE)
 
 # Sanitizer builds: a randomized FMI call-sequence driver linked with each model.
