@@ -69,10 +69,11 @@ def _numpy_errors_raise():
 ONE_WORKER = ("tests/test_paper.py", "tests/test_docs.py", "tests/test_fmu_vdmcheck.py",
               "tests/test_fmu_reproducible.py", "tests/test_install.py", "tests/test_fmu_windows.py",
               "tests/test_campaign_timeseries.py", "tests/test_compare.py", "tests/test_report_html.py",
-              "tests/test_fmu_libcosim_loop.py")
+              "tests/test_fmu_libcosim_loop.py", "tests/test_controllers_closed_loop.py")
 """The modules whose tests share one expensive module fixture (a whole `make paper`, the
-Sphinx site, one VDMCheck2 run of every FMU, a wheel, a wineserver, a libcosim run, ...):
-with ``pytest -n N`` each runs whole on one worker, so that its fixture is made once."""
+Sphinx site, one VDMCheck2 run of every FMU, a wheel, a wineserver, a libcosim run, each
+controller's closed loop, ...): with ``pytest -n N`` each runs whole on one worker, so that its
+fixture is made once."""
 
 
 @pytest.hookimpl(optionalhook=True)
