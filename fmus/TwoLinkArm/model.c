@@ -12,22 +12,68 @@ static void coefficients(const double *r, double W[6])
     arm_coefficients(r[VR_m1], r[VR_m2], r[VR_l1], r[VR_l2], r[VR_J1], r[VR_J2], r[VR_g], W);
 }
 
-enum { AUX_KEPT = 0, AUX_TIME = 1, AUX_DGEN = 2 };
+/* aux: the last value of (56) (kept, instant, dGen), then the sines and cosines of its three
+ * angles at the integrator's step start (its instant, 6 values) and at each stage's offset c_s h
+ * (per stage: the offset, 6 values). */
+enum { AUX_KEPT = 0, AUX_TIME = 1, AUX_DGEN = 2, AUX_START = 4, AUX_BASE = 5, AUX_STAGES = 11,
+       STAGE_SLOTS = 16, SLOT = 7 };
+
+/* sin and cos of dOmega1 t, dOmega2 t and dOmegaHF t, the angles of (56), into sc[6]. */
+static void angles(const double *r, double t, double sc[6])
+{
+    const double w[3] = {r[VR_dOmega1], r[VR_dOmega2], r[VR_dOmegaHF]};
+    for (int i = 0; i < 3; i++) {
+        sc[2 * i] = sin(w[i] * t);
+        sc[2 * i + 1] = cos(w[i] * t);
+    }
+}
+
+/* The angles' sines and cosines at a stage of the integrator's step (t = stageStart +
+ * stageOffset) by angle addition, sin(a + b) = sin a cos b + cos a sin b: from their values at
+ * the step's start, computed once a step, and at the stage's offset, which repeats from step to
+ * step while the step size does (in the Section 5 loop every step is the 1 ms communication
+ * step). Eleven stages a step then cost three sincos instead of 33 trigonometric calls. False
+ * when t is not a stage's instant. */
+static bool stage_angles(const ModelData *d, double t, double sc[6])
+{
+    double *aux = ((ModelData *)d)->aux, *base = aux + AUX_BASE, *slot;
+    if (d->stage < 0 || d->stage >= STAGE_SLOTS || d->stageStart + d->stageOffset != t) return false;
+    if (!(aux[AUX_START] == d->stageStart)) {
+        angles(d->r, d->stageStart, base);
+        aux[AUX_START] = d->stageStart;
+    }
+    slot = aux + AUX_STAGES + d->stage * SLOT;
+    if (!(slot[0] == d->stageOffset)) {
+        angles(d->r, d->stageOffset, slot + 1);
+        slot[0] = d->stageOffset;
+    }
+    for (int i = 0; i < 3; i++) {
+        const double s0 = base[2 * i], c0 = base[2 * i + 1], sb = slot[1 + 2 * i], cb = slot[2 + 2 * i];
+        sc[2 * i] = s0 * cb + c0 * sb;
+        sc[2 * i + 1] = c0 * cb - s0 * sb;
+    }
+    return true;
+}
 
 /* (56), zero when the disturbance is switched off. Once the parameters are fixed (after
- * initialization) the last value is kept in aux, a memo of a function of t alone: a step of
- * the integrator ends at the instant of its last stage (DOP853's c12 = 1), where the next
- * step's first stage, or the outputs and the next doStep's first stage, are evaluated too. The
- * memo is a cache, so model_derivatives keeps the const of its interface for what the FMU
- * shows. */
+ * initialization) what it needs is kept in aux, a cache of functions of t alone: at the
+ * integrator's stages the angles' sines and cosines (stage_angles); elsewhere the last value,
+ * since the outputs are computed at the instant a step ended, where the next doStep's first
+ * stage is evaluated too. The cache keeps the const of model_derivatives' interface for what
+ * the FMU shows. */
 static void disturbance(const ModelData *d, double t, double dGen[2])
 {
     const double *r = d->r;
     double *memo = ((ModelData *)d)->aux;
     const bool fixed = (d->mode & (MODE_STEP_COMPLETE | MODE_EVENT | MODE_CONTINUOUS)) != 0;
-    double hf;
+    double sc[6];
     if (!d->b[VB_disturbance]) {
         dGen[0] = dGen[1] = 0.0;
+        return;
+    }
+    if (fixed && stage_angles(d, t, sc)) {
+        dGen[0] = r[VR_dAmp1] * sc[0] + r[VR_dAmpHF] * sc[4];
+        dGen[1] = r[VR_dAmp2] * sc[3] + r[VR_dAmpHF] * sc[4];
         return;
     }
     if (fixed && memo[AUX_KEPT] == 1.0 && memo[AUX_TIME] == t) {
@@ -35,9 +81,9 @@ static void disturbance(const ModelData *d, double t, double dGen[2])
         dGen[1] = memo[AUX_DGEN + 1];
         return;
     }
-    hf = r[VR_dAmpHF] * sin(r[VR_dOmegaHF] * t);
-    dGen[0] = r[VR_dAmp1] * sin(r[VR_dOmega1] * t) + hf;
-    dGen[1] = r[VR_dAmp2] * cos(r[VR_dOmega2] * t) + hf;
+    angles(r, t, sc);
+    dGen[0] = r[VR_dAmp1] * sc[0] + r[VR_dAmpHF] * sc[4];
+    dGen[1] = r[VR_dAmp2] * sc[3] + r[VR_dAmpHF] * sc[4];
     if (fixed) {
         memo[AUX_KEPT] = 1.0;
         memo[AUX_TIME] = t;
@@ -72,7 +118,13 @@ bool model_check(const ModelData *d, char *msg, size_t n)
     return true;  /* every parameter is checked on its own when it is set */
 }
 
-void model_initialize(ModelData *d) { d->aux[AUX_KEPT] = 0.0; }
+/* Nothing kept yet: no instant equals NaN. */
+void model_initialize(ModelData *d)
+{
+    d->aux[AUX_KEPT] = 0.0;
+    d->aux[AUX_START] = NAN;
+    for (int s = 0; s < STAGE_SLOTS; s++) d->aux[AUX_STAGES + s * SLOT] = NAN;
+}
 
 void model_derivatives(const ModelData *d, double t, const double *x, double *dx)
 {

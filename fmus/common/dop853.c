@@ -20,6 +20,17 @@ enum { NX = DIM(N_STATES), MAX_SUBSTEPS = 100000 };
 #define DOP853_MAX_FACTOR 6.0
 #define DOP853_EXPONENT (-1.0 / 8.0)
 
+/* f(start + offset, x) into dx, telling the model the stage (ModelData.stage*): a model may
+ * then compute a function of time from its values at the step's start and at the offset. */
+static void stage_derivatives(ModelData *d, int stage, double start, double offset, const double *x, double *dx)
+{
+    d->stage = stage;
+    d->stageStart = start;
+    d->stageOffset = offset;
+    model_derivatives(d, start + offset, x, dx);
+    d->stage = -1;
+}
+
 static bool all_finite(const double *v)
 {
     for (int i = 0; i < N_STATES; i++)
@@ -43,14 +54,14 @@ static void weighted_sum(const double *w, int m, double k[DOP853_STAGES][NX], do
  * err5^2 / sqrt(err5^2 + 0.01 err3^2), err5 and err3 the root mean squares of the fifth- and
  * third-order estimates over atol + rtol max(|x|, |xn|) (the estimate of DOP853, as scipy's
  * solve_ivp computes it); NaN when the new state is not finite. */
-static double dop853_step(const ModelData *d, double t, const double *x, double h,
+static double dop853_step(ModelData *d, double t, const double *x, double h,
                           double k[DOP853_STAGES][NX], double *xn, double rtol, double atol)
 {
     double xs[NX], r5[NX], r3[NX], e5 = 0.0, e3 = 0.0;
     for (int s = 1; s < DOP853_STAGES; s++) {
         weighted_sum(DOP853_A[s], s, k, xs);
         for (int i = 0; i < N_STATES; i++) xs[i] = x[i] + h * xs[i];
-        model_derivatives(d, t + DOP853_C[s] * h, xs, k[s]);
+        stage_derivatives(d, s, t, DOP853_C[s] * h, xs, k[s]);
     }
     weighted_sum(DOP853_B, DOP853_STAGES, k, xs);
     weighted_sum(DOP853_E5, DOP853_STAGES, k, r5);
@@ -80,7 +91,7 @@ static inline bool integrate_dop853(ModelData *d, double h, double rtol, double 
     if (d->outputsValid && d->outputsTime == t)  /* model_outputs computed f(t, x): its derivatives */
         for (int i = 0; i < N_STATES; i++) k[0][i] = d->r[DERIVATIVE_VRS[i]];
     else
-        model_derivatives(d, t, x, k[0]);
+        stage_derivatives(d, 0, t, 0.0, x, k[0]);
     while (t < tEnd) {
         double err, factor;
         const bool last = t + step >= tEnd - 1e-12 * fmax(1.0, fabs(tEnd));
@@ -93,7 +104,7 @@ static inline bool integrate_dop853(ModelData *d, double h, double rtol, double 
         /* the next step's first stage f(t + hs, xn); after the step that ends the interval, the
          * next doStep takes it from the outputs or evaluates it with its own inputs */
         if (is_finite(err) && err <= 1.0 && !last) {
-            model_derivatives(d, t + hs, xn, k[1]);
+            stage_derivatives(d, 0, t + hs, 0.0, xn, k[1]);
             if (!all_finite(k[1])) err = NAN;
         }
         if (!is_finite(err)) {

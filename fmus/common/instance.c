@@ -46,6 +46,7 @@ static void set_start_values(ModelData *d, bool coSimulation)
     for (int i = 0; i < N_BOOLEANS; i++) d->b[i] = BOOL_VARS[i].start;
     d->nextEventTime = INFINITY;
     d->hNext = 0.0;
+    d->stage = -1;
     d->mode = MODE_INSTANTIATED;
 }
 

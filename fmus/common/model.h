@@ -77,6 +77,9 @@ typedef struct {
     bool stopTimeDefined;
     double tolerance;             /* fmi2SetupExperiment's tolerance; 0: none was defined */
     double hNext;                 /* the integrator's next step-size proposal */
+    double stageStart;            /* the integrator's step: model_derivatives is called at */
+    double stageOffset;           /*   t = stageStart + stageOffset, stageOffset = c_s h */
+    int stage;                    /*   of stage s (0: the step's start), -1 outside a step */
     double nextEventTime;         /* +INFINITY: none */
     bool outputsValid;
     double outputsTime;           /* the d->time at which model_outputs computed them */
