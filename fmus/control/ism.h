@@ -14,6 +14,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "model.h"
 #include "nominal.h"
@@ -24,17 +25,40 @@
 /* The derived constants: K1, K2 of (16), gamma2 of (22), m0 (11), sigma (14), c (27). */
 typedef struct { double K1, K2, gamma2, m0, sigma, c; } IsmConstants;
 
-static IsmConstants ism_constants(const ModelData *d)
+/* The constants from the parameters they depend on, computed as the Python class computes them. */
+static IsmConstants derive_constants(const double key[6])
 {
-    const double *r = d->r;
-    const double kappa = r[VR_kappa], rr = r[VR_r], gb1 = r[VR_gb1], gb2 = r[VR_gb2], g0 = r[VR_gamma0];
+    const double kappa = key[0], rr = key[1], gb1 = key[2], gb2 = key[3], g0 = key[4], g1 = key[5];
     IsmConstants k;
     k.K1 = (2.0 - rr) * pow(kappa, rr - 1.0);
     k.K2 = (rr - 1.0) * pow(kappa, rr - 2.0);
-    k.gamma2 = 2.0 * r[VR_gamma1] / (r[VR_gamma1] + 1.0);
+    k.gamma2 = 2.0 * g1 / (g1 + 1.0);
     k.m0 = 2.0 / (gb1 + gb2);
     k.sigma = (gb2 - gb1) / (gb1 + gb2);
     k.c = (1.0 - g0) / g0;
+    return k;
+}
+
+/* aux after the sample clock's two: 1 when the constants are kept, the six parameters they came
+ * from, the constants (model.toml's aux = 2 + 1 + 6 + 6). */
+enum { AUX_ISM_KEPT = 2, AUX_ISM_KEY = 3, AUX_ISM_CONSTANTS = 9 };
+
+/* The derived constants, kept in aux with the parameters they came from and derived again when
+ * one of those differs (K1 and K2 are two pow calls a sample otherwise). */
+static IsmConstants ism_constants(ModelData *d)
+{
+    const double *r = d->r;
+    const double key[6] = {r[VR_kappa], r[VR_r], r[VR_gb1], r[VR_gb2], r[VR_gamma0], r[VR_gamma1]};
+    double *aux = d->aux;
+    IsmConstants k;
+    if (aux[AUX_ISM_KEPT] == 1.0 && memcmp(aux + AUX_ISM_KEY, key, sizeof key) == 0) {
+        memcpy(&k, aux + AUX_ISM_CONSTANTS, sizeof k);
+        return k;
+    }
+    k = derive_constants(key);
+    memcpy(aux + AUX_ISM_KEY, key, sizeof key);
+    memcpy(aux + AUX_ISM_CONSTANTS, &k, sizeof k);
+    aux[AUX_ISM_KEPT] = 1.0;
     return k;
 }
 
