@@ -67,24 +67,21 @@ static void disturbance(const ModelData *d, double t, double dGen[2])
     double *memo = ((ModelData *)d)->aux;
     const bool fixed = (d->mode & (MODE_STEP_COMPLETE | MODE_EVENT | MODE_CONTINUOUS)) != 0;
     double sc[6];
+    bool staged;
     if (!d->b[VB_disturbance]) {
         dGen[0] = dGen[1] = 0.0;
         return;
     }
-    if (fixed && stage_angles(d, t, sc)) {
-        dGen[0] = r[VR_dAmp1] * sc[0] + r[VR_dAmpHF] * sc[4];
-        dGen[1] = r[VR_dAmp2] * sc[3] + r[VR_dAmpHF] * sc[4];
-        return;
-    }
-    if (fixed && memo[AUX_KEPT] == 1.0 && memo[AUX_TIME] == t) {
+    staged = fixed && stage_angles(d, t, sc);
+    if (!staged && fixed && memo[AUX_KEPT] == 1.0 && memo[AUX_TIME] == t) {
         dGen[0] = memo[AUX_DGEN];
         dGen[1] = memo[AUX_DGEN + 1];
         return;
     }
-    angles(r, t, sc);
+    if (!staged) angles(r, t, sc);
     dGen[0] = r[VR_dAmp1] * sc[0] + r[VR_dAmpHF] * sc[4];
     dGen[1] = r[VR_dAmp2] * sc[3] + r[VR_dAmpHF] * sc[4];
-    if (fixed) {
+    if (fixed && !staged) {
         memo[AUX_KEPT] = 1.0;
         memo[AUX_TIME] = t;
         memo[AUX_DGEN] = dGen[0];
