@@ -9,7 +9,7 @@ import pytest
 
 from cosim.engine.recording import Recording
 from cosim.aftc.indexes import compute
-from cosim.engine.signals import window_mask, windowed_rms
+from cosim.engine.signals import rms_of_columns, rms_of_norms, window_mask, windowed_rms
 
 
 def rms_norm(t, v, window):
@@ -65,3 +65,13 @@ def test_a_scenario_without_the_section_still_writes_an_empty_metrics_field():
     assert document["metrics"] == {} and "metrics_window" not in document
     keys = list(document)
     assert keys[keys.index("wall_time") + 1] == "metrics" and keys[keys.index("metrics") + 1] == "components"
+
+
+@pytest.mark.parametrize("width", [1, 2, 3, 5])
+def test_rms_of_columns_is_rms_of_the_stacked_rows_bit_for_bit(width):
+    """The indexes sum the columns' squares one column after the other; the stacked form sums
+    each row's: the same additions in the same order, so the same number to the last bit."""
+    rng = np.random.default_rng(width)
+    columns = [rng.standard_normal(100_003) * 10.0 ** rng.integers(-6, 6) for _ in range(width)]
+    assert rms_of_columns(columns) == rms_of_norms(np.column_stack(columns))
+    assert math.isnan(rms_of_columns([c[:0] for c in columns])) and math.isnan(rms_of_columns([]))

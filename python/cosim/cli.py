@@ -13,6 +13,7 @@ written), 2 the scenario or the command line is wrong, 130 interrupted outside a
 from __future__ import annotations
 
 import argparse
+import gc
 import importlib
 import json
 import os
@@ -98,7 +99,8 @@ def _one_line_warning(message, category, filename, lineno, file=None, line=None)
 
 
 def main(argv=None) -> int:
-    """Entry point of the ``cosim`` console script; returns the exit code."""
+    """The ``cosim`` command with ``argv`` (default: the process's arguments); returns the exit
+    code."""
     with warnings.catch_warnings(), terminate_as_interrupt():
         warnings.showwarning = _one_line_warning
         try:
@@ -106,6 +108,15 @@ def main(argv=None) -> int:
         except KeyboardInterrupt as err:  # Ctrl-C or SIGTERM outside a run's loop
             print(f"error: {interruption(err)}", file=sys.stderr)
             return EXIT_INTERRUPTED
+
+
+def console() -> int:
+    """The ``cosim`` console script: :func:`main`, then :func:`gc.freeze` of every object left,
+    so that the interpreter's exit frees them without its collector's passes over them (50 to
+    100 ms of every command; a run's files are already written and closed)."""
+    code = main()
+    gc.freeze()
+    return code
 
 
 def _dispatch(argv: list) -> int:

@@ -25,11 +25,10 @@ import warnings
 from dataclasses import dataclass
 from typing import Optional, Union
 
-import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from cosim.engine.yamlfile import validate
-from cosim.engine.signals import windowed_rms
+from cosim.engine.signals import rms_of_columns, window_mask
 
 from .marks import marks
 
@@ -81,11 +80,9 @@ def compute(recording, signals: dict[str, list[str]], window: tuple[float, float
         ``{"Ep": ..., "Ev": ..., "Es": ..., "Etau": ...}`` for the signals given; NaN for an
         empty window.
     """
-    indexes = {}
-    for key, names in signals.items():
-        columns = np.column_stack([recording.column(name) for name in names])
-        indexes[INDEX_OF[key]] = windowed_rms(recording.time, columns, *window)
-    return indexes
+    inside = window_mask(recording.time, *window)
+    return {INDEX_OF[key]: rms_of_columns(recording.column(name)[inside] for name in names)
+            for key, names in signals.items()}
 
 
 @dataclass

@@ -57,9 +57,11 @@ def used_entries(archive: zipfile.ZipFile, binary: str) -> list[str]:
             and (n == EXTRACTED[0] or n.startswith(EXTRACTED[1]) or n.startswith(folder))]
 
 
+@functools.cache
 def remove_dead_extractions() -> None:
     """Remove the extraction folders that processes of this user no longer running left in
-    the temporary folder (killed while extracting or running)."""
+    the temporary folder (killed while extracting or running); once a process, before its
+    first extraction."""
     root = Path(tempfile.gettempdir())
     for folder in root.glob(f"{EXTRACTION_PREFIX}[0-9]*-*"):
         pid = folder.name[len(EXTRACTION_PREFIX):].split("-", 1)[0]

@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import ctypes
 import math
-import mmap
 import sys
 import time as wallclock
 from dataclasses import replace
@@ -24,6 +23,7 @@ from .kernel import (
     OP_FMI3, OP_GET, OP_SET, OP_SNAPSHOT, OP_STEP, Op, Segment, WholeSteps, kernel_record,
     record_block, record_end,
 )
+from .memory import sample_buffer
 from .recording import Recording
 
 CHUNK = 1 << 14
@@ -407,18 +407,6 @@ class Schedule:
         finally:
             self.row = row
             self.k = k
-
-
-def sample_buffer(width: int, rows: int) -> np.ndarray:
-    """An uninitialized float64 array of ``width`` columns of ``rows`` samples. A large one is mapped with
-    MAP_POPULATE where the system has it (Linux): its pages are then mapped in one call instead
-    of one page fault at a time while the loop runs (on a virtual machine a first touch of
-    memory costs up to 3 ns a byte, as much as the whole loop step of a small model)."""
-    size = rows * width * 8
-    if size < 1 << 22 or not hasattr(mmap, "MAP_POPULATE"):
-        return np.empty((width, rows))
-    memory = mmap.mmap(-1, size, flags=mmap.MAP_PRIVATE | mmap.MAP_ANONYMOUS | mmap.MAP_POPULATE)
-    return np.frombuffer(memory, dtype=np.float64).reshape(width, rows)
 
 
 def _is_snapshot(item) -> bool:

@@ -112,7 +112,8 @@ def arrow_table(time, names, data, units: dict, sha256: str | None = None, scena
     import pyarrow as pa
 
     data = np.asarray(data, dtype=np.float64)
-    fields = [pa.field(name, pa.float64(), metadata={"unit": units[name]} if units.get(name) else None)
+    fields = [pa.field(name, pa.float64(), nullable=False,  # required: no definition levels to write
+                       metadata={"unit": units[name]} if units.get(name) else None)
               for name in ["time", *names]]
     metadata = {UNITS_KEY: json.dumps(units).encode()}
     if sha256:

@@ -12,6 +12,8 @@ Examples
 [False, False, True, True]
 >>> rms_of_norms(np.array([[3.0, 4.0], [0.0, 5.0]]))
 5.0
+>>> rms_of_columns([np.array([3.0, 0.0]), np.array([4.0, 5.0])])
+5.0
 >>> windowed_rms(t, np.array([[9.0, 9.0], [9.0, 9.0], [3.0, 4.0], [0.0, 5.0]]), 3.0, 5.0)
 5.0
 """
@@ -51,6 +53,18 @@ def rms_of_norms(vectors) -> float:
     if vectors.shape[0] == 0:
         return math.nan
     return float(np.sqrt(np.mean(np.sum(vectors * vectors, axis=1))))
+
+
+def rms_of_columns(columns) -> float:
+    """:func:`rms_of_norms` of the vectors whose components are ``columns`` (one array per
+    component, one entry per vector), without stacking them: the same number, bit for bit."""
+    squares = None
+    for column in columns:
+        column = np.asarray(column, dtype=float)
+        squares = column * column if squares is None else squares + column * column
+    if squares is None or len(squares) == 0:
+        return math.nan
+    return float(np.sqrt(np.mean(squares)))
 
 
 def windowed_rms(time, vectors, t_from: float | None, t_to: float | None) -> float:
