@@ -55,7 +55,8 @@ EXP_COPY2 = $(call exported_copy,fmi2,x86_64-linux,linux64) && $(call exported_c
   $(PY) tools/lipo.py $(EXP_BUILD)/fmi2/$*/binaries/darwin64/$$id.dylib \
     $(EXP_BUILD)/bin/fmi2/$*/x86_64-darwin/$$id.dylib $(EXP_BUILD)/bin/fmi2/$*/aarch64-darwin/$$id.dylib
 
-EXP_DEPS := $(EXPORTED)/manifest.json fmus/exported.mk tools/fmu_zip.py tools/lipo.py $(STAMP)
+# $(DATE_STAMP): the archives carry that date (tools/fmu_zip.py --date), so a new one rezips them.
+EXP_DEPS := $(EXPORTED)/manifest.json fmus/exported.mk tools/fmu_zip.py tools/lipo.py $(STAMP) $(DATE_STAMP)
 
 $(EXP_DIST)/fmi3/%.fmu: $(EXPORTED)/fmi3/%/modelDescription.xml $(EXP_DEPS) | $(ZIG_BIN) $(ZIG_LIBCS)
 	$(call exported_fmu,fmi3,$(PLATFORMS3),$(EXP_FMI3_FLAGS),$(EXP_COPY3))

@@ -1,10 +1,15 @@
-"""Shared test fixtures: paths to the built FMUs and the project's folders."""
+"""Shared test fixtures: paths to the built FMUs and the project's folders; one BLAS thread."""
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
-import numpy as np
+# One BLAS thread in the workers and every process they start (as the cosim command has): with
+# a thread per core, OpenBLAS spins on the core the other worker runs on after numpy's import.
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+import numpy as np  # noqa: E402
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]

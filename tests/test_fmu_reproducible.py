@@ -1,8 +1,9 @@
 """Two builds of the same sources give FMUs with the same sha256.
 
-`make` builds the arm's FMI 2.0 and FMI 3.0 FMUs and its exported twin twice, into two
-temporary build and dist folders at different depths (BUILD=..., DIST=...), and the archives
-must be byte for byte the same: the binaries carry no path or time (zig, -s, the macOS install
+`make` builds the arm's FMI 2.0 and FMI 3.0 FMUs and its exported twin a second time, into a
+temporary build and dist folder three levels deeper than the checkout's (BUILD=..., DIST=...),
+and the archives must be byte for byte those of the checkout's own build (fmus/dist, made
+first if it is not up to date): the binaries carry no path or time (zig, -s, the macOS install
 name @rpath/<Model>.dylib), and tools/fmu_zip.py writes sorted entries with one date and fixed
 permissions. The archive itself is checked against what a zip reader sees, and the tool refuses
 bad arguments with exit code 2.
@@ -25,10 +26,11 @@ ZIP = ROOT / "tools" / "fmu_zip.py"
 TARGETS = ("TwoLinkArm.fmu", "fmi3/TwoLinkArm.fmu", "exported/TwoLinkArm.fmu")
 
 
-def build(folder) -> dict[str, str]:
-    dist = folder / "dist"
-    run = subprocess.run(["make", "--no-print-directory", "-o", ".venv/.installed",
-                          f"BUILD={folder / 'build'}", f"DIST={dist}",
+def build(folder=None) -> dict[str, str]:
+    """The targets' sha256, built into ``folder``'s build and dist (None: the checkout's)."""
+    dist = ROOT / "fmus" / "dist" if folder is None else folder / "dist"
+    where = [] if folder is None else [f"BUILD={folder / 'build'}", f"DIST={dist}"]
+    run = subprocess.run(["make", "--no-print-directory", "-o", ".venv/.installed", *where,
                           *(str(dist / t) for t in TARGETS)],
                          cwd=ROOT, capture_output=True, text=True, timeout=1200)
     assert run.returncode == 0, f"make failed:\n{run.stdout[-3000:]}\n{run.stderr[-3000:]}"
@@ -37,10 +39,9 @@ def build(folder) -> dict[str, str]:
 
 @pytest.fixture(scope="module")
 def builds(tmp_path_factory):
-    first = tmp_path_factory.mktemp("first")
-    second = tmp_path_factory.mktemp("second") / "one" / "level" / "deeper"
-    second.mkdir(parents=True)
-    return first, build(first), build(second)
+    deeper = tmp_path_factory.mktemp("second") / "one" / "level" / "deeper"
+    deeper.mkdir(parents=True)
+    return deeper, build(), build(deeper)
 
 
 def test_two_builds_give_the_same_sha256(builds):

@@ -111,9 +111,16 @@ def main(argv=None) -> int:
 
 
 def console() -> int:
-    """The ``cosim`` console script: :func:`main`, then :func:`gc.freeze` of every object left,
-    so that the interpreter's exit frees them without its collector's passes over them (50 to
-    100 ms of every command; a run's files are already written and closed)."""
+    """The ``cosim`` console script: :func:`main` with one BLAS thread, then :func:`gc.freeze`
+    of every object left, so that the interpreter's exit frees them without its collector's
+    passes over them (50 to 100 ms of every command; a run's files are already written and
+    closed).
+
+    OpenBLAS (numpy's) otherwise starts a thread per core that spins for a while after numpy's
+    import: 60 to 100 ms of the other core in every command, the one the Parquet writer and a
+    campaign's other worker run on, for matrices of two by two. ``OPENBLAS_NUM_THREADS`` set
+    by the user is kept."""
+    os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
     code = main()
     gc.freeze()
     return code
