@@ -19,7 +19,7 @@ import yaml
 from conftest import ROOT, fmu_file
 from support.study_helpers import Terminal
 
-from cosim import __version__, cli
+from cosim import __distribution__, __version__, cli
 
 SECTION5 = ROOT / "scenarios" / "section5.yaml"
 COSIM = ROOT / ".venv" / "bin" / "cosim"
@@ -171,3 +171,16 @@ def test_the_guides_annotated_example_is_the_section5_scenario():
     page = ROOT / "docs" / "guide" / "scenarios.md"
     included = page.read_text().split("```{literalinclude} ", 1)[1].split("\n", 1)[0]
     assert (page.parent / included).resolve() == SECTION5.resolve()
+
+
+def test_the_package_names_its_distribution_as_pyproject_and_the_installed_metadata_do():
+    """summary.json's package (cosim.__distribution__, __version__) is what pyproject.toml
+    declares and what the installed distribution's metadata says."""
+    import tomllib
+    from importlib import metadata
+
+    from conftest import ROOT
+
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+    assert (__distribution__, __version__) == (project["name"], project["version"])
+    assert metadata.version(__distribution__) == __version__

@@ -19,7 +19,8 @@ from __future__ import annotations
 
 import json
 
-__version__ = "0.1.0"
+__distribution__, __version__ = "aftc-cosim", "0.1.0"
+"""The distribution's name and version, as pyproject.toml gives them."""
 
 __all__ = ["run", "read_results"]
 

@@ -190,8 +190,7 @@ def _run(args) -> int:
     from .engine import output
     from .engine.outfolder import claim_folder
     from .engine.results import FORMATS
-    from .engine.run import execute, parquet_stream
-    from .verify.requirements import figures
+    from .engine.run import execute, figures, parquet_stream
     built = _prepare(args)
     format = args.format or built.scenario.record.format
     out = Path(args.out or Path("results") / built.scenario.name)

@@ -15,30 +15,25 @@ import io
 import json
 import math
 import os
-import platform
-from functools import cache
-from importlib import metadata
+import sys
 from pathlib import Path
 
 import numpy as np
 
+from .. import __distribution__, __version__
 from .fmu_archive import sha256_of
 from .kernel import csv_rows
 from .results import FORMATS, temporary_beside, units_of, write_parquet
 
-TOP_PACKAGE = __name__.split(".")[0]
 FILES = ("summary.json", *FORMATS.values())
 """A run's files, in the order an older run's are removed (summary first): a folder never
 holds two runs' time series, nor two formats."""
 
 
-@cache
 def distribution() -> dict:
-    """The installed distribution that holds this package: name and version (read once)."""
-    for dist in metadata.distributions():
-        if TOP_PACKAGE in (dist.read_text("top_level.txt") or "").split():
-            return {"name": dist.metadata["Name"], "version": dist.version}
-    return {"name": TOP_PACKAGE, "version": None}
+    """The distribution that holds this package, as pyproject.toml names it: name and version
+    (tests/test_cli.py checks them against pyproject.toml and the installed metadata)."""
+    return {"name": __distribution__, "version": __version__}
 
 
 def write_atomic(path: Path, data) -> None:
@@ -135,7 +130,7 @@ def summary(outcome) -> dict:
                      if built.file.is_file() else None, "overrides": list(built.overrides)},
         "fmus": {name: {"file": str(c.path), "sha256": c.sha256} for name, c in built.fmus.items()},
         "package": distribution(),
-        "python": platform.python_version(),
+        "python": "{}.{}.{}".format(*sys.version_info[:3]),
         "algorithm": scenario.algorithm,
         "time": {"start": scenario.time.start, "stop": scenario.time.stop,
                  "step": scenario.time.step, "steps_done": recording.steps},

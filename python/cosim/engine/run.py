@@ -73,6 +73,23 @@ class Outcome:
         return {name: rec.data[:, i] for i, name in enumerate(rec.names)}
 
 
+def figures(fields: dict) -> dict:
+    """The named figures of a run: every summary field of its sections that maps names to
+    numbers (or None, a figure without a sample), merged, by name.
+
+    Examples
+    --------
+    >>> figures({"loads": {"peak": 1.5, "mean": None}, "loads_window": [0.0, 1.0]})
+    {'peak': 1.5, 'mean': None}
+    """
+    out = {}
+    for value in fields.values():
+        if isinstance(value, dict) and all(
+                v is None or (isinstance(v, (int, float)) and not isinstance(v, bool)) for v in value.values()):
+            out.update(value)
+    return out
+
+
 def table_metadata(built: Built, names) -> tuple:
     """The units, the scenario's sha256 and its name: the metadata of a run's table."""
     from .fmu_archive import sha256_of

@@ -6,8 +6,8 @@ A scenario lists its requirements under ``requirements:``; each entry has a ``ki
 ``saturation``, ``metric``) and gives an :class:`~cosim.verify.requirement_base.Evaluation`
 with the verdict ``"pass"``, ``"fail"`` or ``"error"`` (:mod:`cosim.verify.requirement_base`).
 This module parses the list (:func:`parse_requirements`), evaluates it on a run
-(:func:`evaluate_all`) over the figures of its sections (:func:`figures`), interprets the
-section (:data:`SECTION`) and says whether a run passed (:func:`run_passed`).
+(:func:`evaluate_all`) over the figures of its sections (:func:`cosim.engine.run.figures`),
+interprets the section (:data:`SECTION`) and says whether a run passed (:func:`run_passed`).
 
 Examples
 --------
@@ -108,30 +108,13 @@ def evaluate_all(requirements, recorded: dict, time, metrics: dict, scenario: di
     time : ndarray
         Sample times, s.
     metrics : dict of str to float
-        The figures of the run's sections (:func:`figures`).
+        The figures of the run's sections (:func:`cosim.engine.run.figures`).
     scenario : dict, optional
         The scenario the run used, to resolve path references (``settling.event``).
     """
     time = np.asarray(time, dtype=float)
     bound = [r.bind(scenario or {}) for r in requirements]
     return [r.evaluate(recorded, time, metrics) for r in bound]
-
-
-def figures(fields: dict) -> dict:
-    """The named figures of a run: every summary field of its sections that maps names to
-    numbers (or None, a figure without a sample), merged, by name.
-
-    Examples
-    --------
-    >>> figures({"metrics": {"Ep": 0.01, "Etau": None}, "metrics_window": [3.0, 20.0]})
-    {'Ep': 0.01, 'Etau': None}
-    """
-    out = {}
-    for value in fields.values():
-        if isinstance(value, dict) and all(
-                v is None or (isinstance(v, (int, float)) and not isinstance(v, bool)) for v in value.values()):
-            out.update(value)
-    return out
 
 
 def run_passed(row: dict) -> bool:

@@ -17,9 +17,10 @@ import numpy as np
 from cosim.engine.errors import Interrupted
 from cosim.engine.output import json_safe
 from cosim.engine.keypaths import set_path
+from cosim.engine.run import figures
 
 from .plan import RunSpec
-from .requirements import evaluate_all, figures
+from .requirements import evaluate_all
 from .shipping import unpack_fmus
 from .timeseries import write_run_series
 
