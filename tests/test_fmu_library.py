@@ -95,3 +95,26 @@ def test_the_shared_folders_are_removed_when_the_process_ends(tmp_path):
     assert done.returncode == 0, done.stderr
     assert done.stdout.split()[-1] == "4"   # one folder per FMU file while running, for 3 runs
     assert list(tmp.iterdir()) == []
+
+
+def test_functions_typed_once_a_process_are_typed_as_fmpy_types_them(tmp_path):
+    """Every binary after the first takes its FMI functions' types from the table the first
+    load read (once_typed); they are those fmpy's own slave classes give each load."""
+    from fmpy import extract
+    from fmpy.fmi2 import FMU2Slave
+    from fmpy.fmi3 import FMU3Slave
+
+    from cosim.engine.fmu_archive import once_typed
+
+    for slave_class, fmu in ((FMU2Slave, ARM), (FMU3Slave, ROOT / "fmus" / "dist" / "fmi3" / "TwoLinkArm.fmu")):
+        folder = extract(str(fmu), str(tmp_path / slave_class.__name__))
+        arguments = dict(guid="", unzipDirectory=folder, modelIdentifier="TwoLinkArm")
+        theirs = slave_class(**arguments)
+        ours = [once_typed(slave_class)(**arguments) for _ in range(2)]
+        assert once_typed(slave_class).table is not None
+        assert type(ours[0]).__name__ == slave_class.__name__
+        for slave in ours:
+            assert slave._functions.keys() == theirs._functions.keys()
+            for name, function in slave._functions.items():
+                expected = theirs._functions[name]
+                assert (function.argtypes, function.restype) == (expected.argtypes, expected.restype), name

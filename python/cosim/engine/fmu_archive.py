@@ -75,6 +75,28 @@ def remove_dead_extractions() -> None:
             continue
 
 
+@functools.cache
+def once_typed(slave_class: type) -> type:
+    """fmpy's ``slave_class`` (FMU2Slave, FMU3Slave) with the argument and result types of its
+    FMI functions read from its methods' annotations once a process, not once an FMU (fmpy
+    inspects some 40 signatures each time it loads a binary: half of an FMU's load)."""
+    class Slave(slave_class):
+        table = None  # (function name, argument names, argument types, result type)
+
+        def _loadFunctions(self):
+            if Slave.table is None:
+                super()._loadFunctions()
+                Slave.table = [(name, f.argnames, f.argtypes, f.restype) for name, f in self._functions.items()]
+                return
+            for name, argnames, argtypes, restype in Slave.table:
+                function = getattr(self.dll, name)
+                function.argnames, function.argtypes, function.restype = argnames, argtypes, restype
+                self._functions[name] = function
+
+    Slave.__name__ = Slave.__qualname__ = slave_class.__name__  # fmpy picks fmi2/fmi3 by it
+    return Slave
+
+
 class Library:
     """One FMU file's extraction and loaded binary, shared by its instances in this process
     (a campaign's worker runs the same FMUs hundreds of times). FMI lets one loaded binary
@@ -90,7 +112,7 @@ class Library:
         try:
             with zipfile.ZipFile(component.path) as archive:
                 archive.extractall(self.unzipdir, used_entries(archive, component.binary_entry()))
-            self.slave = component.slave_class(
+            self.slave = once_typed(component.slave_class)(
                 guid=component.md.guid, unzipDirectory=self.unzipdir,
                 modelIdentifier=component.md.coSimulation.modelIdentifier,
                 instanceName=component.name)

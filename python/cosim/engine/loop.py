@@ -30,6 +30,12 @@ CHUNK = 1 << 14
 """Most steps per call into ``kernel_steps``: Python sees a Ctrl-C, and a sink takes the samples,
 between two calls."""
 
+FIRST_CHUNK = 1 << 16
+"""Most steps of a run's first call into ``kernel_steps``. A sink is told that the loop starts
+(an empty piece) just before it: what it then starts (the Parquet writer imports pyarrow, about
+90 ms of Python) runs while the loop needs no Python, instead of holding the GIL the loop
+waits for between two short calls."""
+
 
 def _gather(indices):
     """A function returning the values at ``indices`` of a sequence, always as a tuple."""
@@ -302,7 +308,8 @@ class Schedule:
     def execute(self, progress: bool, sink=None) -> Recording:
         """Run the loop; a :class:`RunError` ends it with the samples recorded so far.
         ``sink(time, columns)``, if given, takes the samples as they are recorded, in pieces
-        (``columns``: one row per recorded variable), between two calls of the C loop."""
+        (``columns``: one row per recorded variable), between two calls of the C loop; an
+        all-FMU loop gives it an empty piece as it starts (:data:`FIRST_CHUNK`)."""
         master = self.master
         n, every = master.n_steps, master.record_every
         rows = n // every + 1 + (1 if n % every else 0)
@@ -361,13 +368,17 @@ class Schedule:
         if k == 0 and self.evaluate_first is not None:
             self._python_steps(0, 1)
             k = 1
+        stretch = CHUNK
+        if first == 0 and self.sink is not None:
+            self.sink(self.sample_time[:0], self.data[:, :0])
+            stretch = FIRST_CHUNK
         while k < end:
             try:
-                k, self.row = whole.run(base, k, self.row, min(end, k + CHUNK))
+                k, self.row = whole.run(base, k, self.row, min(end, k + stretch))
             except RunError:
                 self.k, self.row = whole.at.k, whole.at.row
                 raise
-            self.k = k
+            self.k, stretch = k, CHUNK
             self._send()
             if k < end and evaluate[k % self.cycle] is WholeSteps.PYTHON:
                 self._python_steps(k, k + 1)  # keeps self.k and self.row, also on a failure

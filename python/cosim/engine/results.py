@@ -198,9 +198,17 @@ class ParquetStream:
 
     def rows(self, time, columns) -> None:
         """The next samples: ``time`` and ``columns`` (one row per recorded variable), kept
-        unchanged until the file is finished. The first starts the writer thread: its import
-        of pyarrow then runs beside the loop, not beside the Python work before it."""
-        if not self.thread.is_alive() and not self.thread.ident:
+        unchanged until the file is finished. The first call (an empty piece when the loop
+        starts) starts the writer thread: its import of pyarrow then runs beside the loop, not
+        beside the Python work before it."""
+        if len(time):
+            self._put(time, columns)
+        elif not self.thread.ident:
+            self.thread.start()
+
+    def _put(self, time, columns) -> None:
+        """Queue one piece for the writer thread (started if it is not)."""
+        if not self.thread.ident:
             self.thread.start()
         self.queue.put((time, columns.T))
         self.done += len(time)
@@ -224,8 +232,8 @@ class ParquetStream:
         """Write the samples of ``recording`` not yet written, then make the file durable and
         put it in place; an OSError if the writing failed (the file is then removed)."""
         try:
-            if self.done == 0 or self.done < len(recording.time):
-                self.rows(recording.time[self.done:], recording.data[self.done:].T)
+            if self.done == 0 or self.done < len(recording.time):  # an empty run: its schema
+                self._put(recording.time[self.done:], recording.data[self.done:].T)
             self.queue.put(None)
             self.thread.join()
             if self.error is not None:

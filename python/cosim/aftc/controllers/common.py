@@ -147,12 +147,19 @@ def norm(x) -> float:
     return norm2(x[0], x[1])
 
 
+def power(x: float, a: float) -> float:
+    """``x^a`` for x > 0: a square root for a = 1/2 (Table 1's r and gamma1), correctly rounded
+    where ``x ** 0.5`` (the C library's pow) misses the rounding about once in a thousand; the
+    controller FMUs compute the same (fmus/control/nominal.h)."""
+    return math.sqrt(x) if a == 0.5 else x**a
+
+
 def sig(x: float, a: float) -> float:
     """sig^a(x) = ``|x|^a sign(x)``, (3)-(4) elementwise."""
     if x > 0.0:
-        return x**a
+        return power(x, a)
     if x < 0.0:
-        return -((-x) ** a)
+        return -power(-x, a)
     return 0.0
 
 
