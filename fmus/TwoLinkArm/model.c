@@ -95,8 +95,10 @@ static void accelerations(const ModelData *d, double t, const double *x, double 
 {
     const double *r = d->r;
     const double q1 = x[0], q2 = x[1], dq[2] = {x[2], x[3]};
-    const double c1 = cos(q1), s1 = sin(q1), c2 = cos(q2), s2 = sin(q2), c12 = c1 * c2 - s1 * s2;
-    double W[6], M[2][2], C[2][2], G[2], b1, b2, det;
+    double s1, c1, s2, c2, c12, W[6], M[2][2], C[2][2], G[2], b1, b2, det;
+    SINCOS(q1, &s1, &c1);
+    SINCOS(q2, &s2, &c2);
+    c12 = c1 * c2 - s1 * s2;
     coefficients(r, W);
     arm_mass(W, c2, M);                                                  /* (52) */
     arm_coriolis(W[1] * s2, dq, d->b[VB_coriolisAsPrinted], C);          /* (53) or R1 */

@@ -6,7 +6,16 @@
 #ifndef AFTC_ARM_H
 #define AFTC_ARM_H
 
+#include <math.h>
 #include <stdbool.h>
+
+/* *s = sin x and *c = cos x: one sincos call where the compiler has it (GCC, clang: glibc's
+ * sincos, macOS's __sincos_stret, mingw's sincos; the same values as sin and cos), else two. */
+#if defined(__GNUC__)
+#define SINCOS(x, s, c) __builtin_sincos((x), (s), (c))
+#else
+#define SINCOS(x, s, c) (*(s) = sin(x), *(c) = cos(x))
+#endif
 
 /* W1..W6 of (55), W[0] = W1. */
 static inline void arm_coefficients(double m1, double m2, double l1, double l2, double J1, double J2,

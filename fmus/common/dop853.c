@@ -14,11 +14,17 @@
 enum { NX = DIM(N_STATES), MAX_SUBSTEPS = 100000 };
 
 /* Step-size control as in HNW's dop853.f: safety factor, the limits of one change (FAC1 and
- * FAC2 there), the error's exponent -1/8 (the estimate is of order 7 in h). */
+ * FAC2 there); the factor follows err^(-1/8) (the estimate is of order 7 in h). */
 #define DOP853_SAFETY 0.9
 #define DOP853_MIN_FACTOR 0.333
 #define DOP853_MAX_FACTOR 6.0
-#define DOP853_EXPONENT (-1.0 / 8.0)
+
+/* err^(-1/8) as three square roots and a division, within a few ulps of pow(err, -0.125) at
+ * a fifth of its cost: pow was one call in twelve of the arm's step. */
+static double inverse_eighth_root(double err)
+{
+    return 1.0 / sqrt(sqrt(sqrt(err)));
+}
 
 /* f(start + offset, x) into dx, telling the model the stage (ModelData.stage*): a model may
  * then compute a function of time from its values at the step's start and at the offset. */
@@ -116,7 +122,7 @@ static inline bool integrate_dop853(ModelData *d, double h, double rtol, double 
             rejected = true;
             continue;
         }
-        factor = err > 0 ? fmin(DOP853_MAX_FACTOR, fmax(DOP853_MIN_FACTOR, DOP853_SAFETY * pow(err, DOP853_EXPONENT)))
+        factor = err > 0 ? fmin(DOP853_MAX_FACTOR, fmax(DOP853_MIN_FACTOR, DOP853_SAFETY * inverse_eighth_root(err)))
                          : DOP853_MAX_FACTOR;
         if (err <= 1.0) {
             if (rejected) factor = fmin(1.0, factor);
