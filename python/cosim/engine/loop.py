@@ -308,8 +308,9 @@ class Schedule:
     def execute(self, progress: bool, sink=None) -> Recording:
         """Run the loop; a :class:`RunError` ends it with the samples recorded so far.
         ``sink(time, columns)``, if given, takes the samples as they are recorded, in pieces
-        (``columns``: one row per recorded variable), between two calls of the C loop; an
-        all-FMU loop gives it an empty piece as it starts (:data:`FIRST_CHUNK`)."""
+        (``columns``: one row per recorded variable), between two calls of the C loop and the
+        last rows when it ends; an all-FMU loop gives it an empty piece as it starts
+        (:data:`FIRST_CHUNK`)."""
         master = self.master
         n, every = master.n_steps, master.record_every
         rows = n // every + 1 + (1 if n % every else 0)
@@ -340,6 +341,9 @@ class Schedule:
             if bar is not None:
                 bar.close()
         record_end(self.block, self.width, self.data, self.row)
+        if self.sink is not None and self.row > self.sent:  # the last rows, the gathering block's
+            self.sink(self.sample_time[self.sent:self.row], self.data[:, self.sent:self.row])
+            self.sent = self.row
         wall = wallclock.perf_counter() - began
         rec = self.data[:, : self.row].T  # rows of samples, each column contiguous
         return Recording(self.sample_time[: self.row], master.record_names, rec, error, wall,

@@ -223,7 +223,8 @@ class ParquetStream:
                 table = self.table(*piece)
                 writer = writer or pq.ParquetWriter(self.temporary, table.schema, **WRITE_OPTIONS)
                 writer.write_table(table)
-                os.fsync(self.handle)  # to disk while the loop runs, not all at the end
+                if self.queue.empty():  # to disk while the loop runs, once no piece waits
+                    os.fsync(self.handle)
             writer.close()
         except BaseException as err:  # raised by finish
             self.error = err
