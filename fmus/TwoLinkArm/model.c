@@ -22,10 +22,7 @@ enum { AUX_KEPT = 0, AUX_TIME = 1, AUX_DGEN = 2, AUX_START = 4, AUX_BASE = 5, AU
 static void angles(const double *r, double t, double sc[6])
 {
     const double w[3] = {r[VR_dOmega1], r[VR_dOmega2], r[VR_dOmegaHF]};
-    for (int i = 0; i < 3; i++) {
-        sc[2 * i] = sin(w[i] * t);
-        sc[2 * i + 1] = cos(w[i] * t);
-    }
+    for (int i = 0; i < 3; i++) SINCOS(w[i] * t, &sc[2 * i], &sc[2 * i + 1]);
 }
 
 /* The angles' sines and cosines at a stage of the integrator's step (t = stageStart +
