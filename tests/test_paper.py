@@ -159,18 +159,25 @@ def _number(text):
     return float(text) if text not in ("", None) else None
 
 
+def _law(variant):
+    """The law (its row label) whose scenario file a variant of ensembles.csv runs."""
+    faulted = {"aftc_ism_fault_0.1ms": "AFTC-ISM", "rftc_ism_fault_0.1ms": "RFTC-ISM"}
+    return faulted.get(variant, "AFTC-ISM" if variant.startswith("sweep_") else variant)
+
+
 def test_tables_say_which_laws_ran_as_ensembles(report):
     _, out, _ = report
     runs2 = {r["controller"]: r["runs"] for r in _csv(out / "table2.csv")}
     assert runs2["AFTC-ISM"] == runs2["RFTC-ISM"] == f"ensemble of {MEMBERS}"
     assert runs2["FIBC"] == runs2["PD (computed torque)"] == "1 (+1e-12 run)"
     decided = {(r["section"], r["variant"]): r for r in _csv(out / "ensembles.csv")}
-    for (section, variant), row in decided.items():    # the decision is the measured change
-        own = float(row["max relative change under 1e-12 rad"]) > 0.01
-        law = {"aftc_ism_fault_0.1ms": "AFTC-ISM", "rftc_ism_fault_0.1ms": "RFTC-ISM"}.get(
-            variant, "AFTC-ISM" if variant.startswith("sweep_") else None)  # SWEEP5: AFTC-ISM's
-        of_law = law is not None and float(decided[(section, law)]["max relative change under 1e-12 rad"]) > 0.01
-        assert row["ensemble"].startswith("yes") == (own or of_law), variant
+    # the decision is the measured change: a variant that moved, and every variant of its law
+    # (its scenario file: a fault-step variant is its law's, SWEEP5's are AFTC-ISM's)
+    moved = {key for key, row in decided.items() if float(row["max relative change under 1e-12 rad"]) > 0.01}
+    moved_laws = {(section, _law(variant)) for section, variant in moved}
+    for (section, variant), row in decided.items():
+        own, of_law = (section, variant) in moved, (section, _law(variant)) in moved_laws
+        assert row["ensemble"].startswith("yes") == of_law, variant
         assert row["ensemble"].endswith("as its law's scenario") == (of_law and not own), variant
     for row in _csv(out / "table2.csv") + _csv(out / "table4.csv"):
         for key in ("Ep", "Etau"):
