@@ -13,27 +13,27 @@ static void coefficients(const double *r, double W[6])
 }
 
 /* aux: the sines and cosines of (56)'s three angles at one instant (the instant, 6 values) and
- * at each stage's offset c_s h (per stage: the offset, 6 values), then per joint an angle with its
- * sine and cosine (joint_sincos). */
+ * at each stage's offset c_s h (per stage: the offset, 6 values), then the kept angles of
+ * near_sincos (an angle, its sine and cosine): per joint, and per angle of (56). */
 enum { AUX_INSTANT = 0, AUX_AT_INSTANT = 1, AUX_STAGES = 7, STAGE_SLOTS = 16, SLOT = 7,
-       AUX_JOINTS = AUX_STAGES + STAGE_SLOTS * SLOT };
+       AUX_JOINTS = AUX_STAGES + STAGE_SLOTS * SLOT, AUX_KEPT_ANGLES = AUX_JOINTS + 6 };
 
-/* How far a joint angle may be from its kept angle for joint_sincos's series: their truncation
+/* How far an angle may be from its kept angle for near_sincos's series: their truncation
  * errors, |h|^9/9! and |h|^10/10!, are then below 2e-22. */
-#define JOINT_NEAR (1.0 / 64)
+#define NEAR_ANGLE (1.0 / 64)
 
 /* *s = sin x and *c = cos x from a kept angle xk (kept = {xk, sin xk, cos xk}) by angle addition,
  * sin(xk + h) = sin xk + (sin xk (cos h - 1) + cos xk sin h), with the Taylor series of sin h and
  * cos h - 1 for the small h = x - xk, each as two halves (Estrin's scheme, a shorter chain of
  * dependent operations than Horner's): within about an ulp of sincos at a fraction of its cost.
  * The joint angles move by milliradians between the integrator's stages, where every stage of
- * every step took two sincos calls. When x is not near xk (the first call: xk is NaN), one
- * sincos call, and x is kept. */
-static void joint_sincos(double *kept, double x, double *s, double *c)
+ * every step took two sincos calls, and (56)'s slow angles by milliradians a step. When x is
+ * not near xk (the first call: xk is NaN), one sincos call, and x is kept. */
+static void near_sincos(double *kept, double x, double *s, double *c)
 {
     const double h = x - kept[0], h2 = h * h, h4 = h2 * h2;
     double sh, ch1;
-    if (!(fabs(h) <= JOINT_NEAR)) {
+    if (!(fabs(h) <= NEAR_ANGLE)) {
         SINCOS(x, s, c);
         kept[0] = x;
         kept[1] = *s;
@@ -53,16 +53,18 @@ static void angles(const double *r, double t, double sc[6])
     for (int i = 0; i < 3; i++) SINCOS(w[i] * t, &sc[2 * i], &sc[2 * i + 1]);
 }
 
-/* The angles' sines and cosines at t, kept in aux for the last instant asked: the instant a step
- * ends is where model_outputs evaluates (56) and where the next step's stages start. */
+/* The angles' sines and cosines at t (near_sincos), kept in aux for the last instant asked: the
+ * instant a step ends is where model_outputs evaluates (56) and where the next step's stages
+ * start. */
 static const double *instant_angles(const ModelData *d, double t)
 {
-    double *aux = ((ModelData *)d)->aux;
+    const double *r = d->r, w[3] = {r[VR_dOmega1], r[VR_dOmega2], r[VR_dOmegaHF]};
+    double *aux = ((ModelData *)d)->aux, *sc = aux + AUX_AT_INSTANT;
     if (!(aux[AUX_INSTANT] == t)) {
-        angles(d->r, t, aux + AUX_AT_INSTANT);
+        for (int i = 0; i < 3; i++) near_sincos(aux + AUX_KEPT_ANGLES + 3 * i, w[i] * t, &sc[2 * i], &sc[2 * i + 1]);
         aux[AUX_INSTANT] = t;
     }
-    return aux + AUX_AT_INSTANT;
+    return sc;
 }
 
 /* sin and cos of angle i of (56) at a stage from its values at the step's start (base) and at
@@ -80,8 +82,8 @@ static double stage_cos(const double *base, const double *slot, int i)
 /* (56) at a stage of the integrator's step (t = stageStart + stageOffset) by angle addition:
  * from the angles' sines and cosines at the step's start and at the stage's offset, which
  * repeats from step to step while the step size does (in the Section 5 loop every step is the
- * 1 ms communication step). Eleven stages a step then cost three sincos instead of 33
- * trigonometric calls. False when t is not a stage's instant. */
+ * 1 ms communication step). Eleven stages a step then cost the angles at the step's start
+ * (instant_angles) instead of 33 trigonometric calls. False when t is not a stage's instant. */
 static bool stage_disturbance(const ModelData *d, double t, double dGen[2])
 {
     const double *r = d->r, *base;
@@ -132,8 +134,8 @@ static void accelerations(const ModelData *d, double t, const double *x, double 
     double *joints = ((ModelData *)d)->aux + AUX_JOINTS;
     const double dq[2] = {x[2], x[3]};
     double s1, c1, s2, c2, c12, W[6], C[2][2], G[2], b1, b2, inverse;
-    joint_sincos(joints, x[0], &s1, &c1);
-    joint_sincos(joints + 3, x[1], &s2, &c2);
+    near_sincos(joints, x[0], &s1, &c1);
+    near_sincos(joints + 3, x[1], &s2, &c2);
     c12 = c1 * c2 - s1 * s2;
     coefficients(r, W);
     arm_mass(W, c2, M);                                                  /* (52) */
@@ -157,7 +159,7 @@ bool model_check(const ModelData *d, char *msg, size_t n)
 void model_initialize(ModelData *d)
 {
     d->aux[AUX_INSTANT] = NAN;
-    d->aux[AUX_JOINTS] = d->aux[AUX_JOINTS + 3] = NAN;
+    for (int i = 0; i < 5; i++) d->aux[AUX_JOINTS + 3 * i] = NAN;
     for (int s = 0; s < STAGE_SLOTS; s++) d->aux[AUX_STAGES + s * SLOT] = NAN;
 }
 
