@@ -154,6 +154,31 @@ def test_console_script_exit_codes_and_no_traceback(tmp_path):
     assert proc.returncode == 0 and proc.stderr == ""
 
 
+def test_leave_runs_atexit_and_flushes_before_the_process_ends():
+    """cli.leave ends the process with its code after the atexit functions and with the
+    buffered output written (stdout to a pipe is block-buffered)."""
+    program = ("import atexit, sys\nfrom cosim import cli\n"
+               "atexit.register(lambda: print('atexit ran'))\n"
+               "print('written', end=' ')\nsys.stderr.write('err')\ncli.leave(3)\nprint('not reached')\n")
+    proc = subprocess.run([str(ROOT / ".venv" / "bin" / "python"), "-c", program], capture_output=True, text=True)
+    assert (proc.returncode, proc.stdout, proc.stderr) == (3, "written atexit ran\n", "err")
+
+
+def test_leave_lets_the_interpreter_wait_for_a_thread_that_is_not_a_daemon():
+    """With a non-daemon thread running, cli.leave returns: the interpreter's exit joins it."""
+    import gc
+    import threading
+    release = threading.Event()
+    worker = threading.Thread(target=release.wait)
+    worker.start()
+    try:
+        assert cli.leave(0) is None
+    finally:
+        gc.unfreeze()  # leave froze this process's objects for its exit
+        release.set()
+        worker.join()
+
+
 def test_progress_bar_is_drawn_on_a_terminal(capsys, tmp_path, monkeypatch):
     """With stderr a terminal and a run expected to be long, tqdm draws on stderr."""
     terminal = Terminal()

@@ -13,11 +13,13 @@ written), 2 the scenario or the command line is wrong, 130 interrupted outside a
 from __future__ import annotations
 
 import argparse
+import atexit
 import gc
 import importlib
 import json
 import os
 import sys
+import threading
 import warnings
 from pathlib import Path
 
@@ -111,10 +113,7 @@ def main(argv=None) -> int:
 
 
 def console() -> int:
-    """The ``cosim`` console script: :func:`main` with one BLAS thread, then :func:`gc.freeze`
-    of every object left, so that the interpreter's exit frees them without its collector's
-    passes over them (50 to 100 ms of every command; a run's files are already written and
-    closed).
+    """The ``cosim`` console script: :func:`main` with one BLAS thread, then :func:`leave`.
 
     OpenBLAS (numpy's) otherwise starts a thread per core that spins for a while after numpy's
     import: 60 to 100 ms of the other core in every command, the one the Parquet writer and a
@@ -122,8 +121,28 @@ def console() -> int:
     by the user is kept."""
     os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
     code = main()
-    gc.freeze()
+    leave(code)
     return code
+
+
+def leave(code: int) -> None:
+    """End the command's process with ``code`` without the interpreter's teardown of every
+    module and object (10 to 15 ms of every command; 50 to 100 ms more before the objects were
+    frozen out of the collector's passes): the :mod:`atexit` functions run (the FMUs'
+    extractions are removed), the standard streams are flushed, then :func:`os._exit`. A run's
+    files are written and closed by then. While a thread that is not a daemon still runs (one
+    the interpreter would wait for), the objects are frozen (:func:`gc.freeze`) and the
+    interpreter exits as usual."""
+    if any(not thread.daemon for thread in threading.enumerate() if thread is not threading.main_thread()):
+        gc.freeze()
+        return
+    atexit._run_exitfuncs()
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (OSError, ValueError):  # a reader that left, or a stream already closed
+            pass
+    os._exit(code)
 
 
 def _dispatch(argv: list) -> int:
