@@ -17,7 +17,8 @@ Over 200 s of 1 ms steps (``--stop``), interleaved, median of ``--repeat`` round
      much on the closed loop's inputs as at rest), so the first is the loop's due share.
 
 Goals: the whole run at most 0.25 times fmpy; the loop at most 1.5 times the sum of its FMUs
-alone (on the loop's inputs).
+alone (on the loop's inputs). Each ratio is the median of the rounds' own ratios: a round's
+measurements are close in time, and the machine's speed drifts over a run.
 
 Usage: ``python benchmarks/whole_run.py [--repeat 5] [--stop 200]``.
 """
@@ -132,26 +133,33 @@ def main() -> None:
 
 
 def report(steps, repeat, fmpy_t, runs, loops, replays, held) -> None:
-    """The table: microseconds a step, and the ratios against the goals."""
+    """The table: microseconds a step (medians), and the goals' ratios as the medians of each
+    round's ratio (the quantities of one round were measured minutes apart at most, while the
+    machine's speed drifts over a run)."""
     median = statistics.median
     us = 1e6 / steps
     fmpy_m, run_m, loop_m = median(fmpy_t), median(runs), median(loops)
     alone = {name: median(r[name] for r in replays) for name in replays[0]}
     still = {name: median(h[name] for h in held) for name in held[0]}
     total, total_held = sum(alone.values()), sum(still.values())
-    print(f"{steps} steps of {STEP * 1e3:g} ms, median of {repeat} interleaved rounds (us a step)")
+    whole_ratio = median(run / reference for run, reference in zip(runs, fmpy_t))
+    loop_ratio = median(loop / reference for loop, reference in zip(loops, fmpy_t))
+    loop_sum = median(loop / sum(r.values()) for loop, r in zip(loops, replays))
+    loop_held = median(loop / sum(h.values()) for loop, h in zip(loops, held))
+    print(f"{steps} steps of {STEP * 1e3:g} ms, median of {repeat} interleaved rounds (us a step; "
+          "ratios: the median of the rounds' ratios)")
     print(f"  fmpy.simulate_fmu, arm alone (q, dq)                : {fmpy_m * us:7.2f}")
     print(f"  cosim run --format parquet, all-FMU AFTC-ISM, whole : {run_m * us:7.2f}  "
-          f"{run_m / fmpy_m:.2f} x fmpy (goal <= 0.25)")
+          f"{whole_ratio:.2f} x fmpy (goal <= 0.25)")
     print(f"    its loop                                          : {loop_m * us:7.2f}  "
-          f"{loop_m / fmpy_m:.2f} x fmpy")
+          f"{loop_ratio:.2f} x fmpy")
     print(f"    the rest (FMUs' loading, summary, Parquet, exit)  : {(run_m - loop_m) * us:7.2f}")
     print("  its FMUs alone           on the loop's inputs   inputs held")
     for name in alone:
         print(f"    {name:22s}       {alone[name] * us:7.2f}         {still[name] * us:7.2f}")
     print(f"    sum                          {total * us:7.2f}         {total_held * us:7.2f}")
-    print(f"  loop / sum of its FMUs alone  : {loop_m / total:.2f} (goal <= 1.5); "
-          f"against the FMUs with inputs held: {loop_m / total_held:.2f}")
+    print(f"  loop / sum of its FMUs alone  : {loop_sum:.2f} (goal <= 1.5); "
+          f"against the FMUs with inputs held: {loop_held:.2f}")
     print(f"  the goal 0.25 x fmpy is {0.25 * fmpy_m * us:.2f} us a step; its FMUs alone on the loop's "
           f"inputs are {total / fmpy_m:.2f} x fmpy, the master's share {(loop_m - total) / fmpy_m:.2f}, "
           f"the rest {(run_m - loop_m) / fmpy_m:.2f}")
