@@ -5,7 +5,9 @@ Over 200 s of 1 ms steps (``--stop``), interleaved, median of ``--repeat`` round
 1. ``fmpy.simulate_fmu`` on the TwoLinkArm FMU alone (q and dq recorded), the reference;
 2. the whole ``cosim run scenarios/section5_fmu/aftc_ism.yaml --format parquet`` (every output
    recorded, a process of its own) minus ``cosim validate`` of the same scenario (the start-up:
-   imports, reading, instantiating); its loop alone is the ``wall_time`` of summary.json;
+   imports, reading, instantiating; the median over the rounds, since a process's start-up
+   varies by tens of milliseconds from one to the next); its loop alone is the ``wall_time``
+   of summary.json;
 3. each of the loop's FMUs stepped alone, two ways:
 
    - on the inputs it received in the loop (recorded by a run of the loop, replayed by
@@ -46,15 +48,16 @@ from cosim.engine.run import prepare  # noqa: E402
 HERE = Path(__file__).resolve().parent
 
 
-def whole_run(stop: float) -> tuple[float, float]:
-    """(``cosim run --format parquet`` - ``cosim validate``, its loop) of the all-FMU loop, s."""
+def whole_run(stop: float) -> tuple[float, float, float]:
+    """(``cosim run --format parquet``, ``cosim validate``, the run's loop) of the all-FMU
+    loop, s."""
     stop_at = f"time.stop={stop:g}"
     with tempfile.TemporaryDirectory() as out:
         run = wall([COSIM, "run", AFTC_FMU, "--set", stop_at, "--out", out, "--no-progress",
                     "--format", "parquet"])
         loop = json.loads(Path(out, "summary.json").read_text())["wall_time"]
         assert Path(out, "timeseries.parquet").is_file()
-    return run - wall([COSIM, "validate", AFTC_FMU, "--set", stop_at]), loop
+    return run, wall([COSIM, "validate", AFTC_FMU, "--set", stop_at]), loop
 
 
 def replay_library(folder: Path) -> ctypes.CDLL:
@@ -121,15 +124,17 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as scratch:
         replay = replay_library(Path(scratch))
         built, inputs = loop_inputs(args.stop)
-        fmpy_t, runs, loops, replays, held = [], [], [], [], []
+        fmpy_t, runs, starts, loops, replays, held = [], [], [], [], [], []
         for _ in range(args.repeat):
             fmpy_t.append(fmpy_arm(stop=args.stop))
-            run, loop = whole_run(args.stop)
+            run, start, loop = whole_run(args.stop)
             runs.append(run)
+            starts.append(start)
             loops.append(loop)
             replays.append(replayed(replay, built, inputs, args.stop))
             held.append(fmus_alone(AFTC_FMU, args.stop))
-    report(steps, args.repeat, fmpy_t, runs, loops, replays, held)
+    start = statistics.median(starts)  # a process's start-up varies by tens of ms: its median
+    report(steps, args.repeat, fmpy_t, [run - start for run in runs], loops, replays, held)
 
 
 def report(steps, repeat, fmpy_t, runs, loops, replays, held) -> None:
