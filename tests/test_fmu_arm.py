@@ -255,6 +255,28 @@ def test_model_exchange_derivatives_match_equation_1():
     assert worst < 1e-13
 
 
+def test_model_exchange_derivatives_along_a_path_match_equation_1():
+    """fmi2GetDerivatives along a path of nearby (t, q), as an integrator asks for them: the FMU
+    then takes the joint angles' and (56)'s slow angles' sines and cosines from kept angles by
+    angle addition (fmus/TwoLinkArm/model.c, near_sincos), and one sincos call each time an
+    angle has moved 1/64 rad from its kept one; both ways agree with (1) and (56) to rounding."""
+    arm = ArmModel()
+    direction = np.array([0.9, -1.3])
+    with FmuDriver("TwoLinkArm", kind="ME") as fmu:
+        fmu.initialize({"disturbance": True, "tau[1]": 3.0, "tau[2]": -2.0})
+        fmu.fmu.newDiscreteStates()
+        fmu.fmu.enterContinuousTimeMode()
+        worst = 0.0
+        for k in range(400):  # q moves 0.36 and 0.52 rad: both ways, many times over
+            t, q, dq = 3.0 + 1e-3 * k, np.array([0.4, -0.7]) + 1e-3 * k * direction, direction
+            dx = fmu.derivatives(t, [*q, *dq])
+            dg = disturbance56(t)
+            ddq = arm.ddq(q, dq, (3.0 + dg[0], -2.0 + dg[1]))
+            worst = max(worst, np.abs(np.array(dx[2:]) - ddq).max() / (1 + np.abs(ddq).max()))
+    print(f"ME derivatives along a path: worst relative deviation {worst:.2e}")
+    assert worst < 1e-14
+
+
 @pytest.mark.slow
 def test_model_exchange_cvode_matches_scipy():
     """ME under fmpy's CVODE (BDF, rtol 1e-10) agrees with scipy over 20 s to 1e-7 rad.
