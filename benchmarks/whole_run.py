@@ -19,8 +19,7 @@ Over 200 s of 1 ms steps (``--stop``), interleaved, median of ``--repeat`` round
      much on the closed loop's inputs as at rest), so the first is the loop's due share.
 
 Goals: the whole run at most 0.25 times fmpy; the loop at most 1.5 times the sum of its FMUs
-alone (on the loop's inputs). Each ratio is the median of the rounds' own ratios: a round's
-measurements are close in time, and the machine's speed drifts over a run.
+alone (on the loop's inputs).
 
 Usage: ``python benchmarks/whole_run.py [--repeat 5] [--stop 200]``.
 """
@@ -138,21 +137,16 @@ def main() -> None:
 
 
 def report(steps, repeat, fmpy_t, runs, loops, replays, held) -> None:
-    """The table: microseconds a step (medians), and the goals' ratios as the medians of each
-    round's ratio (the quantities of one round were measured minutes apart at most, while the
-    machine's speed drifts over a run)."""
+    """The table: microseconds a step and the goals' ratios, of the medians over the rounds."""
     median = statistics.median
     us = 1e6 / steps
     fmpy_m, run_m, loop_m = median(fmpy_t), median(runs), median(loops)
     alone = {name: median(r[name] for r in replays) for name in replays[0]}
     still = {name: median(h[name] for h in held) for name in held[0]}
     total, total_held = sum(alone.values()), sum(still.values())
-    whole_ratio = median(run / reference for run, reference in zip(runs, fmpy_t))
-    loop_ratio = median(loop / reference for loop, reference in zip(loops, fmpy_t))
-    loop_sum = median(loop / sum(r.values()) for loop, r in zip(loops, replays))
-    loop_held = median(loop / sum(h.values()) for loop, h in zip(loops, held))
-    print(f"{steps} steps of {STEP * 1e3:g} ms, median of {repeat} interleaved rounds (us a step; "
-          "ratios: the median of the rounds' ratios)")
+    whole_ratio, loop_ratio = run_m / fmpy_m, loop_m / fmpy_m
+    loop_sum, loop_held = loop_m / total, loop_m / total_held
+    print(f"{steps} steps of {STEP * 1e3:g} ms, median of {repeat} interleaved rounds (us a step)")
     print(f"  fmpy.simulate_fmu, arm alone (q, dq)                : {fmpy_m * us:7.2f}")
     print(f"  cosim run --format parquet, all-FMU AFTC-ISM, whole : {run_m * us:7.2f}  "
           f"{whole_ratio:.2f} x fmpy (goal <= 0.25)")
