@@ -4,13 +4,10 @@ Over 200 s of 1 ms steps (``--stop``), interleaved, median of ``--repeat`` round
 
 1. ``fmpy.simulate_fmu`` on the TwoLinkArm FMU alone (q and dq recorded), the reference;
 2. the whole ``cosim run scenarios/section5_fmu/aftc_ism.yaml --format parquet`` (every output
-   recorded, a process of its own) minus its start-up: the process is the ``cosim`` command's
-   (:func:`cosim.cli.console`) with a mark written once the scenario is read and built
-   (interpreter, imports, reading), and the run's time is from that mark to the process's end
-   (instantiating the FMUs, the loop, the files, the exit). A process's start-up varies by 50
-   to 200 ms from one to the next here, as much as the rest of the run: subtracting another
-   process's (``cosim validate``) made the difference as noisy. Its loop alone is the
-   ``wall_time`` of summary.json;
+   recorded, a process of its own) minus ``cosim validate`` of the same scenario (the start-up:
+   imports, reading, instantiating; the median over the rounds, since a process's start-up
+   varies by tens of milliseconds from one to the next); its loop alone is the ``wall_time``
+   of summary.json;
 3. each of the loop's FMUs stepped alone, two ways:
 
    - on the inputs it received in the loop (recorded by a run of the loop, replayed by
@@ -32,19 +29,17 @@ from __future__ import annotations
 import argparse
 import ctypes
 import json
-import os
 import statistics
 import subprocess
 import sys
 import tempfile
-import time
 from pathlib import Path
 
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from master_overhead import AFTC_FMU, STEP, fmpy_arm, fmus_alone  # noqa: E402
+from master_overhead import AFTC_FMU, COSIM, STEP, fmpy_arm, fmus_alone, wall  # noqa: E402
 
 from cosim.engine.fmu2 import Fmu2Component  # noqa: E402
 from cosim.engine.run import prepare  # noqa: E402
@@ -52,33 +47,16 @@ from cosim.engine.run import prepare  # noqa: E402
 HERE = Path(__file__).resolve().parent
 
 
-TIMED_RUN = """\
-import os, sys, time
-from cosim import cli
-prepare = cli._prepare
-def marked(args):
-    built = prepare(args)
-    with open(os.environ["WHOLE_RUN_MARK"], "w") as mark:
-        mark.write(repr(time.time()))
-    return built
-cli._prepare = marked
-cli.console()
-"""
-"""The ``cosim`` command with a mark of the wall-clock time once the scenario is built."""
-
-
-def whole_run(stop: float) -> tuple[float, float]:
-    """(``cosim run --format parquet`` from its scenario built to its process's end, the loop)
-    of the all-FMU loop, s."""
+def whole_run(stop: float) -> tuple[float, float, float]:
+    """(``cosim run --format parquet``, ``cosim validate``, the run's loop) of the all-FMU
+    loop, s."""
+    stop_at = f"time.stop={stop:g}"
     with tempfile.TemporaryDirectory() as out:
-        mark = Path(out, "mark")
-        subprocess.run([sys.executable, "-c", TIMED_RUN, "run", AFTC_FMU, "--set", f"time.stop={stop:g}",
-                        "--out", str(Path(out, "run")), "--no-progress", "--format", "parquet"],
-                       check=True, stdout=subprocess.DEVNULL, env={**os.environ, "WHOLE_RUN_MARK": str(mark)})
-        ended = time.time()
-        loop = json.loads(Path(out, "run", "summary.json").read_text())["wall_time"]
-        assert Path(out, "run", "timeseries.parquet").is_file()
-        return ended - float(mark.read_text()), loop
+        run = wall([COSIM, "run", AFTC_FMU, "--set", stop_at, "--out", out, "--no-progress",
+                    "--format", "parquet"])
+        loop = json.loads(Path(out, "summary.json").read_text())["wall_time"]
+        assert Path(out, "timeseries.parquet").is_file()
+    return run, wall([COSIM, "validate", AFTC_FMU, "--set", stop_at]), loop
 
 
 def replay_library(folder: Path) -> ctypes.CDLL:
@@ -107,6 +85,8 @@ def loop_inputs(stop: float) -> tuple[object, dict[str, np.ndarray]]:
 
 def replayed(replay, built, inputs: dict[str, np.ndarray], stop: float) -> dict[str, float]:
     """Wall time of each FMU stepped alone on its recorded inputs, s."""
+    import time
+
     steps = round(stop / STEP)
     times = {}
     for name, component in built.fmus.items():
@@ -143,15 +123,17 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as scratch:
         replay = replay_library(Path(scratch))
         built, inputs = loop_inputs(args.stop)
-        fmpy_t, runs, loops, replays, held = [], [], [], [], []
+        fmpy_t, runs, starts, loops, replays, held = [], [], [], [], [], []
         for _ in range(args.repeat):
             fmpy_t.append(fmpy_arm(stop=args.stop))
-            run, loop = whole_run(args.stop)
+            run, start, loop = whole_run(args.stop)
             runs.append(run)
+            starts.append(start)
             loops.append(loop)
             replays.append(replayed(replay, built, inputs, args.stop))
             held.append(fmus_alone(AFTC_FMU, args.stop))
-    report(steps, args.repeat, fmpy_t, runs, loops, replays, held)
+    start = statistics.median(starts)  # a process's start-up varies by tens of ms: its median
+    report(steps, args.repeat, fmpy_t, [run - start for run in runs], loops, replays, held)
 
 
 def report(steps, repeat, fmpy_t, runs, loops, replays, held) -> None:
@@ -170,7 +152,7 @@ def report(steps, repeat, fmpy_t, runs, loops, replays, held) -> None:
           f"{whole_ratio:.2f} x fmpy (goal <= 0.25)")
     print(f"    its loop                                          : {loop_m * us:7.2f}  "
           f"{loop_ratio:.2f} x fmpy")
-    print(f"    the rest (FMUs' loading, set-up, Parquet, exit)   : {(run_m - loop_m) * us:7.2f}")
+    print(f"    the rest (FMUs' loading, summary, Parquet, exit)  : {(run_m - loop_m) * us:7.2f}")
     print("  its FMUs alone           on the loop's inputs   inputs held")
     for name in alone:
         print(f"    {name:22s}       {alone[name] * us:7.2f}         {still[name] * us:7.2f}")
