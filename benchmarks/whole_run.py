@@ -152,7 +152,7 @@ def report(steps, repeat, fmpy_t, runs, loops, replays, held) -> None:
           f"{whole_ratio:.2f} x fmpy (goal <= 0.25)")
     print(f"    its loop                                          : {loop_m * us:7.2f}  "
           f"{loop_ratio:.2f} x fmpy")
-    print(f"    the rest (FMUs' loading, summary, Parquet, exit)  : {(run_m - loop_m) * us:7.2f}")
+    print(f"    the rest (set-up, summary, Parquet's end, exit)   : {(run_m - loop_m) * us:7.2f}")
     print("  its FMUs alone           on the loop's inputs   inputs held")
     for name in alone:
         print(f"    {name:22s}       {alone[name] * us:7.2f}         {still[name] * us:7.2f}")

@@ -16,7 +16,8 @@ static void coefficients(const double *r, double W[6])
  * at each stage's offset c_s h (per stage: the offset, 6 values), then the kept angles of
  * near_sincos (an angle, its sine and cosine): per joint, and per angle of (56). */
 enum { AUX_INSTANT = 0, AUX_AT_INSTANT = 1, AUX_STAGES = 7, STAGE_SLOTS = 16, SLOT = 7,
-       AUX_JOINTS = AUX_STAGES + STAGE_SLOTS * SLOT, AUX_KEPT_ANGLES = AUX_JOINTS + 6 };
+       AUX_JOINTS = AUX_STAGES + STAGE_SLOTS * SLOT, AUX_KEPT_ANGLES = AUX_JOINTS + 6,
+       KEPT_ANGLES = 2 + 3 /* the joints', then (56)'s, each {angle, sin, cos} from AUX_JOINTS */ };
 
 /* How far an angle may be from its kept angle for near_sincos's series: their truncation
  * errors, |h|^9/9! and |h|^10/10!, are then below 2e-22. */
@@ -159,7 +160,7 @@ bool model_check(const ModelData *d, char *msg, size_t n)
 void model_initialize(ModelData *d)
 {
     d->aux[AUX_INSTANT] = NAN;
-    for (int i = 0; i < 5; i++) d->aux[AUX_JOINTS + 3 * i] = NAN;
+    for (int i = 0; i < KEPT_ANGLES; i++) d->aux[AUX_JOINTS + 3 * i] = NAN;
     for (int s = 0; s < STAGE_SLOTS; s++) d->aux[AUX_STAGES + s * SLOT] = NAN;
 }
 
